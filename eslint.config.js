@@ -1,0 +1,15 @@
+import js from '@eslint/js';
+import globals from 'globals';
+
+export default [
+  { ignores: ['node_modules/', 'dist/', 'sample/', 'public/datasets/', 'test/output/', '.bench/', 'scratch/'] },
+  js.configs.recommended,
+  {
+    languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.node } },
+    rules: { 'no-unused-vars': ['error', { argsIgnorePattern: '^_' }] },
+  },
+  {
+    files: ['src/**/*.js', 'nodes/**/*.js'],
+    languageOptions: { globals: { ...globals.browser } },
+  },
+];

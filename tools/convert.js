@@ -1,0 +1,172 @@
+#!/usr/bin/env node
+// npm run convert -- --out DIR --var NAME=SOURCE … : simulation output to a Canyon dataset folder.
+import { parseArgs } from 'node:util';
+import { pathToFileURL } from 'node:url';
+import { convertDataset } from './lib/convertDataset.js';
+import { InputError } from './lib/InputError.js';
+import { OutputFolder } from './lib/OutputFolder.js';
+import { progressBar } from './lib/progressBar.js';
+
+export const HELP = `Usage: npm run convert -- --out DIR --var NAME=SOURCE [--var NAME=SOURCE …] [options]
+
+Turns simulation output into a Canyon dataset folder (dataset.json and one atlas PNG per
+variable per time step), which the viewer opens.
+
+SOURCE is one of
+  'dumps/T_*.txt'        EULAG text dumps, one file per time step (natural order): lines
+                         "x y z value", spaces, tabs or commas, E or D exponents, any line
+                         order, coordinates as cell centres in metres or as grid indices
+  'slices/*/*.png'       Z-slice PNG stacks, one folder per time step (or one folder): grey g
+                         stands for LO + g (HI - LO) / 255 of --range NAME=LO:HI, alpha 0 is
+                         missing, image row r is voxel row j = r, the first slice at the ground
+  FILE.nc:VARIABLE       NetCDF-3 or NetCDF-4 (CF or WRF), every time step of VARIABLE
+Quote globs, so the shell leaves them to the converter.
+
+Options
+  --out DIR              dataset folder to write (replaced only when all of it is written)
+  --var NAME=SOURCE      a variable; repeat for several
+  --range NAME=LO:HI     value range coded into 1..255 (default: min/max over all frames,
+                         ignoring missing values); outside values are clamped and reported
+  --wind U,V[,W]         these variables form the wind vector "wind" (rgb8, symmetric range)
+  --units NAME=UNITS     units of a variable (NetCDF files carry their own)
+  --missing VALUE        value marking missing points (default -1e34); anything <= -1e30,
+                         NaN or a CF _FillValue / missing_value is missing as well
+  --dt SECONDS           time between frames (default 30, or the NetCDF time axis)
+  --crs EPSG:CODE        coordinate reference system of the grid
+  --origin X,Y,Z         south-west-bottom corner of cell (0,0,0) (default: from the source)
+  --spacing DX,DY,DZ     cell size in metres (default: from the source)
+  --name TEXT            dataset name (default: the folder's name)
+  --threads N            worker threads (default: one per core)
+  --quiet                no progress bar, no summary (warnings and errors still print)
+  --help                 this text
+
+Example
+  npm run convert -- --out public/datasets/run1 --var temperature='run1/T_*.txt' \\
+    --var u='run1/U_*.txt' --var v='run1/V_*.txt' --var w='run1/W_*.txt' --wind u,v,w \\
+    --units temperature=K --units wind=m/s --crs EPSG:25830 --origin 440000,4474000,0
+`;
+
+const OPTIONS = {
+  out: { type: 'string' },
+  var: { type: 'string', multiple: true, default: [] },
+  range: { type: 'string', multiple: true, default: [] },
+  wind: { type: 'string' },
+  units: { type: 'string', multiple: true, default: [] },
+  missing: { type: 'string' },
+  dt: { type: 'string' },
+  crs: { type: 'string' },
+  origin: { type: 'string' },
+  spacing: { type: 'string' },
+  name: { type: 'string' },
+  threads: { type: 'string' },
+  quiet: { type: 'boolean', default: false },
+  help: { type: 'boolean', default: false },
+};
+
+/** Parses the command line into convertDataset options (throws InputError on bad flags). */
+export function parseConvertArguments(argv) {
+  let values;
+  try {
+    ({ values } = parseArgs({ args: argv, options: OPTIONS, allowPositionals: false, strict: true }));
+  } catch (error) {
+    throw new InputError(`${error.message}; see --help`);
+  }
+  if (values.help) return { help: true };
+  if (!values.out) throw new InputError('--out DIR is required; see --help');
+  const pairs = (flag, list) =>
+    list.map((item) => {
+      const at = item.indexOf('=');
+      if (at <= 0) throw new InputError(`--${flag} ${item}: expected NAME=VALUE`);
+      return [item.slice(0, at), item.slice(at + 1)];
+    });
+  const ranges = {};
+  for (const [name, text] of pairs('range', values.range)) {
+    const match = /^\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*:\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*$/i.exec(text);
+    const range = match && [Number(match[1]), Number(match[2])];
+    if (!range || !range.every(Number.isFinite) || !(range[0] < range[1])) {
+      throw new InputError(`--range ${name}=${text}: expected LO:HI with LO < HI, e.g. ${name}=298:313`);
+    }
+    ranges[name] = range;
+  }
+  return {
+    out: values.out,
+    variables: pairs('var', values.var).map(([name, source]) => ({ name, source })),
+    ranges,
+    units: Object.fromEntries(pairs('units', values.units)),
+    wind: values.wind ? values.wind.split(',').map((name) => name.trim()) : [],
+    missing: values.missing === undefined ? undefined : number('missing', values.missing),
+    dt: values.dt === undefined ? undefined : number('dt', values.dt, (v) => v > 0),
+    crs: values.crs === undefined ? undefined : crs(values.crs),
+    origin: values.origin === undefined ? undefined : vector('origin', values.origin, () => true),
+    spacing: values.spacing === undefined ? undefined : vector('spacing', values.spacing, (v) => v > 0),
+    name: values.name,
+    threads: values.threads === undefined ? undefined : number('threads', values.threads, (v) => Number.isInteger(v) && v > 0),
+    quiet: values.quiet,
+  };
+}
+
+function number(flag, text, valid = () => true) {
+  const value = Number(text);
+  if (text.trim() === '' || !Number.isFinite(value) || !valid(value)) throw new InputError(`--${flag} ${text}: not a valid number here`);
+  return value;
+}
+
+function vector(flag, text, valid) {
+  const parts = text.split(',').map(Number);
+  if (parts.length !== 3 || !parts.every((v) => Number.isFinite(v) && valid(v))) {
+    throw new InputError(`--${flag} ${text}: expected three numbers X,Y,Z`);
+  }
+  return parts;
+}
+
+function crs(text) {
+  if (!/^EPSG:\d+$/i.test(text)) throw new InputError(`--crs ${text}: expected EPSG:CODE, e.g. EPSG:25830`);
+  return text.toUpperCase();
+}
+
+export async function main(argv) {
+  const onSignal = () => {
+    OutputFolder.discardAllSync();
+    process.stderr.write('\ninterrupted: nothing was written\n');
+    process.exit(130);
+  };
+  process.once('SIGINT', onSignal);
+  process.once('SIGTERM', onSignal);
+  try {
+    const options = parseConvertArguments(argv);
+    if (options.help) {
+      process.stdout.write(HELP);
+      return 0;
+    }
+    const bar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !options.quiet });
+    const say = (line) => {
+      if (options.quiet) return;
+      bar.done();
+      process.stdout.write(`${line}\n`);
+    };
+    const started = performance.now();
+    const dataset = await convertDataset(options, {
+      progress: bar.update,
+      log: say,
+      warn: (line) => {
+        bar.done();
+        process.stderr.write(`${line}\n`);
+      },
+    });
+    bar.done();
+    const seconds = (performance.now() - started) / 1000;
+    say(`wrote ${options.out}: ${Object.keys(dataset.variables).join(', ')}, ${dataset.times.length} frame(s) in ${seconds.toFixed(1)} s`);
+    return 0;
+  } catch (error) {
+    if (error.name === 'InputError') {
+      process.stderr.write(`error: ${error.message}\n`);
+      return 1;
+    }
+    process.stderr.write(`error: ${error.stack ?? error.message}\n`);
+    return 1;
+  }
+}
+
+if (import.meta.url === pathToFileURL(process.argv[1]).href) {
+  process.exitCode = await main(process.argv.slice(2));
+}

@@ -1,0 +1,294 @@
+// Converts simulation output into a dataset folder (the contract in DESIGN.md). Two passes over
+// the frames, both in worker threads: "read" parses every frame and spills it as float32, giving
+// each variable's grid and range; "encode" codes each frame over its variable's range and writes
+// the atlas PNGs. Everything goes into a temporary folder that replaces the output folder only
+// when all of it is written.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { InputError } from './InputError.js';
+import { WorkerPool } from './workerPool.js';
+import { resolveSource } from './sources.js';
+import { atlasLayout } from '../../src/shared/atlasLayout.js';
+import { OutputFolder } from './OutputFolder.js';
+
+const WORKER = new URL('./convertWorker.js', import.meta.url);
+
+/**
+ * @param {object} options
+ * @param {string} options.out the dataset folder
+ * @param {{ name: string, source: string }[]} options.variables
+ * @param {Record<string, [number, number]>} [options.ranges]
+ * @param {string[]} [options.wind] names of the u, v (and w) variables
+ * @param {Record<string, string>} [options.units]
+ * @param {number} [options.missing] the value marking missing points (besides <= -1e30 and NaN)
+ * @param {number} [options.dt] seconds between frames (overrides a NetCDF time axis)
+ * @param {string} [options.crs] @param {number[]} [options.origin] @param {number[]} [options.spacing]
+ * @param {string} [options.name] @param {number} [options.threads]
+ * @param {(event: object) => void} [hooks.progress] @param {(line: string) => void} [hooks.log]
+ *   @param {(line: string) => void} [hooks.warn]
+ * @returns {Promise<object>} the dataset.json written
+ */
+export async function convertDataset(options, hooks = {}) {
+  const log = hooks.log ?? (() => {});
+  const warn = hooks.warn ?? log;
+  const progress = hooks.progress ?? (() => {});
+  const ranges = options.ranges ?? {};
+  const units = options.units ?? {};
+  const wind = options.wind ?? [];
+  if (options.variables.length === 0) throw new InputError('nothing to convert: give at least one --var NAME=SOURCE');
+  checkNames(options.variables, wind, ranges, units);
+
+  const sources = [];
+  for (const { name, source } of options.variables) {
+    sources.push(await resolveSource(name, source, { missing: options.missing }));
+  }
+  const frameCount = sources[0].frames.length;
+  for (const source of sources) {
+    if (source.frames.length !== frameCount) {
+      throw new InputError(
+        `--var ${source.name}: has ${source.frames.length} time step(s) but ${sources[0].name} has ` +
+          `${frameCount}; every variable needs the same frames`,
+      );
+    }
+  }
+
+  const output = new OutputFolder(options.out);
+  let pool = null;
+  try {
+    pool = new WorkerPool(WORKER, Math.min(options.threads ?? Infinity, frameCount * sources.length, defaultThreads()));
+    const rawFolder = output.path('.raw');
+    fs.mkdirSync(rawFolder, { recursive: true });
+    const rawFile = (name, t) => path.join(rawFolder, `${name}.${t}.f32`);
+
+    // pass 1: read every frame
+    const totalReads = frameCount * sources.length;
+    let reads = 0;
+    let bytesRead = 0;
+    const started = performance.now();
+    progress({ phase: 'read', done: 0, total: totalReads, bytes: 0, seconds: 0 });
+    const summaries = await Promise.all(
+      sources.map((source) =>
+        Promise.all(
+          source.frames.map(async (frame, t) => {
+            const summary = await pool.run({
+              type: 'read',
+              frame,
+              options: { missing: options.missing, name: source.name, greyRange: ranges[source.name] },
+              rawFile: rawFile(source.name, t),
+            });
+            reads++;
+            bytesRead += summary.bytes;
+            progress({ phase: 'read', done: reads, total: totalReads, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+            return summary;
+          }),
+        ),
+      ),
+    );
+    const grid = reconcileGrids(sources, summaries, options, log);
+    const layout = atlasLayout(grid.dimensions);
+
+    // ranges: given, or min/max over all frames ignoring missing values
+    const variables = {};
+    const encodings = [];
+    const scalars = sources.filter((source) => !wind.includes(source.name));
+    for (const source of scalars) {
+      const index = sources.indexOf(source);
+      const range = ranges[source.name] ?? dataRange(summaries[index], source.name);
+      if (!ranges[source.name]) log(`${source.name}: range ${formatRange(range)} (min/max of the data; set it with --range ${source.name}=LO:HI)`);
+      variables[source.name] = {
+        kind: 'scalar',
+        units: units[source.name] ?? source.netcdf?.units ?? null,
+        ...(source.netcdf?.longName ? { longName: source.netcdf.longName } : {}),
+        range,
+        encoding: 'uint8',
+        missing: 0,
+        frames: frameNames(source.name, frameCount),
+      };
+      encodings.push({ name: source.name, kind: 'scalar', range, components: [source.name] });
+    }
+    if (wind.length > 0) {
+      const components = wind.map((name) => sources.find((source) => source.name === name));
+      let range = ranges.wind;
+      if (!range) {
+        const extent = Math.max(
+          ...components.map((source) => {
+            const [low, high] = dataRange(summaries[sources.indexOf(source)], source.name);
+            return Math.max(Math.abs(low), Math.abs(high));
+          }),
+        );
+        range = [-extent, extent];
+        log(`wind: range ${formatRange(range)} (symmetric over ${wind.join(', ')}; set it with --range wind=LO:HI)`);
+      }
+      const windUnits = new Set(components.map((source) => units[source.name] ?? units.wind ?? source.netcdf?.units ?? null));
+      if (windUnits.size > 1) throw new InputError(`--wind ${wind.join(',')}: the components have different units (${[...windUnits].join(', ')})`);
+      variables.wind = {
+        kind: 'vector',
+        units: units.wind ?? [...windUnits][0],
+        components: wind,
+        range,
+        encoding: 'rgb8',
+        missing: [0, 0, 0],
+        frames: frameNames('wind', frameCount),
+      };
+      encodings.push({ name: 'wind', kind: 'vector', range, components: wind });
+    }
+
+    // pass 2: encode every frame into its atlas PNG
+    const totalEncodes = frameCount * encodings.length;
+    let encodes = 0;
+    progress({ phase: 'encode', done: 0, total: totalEncodes, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+    for (const encoding of encodings) fs.mkdirSync(output.path(encoding.name), { recursive: true });
+    const results = await Promise.all(
+      encodings.map((encoding) =>
+        Promise.all(
+          Array.from({ length: frameCount }, async (_, t) => {
+            const result = await pool.run({
+              type: 'encode',
+              kind: encoding.kind,
+              range: encoding.range,
+              layout,
+              rawFiles: encoding.components.map((name) => rawFile(name, t)),
+              pngFile: output.path(variables[encoding.name].frames[t]),
+            });
+            encodes++;
+            progress({ phase: 'encode', done: encodes, total: totalEncodes, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+            return result;
+          }),
+        ),
+      ),
+    );
+    encodings.forEach((encoding, n) => {
+      const below = results[n].reduce((sum, r) => sum + r.below, 0);
+      const above = results[n].reduce((sum, r) => sum + r.above, 0);
+      if (below + above > 0) {
+        const [low, high] = encoding.range;
+        warn(
+          `warning: ${encoding.name}: ${below} value(s) below ${low} and ${above} above ${high} ` +
+            `were clamped to the range (widen --range ${encoding.name}=LO:HI to keep them)`,
+        );
+      }
+      variables[encoding.name].clamped = { below, above };
+    });
+
+    const times = frameTimes(sources, frameCount, options.dt);
+    const dataset = {
+      format: 'canyon-dataset',
+      version: 1,
+      name: options.name ?? path.basename(path.resolve(options.out)),
+      grid,
+      atlas: layout,
+      times,
+      ...(sources.find((source) => source.netcdf?.startTime) ? { startTime: sources.find((source) => source.netcdf?.startTime).netcdf.startTime } : {}),
+      variables,
+      sources: Object.fromEntries(sources.map((source) => [source.name, source.label])),
+    };
+    fs.rmSync(rawFolder, { recursive: true, force: true });
+    fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
+    await pool.close();
+    output.commit();
+    return dataset;
+  } catch (error) {
+    await pool?.close();
+    output.discard();
+    throw error;
+  }
+}
+
+function defaultThreads() {
+  return Math.max(1, Number(process.env.CANYON_THREADS) || os.availableParallelism());
+}
+
+function checkNames(variables, wind, ranges, units) {
+  const names = new Set();
+  for (const { name } of variables) {
+    if (!/^[A-Za-z_][\w-]*$/.test(name)) throw new InputError(`--var ${name}=…: a name is letters, digits, _ and -, starting with a letter`);
+    if (names.has(name)) throw new InputError(`--var ${name}: given twice`);
+    names.add(name);
+  }
+  if (wind.length > 0) {
+    if (wind.length < 2 || wind.length > 3) throw new InputError(`--wind ${wind.join(',')}: give two or three variables, U,V[,W]`);
+    for (const name of wind) if (!names.has(name)) throw new InputError(`--wind: "${name}" is not one of the --var names (${[...names].join(', ')})`);
+    if (names.has('wind')) throw new InputError('--var wind: the name "wind" is taken by the --wind vector; name the variable otherwise');
+  }
+  for (const name of Object.keys(ranges)) {
+    if (!names.has(name) && !(name === 'wind' && wind.length > 0)) throw new InputError(`--range ${name}=…: no variable of that name`);
+  }
+  for (const name of Object.keys(units)) {
+    if (!names.has(name) && !(name === 'wind' && wind.length > 0)) throw new InputError(`--units ${name}=…: no variable of that name`);
+  }
+}
+
+/** One grid for the whole dataset: every frame of every variable must have the same. */
+function reconcileGrids(sources, summaries, options, log) {
+  const first = summaries[0][0].grid;
+  const describe = (grid) => `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}`;
+  sources.forEach((source, s) => {
+    summaries[s].forEach((summary, t) => {
+      const reference = s === 0 ? summaries[0][0].grid : first;
+      const same =
+        summary.grid.dimensions.every((n, a) => n === reference.dimensions[a]) &&
+        sameVector(summary.grid.spacing, reference.spacing) &&
+        sameVector(summary.grid.origin, reference.origin);
+      if (!same) {
+        const what = frameLabel(source.frames[t]);
+        const against = s === 0 ? `its first frame (${frameLabel(sources[0].frames[0])})` : `${sources[0].name} (${frameLabel(sources[0].frames[0])})`;
+        throw new InputError(
+          `${what}: grid ${describe(summary.grid)} differs from ${against}: ${describe(reference)}; ` +
+            (s === 0 ? 'all files of one variable must share one grid' : 'frames of all variables must match'),
+        );
+      }
+    });
+  });
+  const spacing = options.spacing ?? first.spacing?.map((value) => value ?? 1) ?? [1, 1, 1];
+  const origin = options.origin ?? first.origin?.map((value) => value ?? 0) ?? [0, 0, 0];
+  if (!options.spacing && (!first.spacing || first.spacing.some((value) => value === null))) {
+    log(`grid: the source gives no spacing${first.spacing ? ' on every axis' : ''}; using ${spacing.join(',')} (set it with --spacing DX,DY,DZ)`);
+  }
+  const netcdf = sources.find((source) => source.netcdf)?.netcdf;
+  const grid = {
+    dimensions: first.dimensions,
+    spacing,
+    origin,
+    crs: options.crs ?? netcdf?.grid.crs ?? null,
+  };
+  if (netcdf?.grid.levels && !options.spacing) grid.levels = netcdf.grid.levels;
+  log(`grid: ${grid.dimensions.join('×')} cells of ${spacing.join('×')}, origin ${origin.join(',')}${grid.crs ? ` in ${grid.crs}` : ''}`);
+  return grid;
+}
+
+function sameVector(a, b) {
+  if (!a || !b) return a === b;
+  return a.every((value, n) => value === b[n] || Math.abs(value - b[n]) <= 1e-6 * Math.max(1, Math.abs(value)));
+}
+
+function frameLabel(frame) {
+  if (frame.kind === 'eulag') return frame.file;
+  if (frame.kind === 'slices') return path.dirname(frame.files[0]);
+  return `${frame.description.file}:${frame.description.variable} time step ${frame.t}`;
+}
+
+function dataRange(summaries, name) {
+  const low = Math.min(...summaries.map((summary) => summary.min));
+  const high = Math.max(...summaries.map((summary) => summary.max));
+  if (!Number.isFinite(low)) throw new InputError(`--var ${name}: every value is missing; nothing to show`);
+  return [low, high];
+}
+
+function formatRange([low, high]) {
+  return `${+low.toPrecision(7)}:${+high.toPrecision(7)}`;
+}
+
+function frameNames(name, count) {
+  const digits = Math.max(3, String(count - 1).length);
+  return Array.from({ length: count }, (_, t) => `${name}/${String(t).padStart(digits, '0')}.png`);
+}
+
+function frameTimes(sources, count, dt) {
+  if (dt === undefined) {
+    const axis = sources.find((source) => source.netcdf?.times)?.netcdf.times;
+    if (axis) return axis;
+  }
+  const step = dt ?? 30;
+  return Array.from({ length: count }, (_, t) => t * step);
+}

@@ -1,0 +1,36 @@
+// PNG reading and writing for atlases and slice stacks (pngjs underneath). Writes go through a
+// temporary name and a rename, so a PNG on disk is always whole.
+import fs from 'node:fs';
+import { PNG } from 'pngjs';
+import { InputError } from './InputError.js';
+
+const COLOR_TYPES = { 1: 0, 3: 2, 4: 6 };
+
+/** Writes 8-bit pixels with 1 (grey), 3 (RGB) or 4 (RGBA) interleaved channels. */
+export function writePng(file, pixels, width, height, channels) {
+  const colorType = COLOR_TYPES[channels];
+  const png = new PNG({ width, height, colorType, inputColorType: colorType, inputHasAlpha: channels === 4 });
+  png.data = Buffer.from(pixels.buffer, pixels.byteOffset, pixels.byteLength);
+  // Sub filtering suits smooth fields and is quick; the adaptive default is slow on big atlases
+  const bytes = PNG.sync.write(png, { colorType, inputColorType: colorType, inputHasAlpha: channels === 4, filterType: 1, deflateLevel: 6 });
+  const partial = `${file}.partial`;
+  fs.writeFileSync(partial, bytes);
+  fs.renameSync(partial, file);
+  return bytes.length;
+}
+
+/** Reads any PNG as 8-bit RGBA. */
+export function readPng(file) {
+  let bytes;
+  try {
+    bytes = fs.readFileSync(file);
+  } catch (error) {
+    throw new InputError(`${file}: cannot open (${error.code})`);
+  }
+  try {
+    const png = PNG.sync.read(bytes);
+    return { width: png.width, height: png.height, rgba: png.data, bytes: bytes.length };
+  } catch (error) {
+    throw new InputError(`${file}: unreadable PNG (${error.message}); re-export the slice as PNG`);
+  }
+}

@@ -1,0 +1,51 @@
+// A fixed pool of worker threads running one script; tasks are queued and each resolves with the
+// worker's reply. The first failure rejects its task; `close` ends every worker.
+import { Worker } from 'node:worker_threads';
+import os from 'node:os';
+
+export class WorkerPool {
+  constructor(script, size = os.availableParallelism()) {
+    this.queue = [];
+    this.idle = [];
+    this.workers = [];
+    for (let n = 0; n < size; n++) {
+      const worker = new Worker(script);
+      worker.unref();
+      worker.on('message', (reply) => this.#settle(worker, reply));
+      worker.on('error', (error) => this.#settle(worker, { error: { message: error.message, stack: error.stack } }));
+      this.workers.push(worker);
+      this.idle.push(worker);
+    }
+  }
+
+  run(task) {
+    return new Promise((resolve, reject) => {
+      this.queue.push({ task, resolve, reject });
+      this.#next();
+    });
+  }
+
+  #next() {
+    while (this.idle.length > 0 && this.queue.length > 0) {
+      const worker = this.idle.pop();
+      const job = this.queue.shift();
+      worker.job = job;
+      worker.postMessage(job.task);
+    }
+  }
+
+  #settle(worker, reply) {
+    const job = worker.job;
+    worker.job = null;
+    this.idle.push(worker);
+    if (job) {
+      if (reply.error) job.reject(Object.assign(new Error(reply.error.message), reply.error));
+      else job.resolve(reply.result);
+    }
+    this.#next();
+  }
+
+  async close() {
+    await Promise.all(this.workers.map((worker) => worker.terminate()));
+  }
+}
