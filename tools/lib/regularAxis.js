@@ -1,7 +1,8 @@
 // Infers a regular lattice (first value, spacing, count) from the distinct coordinate values seen
-// along one axis, and says which value lies off it.
+// along one axis, and says which values lie off it.
 
 const RELATIVE_TOLERANCE = 1e-3;
+const CANDIDATE_STEPS = 6;
 
 /**
  * @param {Float64Array|number[]} distinct the distinct coordinate values, in any order
@@ -10,35 +11,52 @@ const RELATIVE_TOLERANCE = 1e-3;
  */
 export function regularAxis(distinct, fallbackSpacing = 1) {
   const sorted = Float64Array.from(distinct).sort();
-  const first = sorted[0];
-  if (sorted.length === 1) return { first, spacing: fallbackSpacing, count: 1, offLattice: [] };
-  const spacing = modalStep(sorted);
-  const offLattice = [];
-  for (let n = 0; n < distinct.length; n++) {
-    const steps = (distinct[n] - first) / spacing;
-    if (Math.abs(steps - Math.round(steps)) > RELATIVE_TOLERANCE) offLattice.push(n);
+  if (sorted.length === 1) return { first: sorted[0], spacing: fallbackSpacing, count: 1, offLattice: [] };
+  // the lattice (step and anchor) that holds the most values; a stray value cannot win
+  const anchors = [...new Set([sorted[0], sorted[1], sorted[sorted.length >> 1], sorted[sorted.length - 1]])];
+  let best = null;
+  for (const step of commonSteps(sorted)) {
+    for (const anchor of anchors) {
+      let on = 0;
+      for (const value of sorted) if (onLattice(value, anchor, step)) on++;
+      if (!best || on > best.on || (on === best.on && step > best.step)) best = { step, anchor, on };
+    }
   }
-  const count = Math.round((sorted[sorted.length - 1] - first) / spacing) + 1;
-  return { first, spacing, count, offLattice };
+  const { step: spacing, anchor } = best;
+  const offLattice = [];
+  let first = Infinity;
+  let last = -Infinity;
+  for (let n = 0; n < distinct.length; n++) {
+    if (!onLattice(distinct[n], anchor, spacing)) offLattice.push(n);
+    else {
+      first = Math.min(first, distinct[n]);
+      last = Math.max(last, distinct[n]);
+    }
+  }
+  return { first, spacing, count: Math.round((last - first) / spacing) + 1, offLattice };
 }
 
-/** The most common difference between neighbouring sorted values (robust to one stray value). */
-function modalStep(sorted) {
+function onLattice(value, anchor, step) {
+  const steps = (value - anchor) / step;
+  return Math.abs(steps - Math.round(steps)) <= RELATIVE_TOLERANCE;
+}
+
+/** The most frequent differences between neighbouring sorted values, most frequent first. */
+function commonSteps(sorted) {
   const steps = new Float64Array(sorted.length - 1);
   for (let n = 1; n < sorted.length; n++) steps[n - 1] = sorted[n] - sorted[n - 1];
   steps.sort();
-  let best = steps[0];
-  let bestCount = 0;
+  const clusters = [];
   for (let start = 0; start < steps.length; ) {
     let end = start + 1;
     while (end < steps.length && steps[end] - steps[start] <= RELATIVE_TOLERANCE * steps[start]) end++;
-    if (end - start > bestCount) {
-      bestCount = end - start;
-      best = steps[(start + end) >> 1];
-    }
+    clusters.push({ step: steps[(start + end) >> 1], count: end - start });
     start = end;
   }
-  return best;
+  return clusters
+    .sort((a, b) => b.count - a.count)
+    .slice(0, CANDIDATE_STEPS)
+    .map((cluster) => cluster.step);
 }
 
 /** The index of a coordinate on the lattice. */

@@ -38,7 +38,7 @@ export function readSliceStack(files, greyRange) {
         missing++;
         continue;
       }
-      const value = low + rgba[p] * step;
+      const value = Math.fround(low + rgba[p] * step);
       values[base + n] = value;
       if (value < min) min = value;
       if (value > max) max = value;

@@ -1,0 +1,38 @@
+// Reads a dataset folder back: dataset.json and the voxel codes of a frame, decoded from its atlas
+// PNG with the contract's layout. Used by tools that work on existing datasets, tests and benches.
+import fs from 'node:fs';
+import path from 'node:path';
+import { InputError } from './InputError.js';
+import { readPng } from './pngFile.js';
+import { unpackAtlas } from '../../src/shared/atlasLayout.js';
+
+export function readDatasetJson(folder) {
+  const file = path.join(folder, 'dataset.json');
+  let text;
+  try {
+    text = fs.readFileSync(file, 'utf8');
+  } catch (error) {
+    throw new InputError(`${file}: cannot open (${error.code}); is ${folder} a dataset folder?`);
+  }
+  let dataset;
+  try {
+    dataset = JSON.parse(text);
+  } catch (error) {
+    throw new InputError(`${file}: not valid JSON (${error.message})`);
+  }
+  if (dataset.format !== 'canyon-dataset') throw new InputError(`${file}: "format" is not "canyon-dataset"`);
+  return dataset;
+}
+
+/** Codes of frame t of a variable, in voxel order (3 interleaved channels for vectors). */
+export function readFrameCodes(folder, dataset, variable, t) {
+  const description = dataset.variables[variable];
+  if (!description) throw new InputError(`${folder}: no variable "${variable}" (${Object.keys(dataset.variables).join(', ')})`);
+  const file = path.join(folder, description.frames[t]);
+  const png = readPng(file);
+  const { atlas } = dataset;
+  if (png.width !== atlas.width || png.height !== atlas.height) {
+    throw new InputError(`${file}: ${png.width}×${png.height}, but dataset.json says ${atlas.width}×${atlas.height}`);
+  }
+  return unpackAtlas(png.rgba, atlas, 4, description.kind === 'vector' ? 3 : 1);
+}
