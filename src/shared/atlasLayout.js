@@ -48,11 +48,12 @@ export function atlasPixel(layout, i, j, k) {
 
 /**
  * Packs voxel codes (index i + nx * (j + ny * k), `channels` interleaved bytes per voxel) into an
- * atlas image with the same number of channels per pixel. Unused tiles stay 0 (missing).
+ * atlas image with the same number of channels per pixel. Unused tiles stay 0 (missing): an
+ * `image` passed in to be reused must come zeroed there.
  */
-export function packAtlas(codes, layout, channels = 1) {
+export function packAtlas(codes, layout, channels = 1, image = null) {
   const { tileWidth: nx, tileHeight: ny, numberOfSlices: nz, width } = layout;
-  const image = new Uint8Array(layout.width * layout.height * channels);
+  image ??= new Uint8Array(layout.width * layout.height * channels);
   const rowBytes = nx * channels;
   for (let k = 0; k < nz; k++) {
     const [column0, row0] = atlasPixel(layout, 0, 0, k);

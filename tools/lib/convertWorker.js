@@ -1,37 +1,64 @@
 // Worker thread of the converter. "read": parse one frame of one variable and spill its values
 // (float32, voxel order) to a raw file. "encode": turn the raw files of one frame into codes,
-// pack the atlas and write its PNG.
+// pack the atlas and write its PNG. Buffers are kept from task to task, so a worker's memory
+// stays flat however many frames it converts.
 import fs from 'node:fs';
+import v8 from 'node:v8';
+import vm from 'node:vm';
 import { parentPort } from 'node:worker_threads';
 import { readFrame } from './sources.js';
 import { encodeScalarField, encodeVectorField } from '../../src/shared/valueEncoding.js';
 import { packAtlas } from '../../src/shared/atlasLayout.js';
 import { writePng } from './pngFile.js';
 
+const reused = new Map();
+/** A typed array of `length` kept under `key` for the next task that needs the same. */
+function scratch(key, Type, length) {
+  let array = reused.get(key);
+  if (array?.length !== length) {
+    array = new Type(length);
+    reused.set(key, array);
+  }
+  return array;
+}
+
 async function read({ frame, options, rawFile }) {
-  const result = await readFrame(frame, options);
-  const { values, ...summary } = result;
-  fs.writeFileSync(rawFile, new Uint8Array(values.buffer, values.byteOffset, values.byteLength));
+  const { values, ...summary } = await readFrame(frame, options);
+  fs.writeFileSync(rawFile, values);
   return summary;
 }
 
-function readRaw(file) {
-  const bytes = fs.readFileSync(file);
-  return new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
+function readRaw(file, slot) {
+  const fd = fs.openSync(file, 'r');
+  try {
+    const values = scratch(`raw${slot}`, Float32Array, fs.fstatSync(fd).size / 4);
+    fs.readSync(fd, values, 0, values.byteLength, 0);
+    return values;
+  } finally {
+    fs.closeSync(fd);
+  }
 }
 
 function encode({ rawFiles, kind, range, layout, pngFile }) {
   const channels = kind === 'vector' ? 3 : 1;
   const fields = rawFiles.map(readRaw);
-  const encoded = kind === 'vector' ? encodeVectorField(fields, range) : encodeScalarField(fields[0], range);
-  const image = packAtlas(encoded.codes, layout, channels);
+  const codes = scratch(`codes${channels}`, Uint8Array, fields[0].length * channels);
+  const encoded = kind === 'vector' ? encodeVectorField(fields, range, codes) : encodeScalarField(fields[0], range, codes);
+  // slices fill whole tiles, so only tiles past the last slice keep the zeros of a new image
+  const image = packAtlas(codes, layout, channels, scratch(`image${channels}`, Uint8Array, layout.width * layout.height * channels));
   const bytes = writePng(pngFile, image, layout.width, layout.height, channels);
   return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
 }
 
+// V8 frees a frame's short-lived buffers (PNG filtering and deflate, mostly) only when external
+// memory has grown by tens of megabytes; collecting after each frame keeps a worker's peak flat.
+v8.setFlagsFromString('--expose-gc');
+const collectGarbage = vm.runInNewContext('gc');
+
 parentPort.on('message', async (task) => {
   try {
     const result = task.type === 'read' ? await read(task) : encode(task);
+    if (task.type === 'encode') collectGarbage();
     parentPort.postMessage({ result });
   } catch (error) {
     parentPort.postMessage({ error: { message: error.message, name: error.name, stack: error.stack } });

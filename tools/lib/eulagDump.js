@@ -26,18 +26,28 @@ const NINE = 57;
 const POWERS_OF_TEN = Array.from({ length: 309 }, (_, n) => Number(`1e${n}`));
 
 /**
+ * Buffers that one reader reuses from file to file: a worker converting many frames keeps its
+ * memory flat instead of leaving each frame's arrays to the garbage collector.
+ */
+export function eulagWorkspace() {
+  return { buffer: Buffer.allocUnsafe(CHUNK_BYTES), store: new PointStore(1 << 16), values: null, filled: null };
+}
+
+/**
  * @param {string} file
  * @param {{ missing?: number }} options a value that marks missing points besides <= -1e30 and NaN
+ * @param {ReturnType<typeof eulagWorkspace>} workspace reused buffers; the values returned live
+ *   in it until the next call
  * @returns {{ values: Float32Array, grid: object, points: number, bytes: number, min: number, max: number, missing: number }}
  *   values in voxel order (i + nx * (j + ny * k)), NaN where missing
  */
-export function readEulagDump(file, options = {}) {
-  const points = parsePoints(file, options.missing ?? -1e34);
-  return assembleGrid(file, points);
+export function readEulagDump(file, options = {}, workspace = eulagWorkspace()) {
+  const points = parsePoints(file, options.missing ?? -1e34, workspace);
+  return assembleGrid(file, points, workspace);
 }
 
 /** Streams the file and collects each point's provisional axis indices and value. */
-function parsePoints(file, missingValue) {
+function parsePoints(file, missingValue, workspace) {
   let fd;
   try {
     fd = fs.openSync(file, 'r');
@@ -48,9 +58,9 @@ function parsePoints(file, missingValue) {
     const bytes = fs.fstatSync(fd).size;
     if (bytes === 0) throw new InputError(`${file}: the file is empty; expected lines "x y z value"`);
     const axes = [new AxisValues(), new AxisValues(), new AxisValues()];
-    const store = new PointStore(1 << 16);
+    const { store, buffer } = workspace;
+    store.count = 0;
     let estimated = false;
-    const buffer = Buffer.allocUnsafe(CHUNK_BYTES);
     let carried = 0;
     let line = 1;
     let offset = 0;
@@ -226,7 +236,7 @@ function parsePoints(file, missingValue) {
 }
 
 /** Places the points on the regular grid their coordinates span, checking it is complete. */
-function assembleGrid(file, { axes, store, bytes }) {
+function assembleGrid(file, { axes, store, bytes }, workspace) {
   const lattices = axes.map((axis, a) => {
     const lattice = regularAxis(axis.values.subarray(0, axis.count));
     if (lattice.offLattice.length > 0) {
@@ -248,8 +258,13 @@ function assembleGrid(file, { axes, store, bytes }) {
     for (let n = 0; n < axis.count; n++) table[n] = latticeIndex(lattices[a], axis.values[n]);
     return table;
   });
-  const values = new Float32Array(cells).fill(NaN);
-  const filled = new Uint8Array(cells);
+  if (workspace.values?.length !== cells) {
+    workspace.values = new Float32Array(cells);
+    workspace.filled = new Uint8Array(cells);
+  }
+  const { values, filled } = workspace;
+  values.fill(NaN);
+  filled.fill(0);
   const { ix, iy, iz, value } = store;
   let min = Infinity;
   let max = -Infinity;

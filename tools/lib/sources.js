@@ -7,7 +7,7 @@ import { globSync } from 'tinyglobby';
 import { InputError } from './InputError.js';
 import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
-import { readEulagDump } from './eulagDump.js';
+import { eulagWorkspace, readEulagDump } from './eulagDump.js';
 import { readSliceStack } from './sliceStack.js';
 
 const naturalOrder = new Intl.Collator('en', { numeric: true, sensitivity: 'base' }).compare;
@@ -88,10 +88,17 @@ export async function resolveSource(name, spec, options = {}) {
 }
 
 const openFiles = new Map();
+let workspace = null;
 
-/** Reads one frame (in a worker): values in voxel order with NaN for missing, and its grid. */
+/**
+ * Reads one frame (in a worker): values in voxel order with NaN for missing, and its grid. The
+ * values may live in a buffer reused by the next call.
+ */
 export async function readFrame(frame, options) {
-  if (frame.kind === 'eulag') return readEulagDump(frame.file, { missing: options.missing });
+  if (frame.kind === 'eulag') {
+    workspace ??= eulagWorkspace();
+    return readEulagDump(frame.file, { missing: options.missing }, workspace);
+  }
   if (frame.kind === 'slices') {
     if (!options.greyRange) {
       throw new InputError(

@@ -1,0 +1,172 @@
+// The dataset slice view: opens a dataset folder (?dataset=URL, default the sample), shows one
+// horizontal level of one variable at one time step in physical units, with a legend and a
+// probe under the mouse. It reads the atlas PNGs exactly as the contract lays them out.
+import { atlasPixel } from '../shared/atlasLayout.js';
+import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
+import { viridis } from '../shared/colorMap.js';
+
+const $ = (id) => document.getElementById(id);
+const params = new URLSearchParams(location.search);
+const base = new URL((params.get('dataset') ?? 'datasets/sample').replace(/\/?$/, '/'), location.href);
+const images = new Map();
+
+function showError(message) {
+  const banner = $('banner');
+  banner.textContent = message;
+  banner.hidden = false;
+  console.error(message);
+}
+
+async function loadDataset() {
+  const url = new URL('dataset.json', base);
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (error) {
+    throw new Error(`Cannot reach ${url}: ${error.message}`);
+  }
+  if (!response.ok) throw new Error(`No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`);
+  const dataset = await response.json();
+  if (dataset.format !== 'canyon-dataset') throw new Error(`${url} is not a Canyon dataset (format "${dataset.format}")`);
+  return dataset;
+}
+
+/** The RGBA pixels of a frame's atlas, decoded once and kept. */
+async function atlasPixels(path) {
+  if (!images.has(path)) {
+    images.set(
+      path,
+      (async () => {
+        const url = new URL(path, base);
+        const image = new Image();
+        image.src = url;
+        try {
+          await image.decode();
+        } catch {
+          throw new Error(`Cannot load the frame ${url}`);
+        }
+        const canvas = new OffscreenCanvas(image.width, image.height);
+        const context = canvas.getContext('2d', { willReadFrequently: true });
+        context.drawImage(image, 0, 0);
+        return context.getImageData(0, 0, image.width, image.height);
+      })(),
+    );
+  }
+  return images.get(path);
+}
+
+function describe(dataset) {
+  const { grid } = dataset;
+  const facts = {
+    Grid: `${grid.dimensions.join(' × ')} cells of ${grid.spacing.join(' × ')}`,
+    Origin: grid.origin.join(', '),
+    CRS: grid.crs ?? 'local',
+    Frames: `${dataset.times.length}, ${dataset.times.at(-1)} s`,
+  };
+  for (const [name, variable] of Object.entries(dataset.variables)) {
+    facts[name] = `${variable.range.map((v) => +v.toPrecision(5)).join(' … ')} ${variable.units ?? ''}`;
+  }
+  $('facts').replaceChildren(
+    ...Object.entries(facts).flatMap(([term, value]) => {
+      const dt = document.createElement('dt');
+      dt.textContent = term;
+      const dd = document.createElement('dd');
+      dd.textContent = value;
+      return [dt, dd];
+    }),
+  );
+}
+
+async function main() {
+  const dataset = await loadDataset();
+  $('dataset-name').textContent = dataset.name;
+  document.title = `Canyon: ${dataset.name}`;
+  describe(dataset);
+  const [nx, ny, nz] = dataset.grid.dimensions;
+  const variableSelect = $('variable');
+  variableSelect.replaceChildren(...Object.keys(dataset.variables).map((name) => new Option(name, name)));
+  $('level').max = String(nz - 1);
+  $('frame').max = String(dataset.times.length - 1);
+  const slice = $('slice');
+  slice.width = nx;
+  slice.height = ny;
+  let current = null;
+
+  const updateComponents = () => {
+    const variable = dataset.variables[variableSelect.value];
+    const components = variable.kind === 'vector' ? [...variable.components, 'speed'] : [variableSelect.value];
+    $('component').replaceChildren(...components.map((name) => new Option(name, name)));
+    $('component').disabled = components.length === 1;
+  };
+
+  const render = async () => {
+    const variable = dataset.variables[variableSelect.value];
+    const k = Number($('level').value);
+    const t = Number($('frame').value);
+    const z = dataset.grid.origin[2] + (k + 0.5) * dataset.grid.spacing[2];
+    $('level-value').textContent = `k = ${k}, z = ${z} m`;
+    $('frame-value').textContent = `t = ${dataset.times[t]} s`;
+    const pixels = await atlasPixels(variable.frames[t]);
+    const component = $('component').value;
+    const channel = variable.kind === 'vector' ? variable.components.indexOf(component) : 0;
+    const range = variable.range;
+    const shownRange = component === 'speed' ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)] : range;
+    const values = new Float32Array(nx * ny);
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const [column, row] = atlasPixel(dataset.atlas, i, j, k);
+        const p = 4 * (row * pixels.width + column);
+        if (component === 'speed') {
+          const codes = [pixels.data[p], pixels.data[p + 1], pixels.data[p + 2]];
+          values[i + nx * j] = codes.every((c) => c === MISSING_CODE) ? NaN : Math.hypot(...codes.map((c) => decodeValue(c, range)));
+        } else values[i + nx * j] = decodeValue(pixels.data[p + channel], range);
+      }
+    }
+    // north up: voxel row j = 0 is the south edge, so it goes to the bottom of the canvas
+    const image = new ImageData(nx, ny);
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const value = values[i + nx * j];
+        const p = 4 * ((ny - 1 - j) * nx + i);
+        const rgb = Number.isNaN(value) ? [40, 40, 40] : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
+        image.data.set([...rgb, 255], p);
+      }
+    }
+    slice.getContext('2d').putImageData(image, 0, 0);
+    current = { values, variable, component, shownRange };
+    const legend = $('legend').getContext('2d');
+    for (let x = 0; x < 300; x++) {
+      legend.fillStyle = `rgb(${viridis(x / 299).join(',')})`;
+      legend.fillRect(x, 0, 1, 16);
+    }
+    const unit = variable.units ? ` ${variable.units}` : '';
+    $('legend-low').textContent = `${+shownRange[0].toPrecision(5)}${unit}`;
+    $('legend-high').textContent = `${+shownRange[1].toPrecision(5)}${unit}`;
+  };
+
+  slice.addEventListener('mousemove', (event) => {
+    if (!current) return;
+    const box = slice.getBoundingClientRect();
+    const i = Math.floor(((event.clientX - box.left) / box.width) * nx);
+    const j = ny - 1 - Math.floor(((event.clientY - box.top) / box.height) * ny);
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return;
+    const value = current.values[i + nx * j];
+    const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
+    const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
+    $('probe').textContent = `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
+  });
+  const rerender = () => render().catch((error) => showError(error.message));
+  variableSelect.addEventListener('change', () => {
+    updateComponents();
+    rerender();
+  });
+  for (const id of ['component', 'level', 'frame']) $(id).addEventListener('input', rerender);
+  updateComponents();
+  await render();
+  document.body.dataset.ready = 'true';
+}
+
+main().catch((error) => {
+  showError(error.message);
+  document.body.dataset.ready = 'error';
+});

@@ -1,0 +1,28 @@
+#!/usr/bin/env node
+// npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
+// default, one JSON line per part with --json. Parts: convert.
+import { parseArgs } from 'node:util';
+import os from 'node:os';
+import { convertBench } from './bench/convertBench.js';
+
+const PARTS = { convert: convertBench };
+
+const { values, positionals } = parseArgs({ allowPositionals: true, options: { json: { type: 'boolean' } } });
+const chosen = positionals.length > 0 ? positionals : Object.keys(PARTS);
+for (const part of chosen) {
+  if (!PARTS[part]) {
+    process.stderr.write(`error: no benchmark part "${part}"; parts: ${Object.keys(PARTS).join(', ')}\n`);
+    process.exit(1);
+  }
+}
+const machine = `${os.cpus()[0]?.model ?? 'cpu'} × ${os.availableParallelism()}, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
+if (!values.json) process.stdout.write(`Canyon benchmarks on ${machine}\n\n`);
+for (const part of chosen) {
+  const result = await PARTS[part]();
+  if (values.json) process.stdout.write(`${JSON.stringify({ ...result, machine })}\n`);
+  else {
+    const rows = Object.entries(result).filter(([key]) => key !== 'part');
+    const width = Math.max(...rows.map(([key]) => key.length));
+    process.stdout.write(`${part}\n${rows.map(([key, value]) => `  ${key.padEnd(width)}  ${value}`).join('\n')}\n\n`);
+  }
+}

@@ -1,0 +1,31 @@
+#!/usr/bin/env node
+// npm start: builds the sample dataset when it is missing, then serves the viewer (Vite).
+// npm run build: the same, then writes the static site to dist/.
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+import { makeSample, SAMPLE_DATASET } from './sample.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const { values } = parseArgs({
+  options: { build: { type: 'boolean' }, port: { type: 'string' }, host: { type: 'string' } },
+});
+
+process.chdir(root);
+if (!fs.existsSync(path.join(SAMPLE_DATASET, 'dataset.json'))) {
+  process.stdout.write(`The sample dataset is missing: making it (once; about a minute).\n`);
+  await makeSample();
+}
+const vite = await import('vite');
+if (values.build) {
+  await vite.build({ root, logLevel: 'info' });
+  process.stdout.write('dist/ is a static site: serve it with any HTTP server.\n');
+} else {
+  const server = await vite.createServer({
+    root,
+    server: { port: values.port ? Number(values.port) : 5173, host: values.host ?? 'localhost' },
+  });
+  await server.listen();
+  server.printUrls();
+}
