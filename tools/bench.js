@@ -7,11 +7,16 @@ import { convertBench } from './bench/convertBench.js';
 
 const PARTS = { convert: convertBench };
 
-const { values, positionals } = parseArgs({ allowPositionals: true, options: { json: { type: 'boolean' } } });
+const { values, positionals } = parseArgs({
+  allowPositionals: true,
+  options: { json: { type: 'boolean' } },
+});
 const chosen = positionals.length > 0 ? positionals : Object.keys(PARTS);
 for (const part of chosen) {
   if (!PARTS[part]) {
-    process.stderr.write(`error: no benchmark part "${part}"; parts: ${Object.keys(PARTS).join(', ')}\n`);
+    process.stderr.write(
+      `error: no benchmark part "${part}"; parts: ${Object.keys(PARTS).join(', ')}\n`,
+    );
     process.exit(1);
   }
 }
@@ -23,6 +28,8 @@ for (const part of chosen) {
   else {
     const rows = Object.entries(result).filter(([key]) => key !== 'part');
     const width = Math.max(...rows.map(([key]) => key.length));
-    process.stdout.write(`${part}\n${rows.map(([key, value]) => `  ${key.padEnd(width)}  ${value}`).join('\n')}\n\n`);
+    process.stdout.write(
+      `${part}\n${rows.map(([key, value]) => `  ${key.padEnd(width)}  ${value}`).join('\n')}\n\n`,
+    );
   }
 }

@@ -67,7 +67,12 @@ const OPTIONS = {
 export function parseConvertArguments(argv) {
   let values;
   try {
-    ({ values } = parseArgs({ args: argv, options: OPTIONS, allowPositionals: false, strict: true }));
+    ({ values } = parseArgs({
+      args: argv,
+      options: OPTIONS,
+      allowPositionals: false,
+      strict: true,
+    }));
   } catch (error) {
     throw new InputError(`${error.message}; see --help`);
   }
@@ -81,10 +86,14 @@ export function parseConvertArguments(argv) {
     });
   const ranges = {};
   for (const [name, text] of pairs('range', values.range)) {
-    const match = /^\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*:\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*$/i.exec(text);
+    const match = /^\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*:\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*$/i.exec(
+      text,
+    );
     const range = match && [Number(match[1]), Number(match[2])];
     if (!range || !range.every(Number.isFinite) || !(range[0] < range[1])) {
-      throw new InputError(`--range ${name}=${text}: expected LO:HI with LO < HI, e.g. ${name}=298:313`);
+      throw new InputError(
+        `--range ${name}=${text}: expected LO:HI with LO < HI, e.g. ${name}=298:313`,
+      );
     }
     ranges[name] = range;
   }
@@ -98,16 +107,21 @@ export function parseConvertArguments(argv) {
     dt: values.dt === undefined ? undefined : number('dt', values.dt, (v) => v > 0),
     crs: values.crs === undefined ? undefined : crs(values.crs),
     origin: values.origin === undefined ? undefined : vector('origin', values.origin, () => true),
-    spacing: values.spacing === undefined ? undefined : vector('spacing', values.spacing, (v) => v > 0),
+    spacing:
+      values.spacing === undefined ? undefined : vector('spacing', values.spacing, (v) => v > 0),
     name: values.name,
-    threads: values.threads === undefined ? undefined : number('threads', values.threads, (v) => Number.isInteger(v) && v > 0),
+    threads:
+      values.threads === undefined
+        ? undefined
+        : number('threads', values.threads, (v) => Number.isInteger(v) && v > 0),
     quiet: values.quiet,
   };
 }
 
 function number(flag, text, valid = () => true) {
   const value = Number(text);
-  if (text.trim() === '' || !Number.isFinite(value) || !valid(value)) throw new InputError(`--${flag} ${text}: not a valid number here`);
+  if (text.trim() === '' || !Number.isFinite(value) || !valid(value))
+    throw new InputError(`--${flag} ${text}: not a valid number here`);
   return value;
 }
 
@@ -120,7 +134,8 @@ function vector(flag, text, valid) {
 }
 
 function crs(text) {
-  if (!/^EPSG:\d+$/i.test(text)) throw new InputError(`--crs ${text}: expected EPSG:CODE, e.g. EPSG:25830`);
+  if (!/^EPSG:\d+$/i.test(text))
+    throw new InputError(`--crs ${text}: expected EPSG:CODE, e.g. EPSG:25830`);
   return text.toUpperCase();
 }
 
@@ -155,7 +170,9 @@ export async function main(argv) {
     });
     bar.done();
     const seconds = (performance.now() - started) / 1000;
-    say(`wrote ${options.out}: ${Object.keys(dataset.variables).join(', ')}, ${dataset.times.length} frame(s) in ${seconds.toFixed(1)} s`);
+    say(
+      `wrote ${options.out}: ${Object.keys(dataset.variables).join(', ')}, ${dataset.times.length} frame(s) in ${seconds.toFixed(1)} s`,
+    );
     return 0;
   } catch (error) {
     if (error.name === 'InputError') {

@@ -41,7 +41,13 @@ Writes the synthetic sample district and converts it:
 `;
 
 /** Writes the sample input and converts it; returns the dataset.json written. */
-export async function makeSample({ out = SAMPLE_DATASET, work = 'sample', frames = 12, keepDumps = false, quiet = false } = {}) {
+export async function makeSample({
+  out = SAMPLE_DATASET,
+  work = 'sample',
+  frames = 12,
+  keepDumps = false,
+  quiet = false,
+} = {}) {
   const say = quiet ? () => {} : (line) => process.stdout.write(`${line}\n`);
   const grid = SAMPLE_GRID;
   const size = grid.dimensions.map((n, a) => n * grid.spacing[a]);
@@ -50,8 +56,15 @@ export async function makeSample({ out = SAMPLE_DATASET, work = 'sample', frames
 
   const buildings = generateDistrict({ size, seed: SEED });
   const records = buildings.map((building) => ({
-    rings: building.parts.flat().map((ring) => ring.map(([x, y]) => [ORIGIN[0] + x, ORIGIN[1] + y])),
-    properties: { id: building.id, name: building.name, height: building.height, storeys: building.storeys },
+    rings: building.parts
+      .flat()
+      .map((ring) => ring.map(([x, y]) => [ORIGIN[0] + x, ORIGIN[1] + y])),
+    properties: {
+      id: building.id,
+      name: building.name,
+      height: building.height,
+      storeys: building.storeys,
+    },
   }));
   const fields = [
     { name: 'id', type: 'N', length: 6 },
@@ -63,7 +76,10 @@ export async function makeSample({ out = SAMPLE_DATASET, work = 'sample', frames
   say(`wrote ${path.join(work, 'buildings.shp')}: ${buildings.length} buildings`);
 
   const bar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !quiet });
-  const pool = new WorkerPool(new URL('./sample/sampleWorker.js', import.meta.url), Math.min(frames, 2));
+  const pool = new WorkerPool(
+    new URL('./sample/sampleWorker.js', import.meta.url),
+    Math.min(frames, 2),
+  );
   let done = 0;
   const started = performance.now();
   try {
@@ -71,21 +87,34 @@ export async function makeSample({ out = SAMPLE_DATASET, work = 'sample', frames
       Array.from({ length: frames }, (_, frame) =>
         pool
           .run({ grid, seed: SEED, frame, seconds: frame * SECONDS_PER_FRAME, folder: dumps })
-          .then(() => bar.update({ phase: 'sample', done: ++done, total: frames, bytes: 0, seconds: (performance.now() - started) / 1000 })),
+          .then(() =>
+            bar.update({
+              phase: 'sample',
+              done: ++done,
+              total: frames,
+              bytes: 0,
+              seconds: (performance.now() - started) / 1000,
+            }),
+          ),
       ),
     );
   } finally {
     bar.done();
     await pool.close();
   }
-  say(`wrote ${frames} frames of temperature, u, v, w to ${dumps}/ in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+  say(
+    `wrote ${frames} frames of temperature, u, v, w to ${dumps}/ in ${((performance.now() - started) / 1000).toFixed(1)} s`,
+  );
 
   const convertBar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !quiet });
   const dataset = await convertDataset(
     {
       out,
       name: 'Canyon sample district (synthetic)',
-      variables: ['temperature', 'u', 'v', 'w'].map((name) => ({ name, source: `${dumps}/${name}_*.txt` })),
+      variables: ['temperature', 'u', 'v', 'w'].map((name) => ({
+        name,
+        source: `${dumps}/${name}_*.txt`,
+      })),
       wind: ['u', 'v', 'w'],
       units: { temperature: 'K', wind: 'm/s' },
       crs: CRS,
@@ -122,11 +151,20 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
     if (values.help) process.stdout.write(HELP);
     else {
       const frames = values.frames === undefined ? 12 : Number(values.frames);
-      if (!Number.isInteger(frames) || frames < 1) throw new Error(`--frames ${values.frames}: expected a whole number >= 1`);
-      await makeSample({ out: values.out, work: values.work, frames, keepDumps: values['keep-dumps'], quiet: values.quiet });
+      if (!Number.isInteger(frames) || frames < 1)
+        throw new Error(`--frames ${values.frames}: expected a whole number >= 1`);
+      await makeSample({
+        out: values.out,
+        work: values.work,
+        frames,
+        keepDumps: values['keep-dumps'],
+        quiet: values.quiet,
+      });
     }
   } catch (error) {
-    process.stderr.write(`error: ${error.name === 'InputError' || error.code?.startsWith('ERR_PARSE_ARGS') ? error.message : error.stack}\n`);
+    process.stderr.write(
+      `error: ${error.name === 'InputError' || error.code?.startsWith('ERR_PARSE_ARGS') ? error.message : error.stack}\n`,
+    );
     process.exitCode = 1;
   }
 }

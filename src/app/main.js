@@ -7,7 +7,10 @@ import { viridis } from '../shared/colorMap.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const base = new URL((params.get('dataset') ?? 'datasets/sample').replace(/\/?$/, '/'), location.href);
+const base = new URL(
+  (params.get('dataset') ?? 'datasets/sample').replace(/\/?$/, '/'),
+  location.href,
+);
 const images = new Map();
 
 function showError(message) {
@@ -23,11 +26,15 @@ async function loadDataset() {
   try {
     response = await fetch(url);
   } catch (error) {
-    throw new Error(`Cannot reach ${url}: ${error.message}`);
+    throw new Error(`Cannot reach ${url}: ${error.message}`, { cause: error });
   }
-  if (!response.ok) throw new Error(`No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`);
+  if (!response.ok)
+    throw new Error(
+      `No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`,
+    );
   const dataset = await response.json();
-  if (dataset.format !== 'canyon-dataset') throw new Error(`${url} is not a Canyon dataset (format "${dataset.format}")`);
+  if (dataset.format !== 'canyon-dataset')
+    throw new Error(`${url} is not a Canyon dataset (format "${dataset.format}")`);
   return dataset;
 }
 
@@ -64,7 +71,8 @@ function describe(dataset) {
     Frames: `${dataset.times.length}, ${dataset.times.at(-1)} s`,
   };
   for (const [name, variable] of Object.entries(dataset.variables)) {
-    facts[name] = `${variable.range.map((v) => +v.toPrecision(5)).join(' … ')} ${variable.units ?? ''}`;
+    facts[name] =
+      `${variable.range.map((v) => +v.toPrecision(5)).join(' … ')} ${variable.units ?? ''}`;
   }
   $('facts').replaceChildren(
     ...Object.entries(facts).flatMap(([term, value]) => {
@@ -84,7 +92,9 @@ async function main() {
   describe(dataset);
   const [nx, ny, nz] = dataset.grid.dimensions;
   const variableSelect = $('variable');
-  variableSelect.replaceChildren(...Object.keys(dataset.variables).map((name) => new Option(name, name)));
+  variableSelect.replaceChildren(
+    ...Object.keys(dataset.variables).map((name) => new Option(name, name)),
+  );
   $('level').max = String(nz - 1);
   $('frame').max = String(dataset.times.length - 1);
   const slice = $('slice');
@@ -94,7 +104,8 @@ async function main() {
 
   const updateComponents = () => {
     const variable = dataset.variables[variableSelect.value];
-    const components = variable.kind === 'vector' ? [...variable.components, 'speed'] : [variableSelect.value];
+    const components =
+      variable.kind === 'vector' ? [...variable.components, 'speed'] : [variableSelect.value];
     $('component').replaceChildren(...components.map((name) => new Option(name, name)));
     $('component').disabled = components.length === 1;
   };
@@ -110,7 +121,10 @@ async function main() {
     const component = $('component').value;
     const channel = variable.kind === 'vector' ? variable.components.indexOf(component) : 0;
     const range = variable.range;
-    const shownRange = component === 'speed' ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)] : range;
+    const shownRange =
+      component === 'speed'
+        ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)]
+        : range;
     const values = new Float32Array(nx * ny);
     for (let j = 0; j < ny; j++) {
       for (let i = 0; i < nx; i++) {
@@ -118,7 +132,9 @@ async function main() {
         const p = 4 * (row * pixels.width + column);
         if (component === 'speed') {
           const codes = [pixels.data[p], pixels.data[p + 1], pixels.data[p + 2]];
-          values[i + nx * j] = codes.every((c) => c === MISSING_CODE) ? NaN : Math.hypot(...codes.map((c) => decodeValue(c, range)));
+          values[i + nx * j] = codes.every((c) => c === MISSING_CODE)
+            ? NaN
+            : Math.hypot(...codes.map((c) => decodeValue(c, range)));
         } else values[i + nx * j] = decodeValue(pixels.data[p + channel], range);
       }
     }
@@ -128,7 +144,9 @@ async function main() {
       for (let i = 0; i < nx; i++) {
         const value = values[i + nx * j];
         const p = 4 * ((ny - 1 - j) * nx + i);
-        const rgb = Number.isNaN(value) ? [40, 40, 40] : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
+        const rgb = Number.isNaN(value)
+          ? [40, 40, 40]
+          : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
         image.data.set([...rgb, 255], p);
       }
     }
@@ -153,7 +171,8 @@ async function main() {
     const value = current.values[i + nx * j];
     const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
     const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
-    $('probe').textContent = `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
+    $('probe').textContent =
+      `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
   });
   const rerender = () => render().catch((error) => showError(error.message));
   variableSelect.addEventListener('change', () => {

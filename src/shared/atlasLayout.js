@@ -58,7 +58,7 @@ export function packAtlas(codes, layout, channels = 1, image = null) {
   for (let k = 0; k < nz; k++) {
     const [column0, row0] = atlasPixel(layout, 0, 0, k);
     for (let j = 0; j < ny; j++) {
-      const source = (nx * (j + ny * k)) * channels;
+      const source = nx * (j + ny * k) * channels;
       const target = ((row0 + j) * width + column0) * channels;
       image.set(codes.subarray(source, source + rowBytes), target);
     }

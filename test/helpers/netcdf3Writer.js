@@ -93,6 +93,7 @@ export function writeNetcdf3(spec) {
     const pad = (4 - (data.length % 4)) % 4;
     offset += data.length + pad;
   }
-  for (const variable of spec.variables) padded(values(TYPES[variable.type], Array.from(variable.data)));
+  for (const variable of spec.variables)
+    padded(values(TYPES[variable.type], Array.from(variable.data)));
   return Buffer.concat(parts);
 }

@@ -10,5 +10,10 @@ export function runTool(script, args, options = {}) {
     env: { ...process.env, ...options.env },
     timeout: options.timeout ?? 300000,
   });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr, signal: result.signal };
+  return {
+    code: result.status,
+    stdout: result.stdout,
+    stderr: result.stderr,
+    signal: result.signal,
+  };
 }

@@ -60,6 +60,10 @@ test('pack and unpack are inverse, for grey and for RGB', () => {
   const rgb = Uint8Array.from({ length: count * 3 }, (_, n) => (n * 13) % 256);
   assert.deepEqual(unpackAtlas(packAtlas(rgb, layout, 3), layout, 3, 3), rgb);
   // reading the first channel of an RGBA image
-  const rgba = packAtlas(Uint8Array.from({ length: count * 4 }, (_, n) => (n % 4 === 0 ? grey[n / 4] : 99)), layout, 4);
+  const rgba = packAtlas(
+    Uint8Array.from({ length: count * 4 }, (_, n) => (n % 4 === 0 ? grey[n / 4] : 99)),
+    layout,
+    4,
+  );
   assert.deepEqual(unpackAtlas(rgba, layout, 4, 1), grey);
 });

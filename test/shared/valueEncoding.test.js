@@ -30,7 +30,9 @@ test('a round trip is off by at most half a code step', () => {
   const values = Float32Array.from({ length: 1000 }, (_, n) => 298 + (15 * n) / 999);
   const { codes } = encodeScalarField(values, range);
   for (let n = 0; n < values.length; n++) {
-    assert.ok(Math.abs(decodeValue(codes[n], range) - values[n]) <= quantisationError(range) + 1e-9);
+    assert.ok(
+      Math.abs(decodeValue(codes[n], range) - values[n]) <= quantisationError(range) + 1e-9,
+    );
   }
 });
 

@@ -17,21 +17,32 @@ const [nx, ny, nz] = grid.dimensions;
 
 const field = (f) => {
   const values = new Float32Array(nx * ny * nz);
-  for (let k = 0; k < nz; k++) for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) values[i + nx * (j + ny * k)] = f(i, j, k);
+  for (let k = 0; k < nz; k++)
+    for (let j = 0; j < ny; j++)
+      for (let i = 0; i < nx; i++) values[i + nx * (j + ny * k)] = f(i, j, k);
   return values;
 };
 const building = (i, j, k) => i >= 3 && i < 6 && j >= 4 && j < 7 && k < 2;
-const temperature = (t) => field((i, j, k) => (building(i, j, k) ? NaN : 300 + 0.3 * i + 0.2 * j - 0.5 * k + t));
-const wind = (t, c) => field((i, j, k) => (building(i, j, k) ? NaN : [Math.sin(i + t), Math.cos(j), 0.1 * k - 0.2][c] * 3));
+const temperature = (t) =>
+  field((i, j, k) => (building(i, j, k) ? NaN : 300 + 0.3 * i + 0.2 * j - 0.5 * k + t));
+const wind = (t, c) =>
+  field((i, j, k) =>
+    building(i, j, k) ? NaN : [Math.sin(i + t), Math.cos(j), 0.1 * k - 0.2][c] * 3,
+  );
 
 /** Two frames of temperature and u, v, w dumps in a folder of their own. */
 function writeRun(name, options = {}) {
   const run = path.join(folder, name);
   fs.mkdirSync(run, { recursive: true });
   for (let t = 0; t < (options.frames ?? 2); t++) {
-    writeEulagDump(path.join(run, `T_${t}.txt`), temperature(t), options.grid ?? grid, { format: t % 2 ? 'E15.7' : 'fixed' });
+    writeEulagDump(path.join(run, `T_${t}.txt`), temperature(t), options.grid ?? grid, {
+      format: t % 2 ? 'E15.7' : 'fixed',
+    });
     for (const [c, component] of ['u', 'v', 'w'].entries()) {
-      writeEulagDump(path.join(run, `${component}_${t}.txt`), wind(t, c), grid, { order: 'z-fastest', decimals: 5 });
+      writeEulagDump(path.join(run, `${component}_${t}.txt`), wind(t, c), grid, {
+        order: 'z-fastest',
+        decimals: 5,
+      });
     }
   }
   return run;
@@ -49,7 +60,19 @@ function assertNothingWritten(out) {
 test('--help documents the command line', () => {
   const { code, stdout } = convert('--help');
   assert.equal(code, 0);
-  for (const flag of ['--out', '--var', '--range', '--wind', '--missing', '--dt', '--crs', '--origin', '--spacing', '--name', '--quiet']) {
+  for (const flag of [
+    '--out',
+    '--var',
+    '--range',
+    '--wind',
+    '--missing',
+    '--dt',
+    '--crs',
+    '--origin',
+    '--spacing',
+    '--name',
+    '--quiet',
+  ]) {
     assert.ok(stdout.includes(flag), flag);
   }
 });
@@ -58,9 +81,30 @@ test('EULAG dumps become the contract dataset; decoded codes equal the source wi
   const run = writeRun('good');
   const out = path.join(folder, 'good-dataset');
   const { code, stdout, stderr } = convert(
-    '--out', out, '--var', `temperature=${run}/T_*.txt`, '--var', `u=${run}/u_*.txt`, '--var', `v=${run}/v_*.txt`,
-    '--var', `w=${run}/w_*.txt`, '--wind', 'u,v,w', '--units', 'temperature=K', '--units', 'wind=m/s',
-    '--dt', '60', '--crs', 'EPSG:25830', '--origin', '440000,4474000,0', '--name', 'test run',
+    '--out',
+    out,
+    '--var',
+    `temperature=${run}/T_*.txt`,
+    '--var',
+    `u=${run}/u_*.txt`,
+    '--var',
+    `v=${run}/v_*.txt`,
+    '--var',
+    `w=${run}/w_*.txt`,
+    '--wind',
+    'u,v,w',
+    '--units',
+    'temperature=K',
+    '--units',
+    'wind=m/s',
+    '--dt',
+    '60',
+    '--crs',
+    'EPSG:25830',
+    '--origin',
+    '440000,4474000,0',
+    '--name',
+    'test run',
   );
   assert.equal(code, 0, stderr);
   assert.match(stdout, /temperature: range 298\.5:306\.1/);
@@ -68,14 +112,30 @@ test('EULAG dumps become the contract dataset; decoded codes equal the source wi
   assert.equal(dataset.format, 'canyon-dataset');
   assert.equal(dataset.version, 1);
   assert.equal(dataset.name, 'test run');
-  assert.deepEqual(dataset.grid, { dimensions: [12, 10, 4], spacing: [4, 4, 4], origin: [440000, 4474000, 0], crs: 'EPSG:25830' });
+  assert.deepEqual(dataset.grid, {
+    dimensions: [12, 10, 4],
+    spacing: [4, 4, 4],
+    origin: [440000, 4474000, 0],
+    crs: 'EPSG:25830',
+  });
   assert.deepEqual(dataset.times, [0, 60]);
-  assert.deepEqual(dataset.atlas, { numberOfSlices: 4, slicesOverX: 2, slicesOverY: 2, tileWidth: 12, tileHeight: 10, width: 24, height: 20 });
+  assert.deepEqual(dataset.atlas, {
+    numberOfSlices: 4,
+    slicesOverX: 2,
+    slicesOverY: 2,
+    tileWidth: 12,
+    tileHeight: 10,
+    width: 24,
+    height: 20,
+  });
   const t = dataset.variables.temperature;
   assert.deepEqual([t.kind, t.units, t.encoding, t.missing], ['scalar', 'K', 'uint8', 0]);
   assert.deepEqual(t.frames, ['temperature/000.png', 'temperature/001.png']);
   const w = dataset.variables.wind;
-  assert.deepEqual([w.kind, w.units, w.encoding, w.components, w.missing], ['vector', 'm/s', 'rgb8', ['u', 'v', 'w'], [0, 0, 0]]);
+  assert.deepEqual(
+    [w.kind, w.units, w.encoding, w.components, w.missing],
+    ['vector', 'm/s', 'rgb8', ['u', 'v', 'w'], [0, 0, 0]],
+  );
   assert.equal(w.range[0], -w.range[1]);
   assert.equal(dataset.variables.u, undefined);
   for (let frame = 0; frame < 2; frame++) {
@@ -83,14 +143,22 @@ test('EULAG dumps become the contract dataset; decoded codes equal the source wi
     const source = temperature(frame);
     for (let n = 0; n < codes.length; n++) {
       if (Number.isNaN(source[n])) assert.equal(codes[n], 0);
-      else assert.ok(Math.abs(decodeValue(codes[n], t.range) - source[n]) <= quantisationError(t.range) + 1e-4, `voxel ${n}`);
+      else
+        assert.ok(
+          Math.abs(decodeValue(codes[n], t.range) - source[n]) <= quantisationError(t.range) + 1e-4,
+          `voxel ${n}`,
+        );
     }
     const vectors = readFrameCodes(out, dataset, 'wind', frame);
     const components = [0, 1, 2].map((c) => wind(frame, c));
     for (let n = 0; n < codes.length; n++) {
       for (let c = 0; c < 3; c++) {
         if (Number.isNaN(components[c][n])) assert.equal(vectors[3 * n + c], 0);
-        else assert.ok(Math.abs(decodeValue(vectors[3 * n + c], w.range) - components[c][n]) <= quantisationError(w.range) + 1e-4);
+        else
+          assert.ok(
+            Math.abs(decodeValue(vectors[3 * n + c], w.range) - components[c][n]) <=
+              quantisationError(w.range) + 1e-4,
+          );
       }
     }
   }
@@ -99,13 +167,26 @@ test('EULAG dumps become the contract dataset; decoded codes equal the source wi
 test('values outside --range are clamped, counted and reported', () => {
   const run = writeRun('clamp', { frames: 1 });
   const out = path.join(folder, 'clamp-dataset');
-  const { code, stderr } = convert('--out', out, '--var', `temperature=${run}/T_*.txt`, '--range', 'temperature=300:302', '--quiet');
+  const { code, stderr } = convert(
+    '--out',
+    out,
+    '--var',
+    `temperature=${run}/T_*.txt`,
+    '--range',
+    'temperature=300:302',
+    '--quiet',
+  );
   assert.equal(code, 0);
   const source = temperature(0).filter((v) => !Number.isNaN(v));
   const below = source.filter((v) => v < 300).length;
   const above = source.filter((v) => v > 302).length;
   assert.ok(below > 0 && above > 0);
-  assert.match(stderr, new RegExp(`warning: temperature: ${below} value\\(s\\) below 300 and ${above} above 302 were clamped`));
+  assert.match(
+    stderr,
+    new RegExp(
+      `warning: temperature: ${below} value\\(s\\) below 300 and ${above} above 302 were clamped`,
+    ),
+  );
   assert.deepEqual(readDatasetJson(out).variables.temperature.clamped, { below, above });
 });
 
@@ -114,44 +195,84 @@ test('bad input: exit 1, a message naming the file and the fix, nothing written'
   const cases = {
     'a malformed line': () => {
       const file = path.join(run, 'broken_0.txt');
-      fs.writeFileSync(file, fs.readFileSync(path.join(run, 'T_0.txt'), 'utf8').replace(/\n10\.0 2\.0 2\.0 /, '\n10.0 2.0 2.0 x'));
+      fs.writeFileSync(
+        file,
+        fs
+          .readFileSync(path.join(run, 'T_0.txt'), 'utf8')
+          .replace(/\n10\.0 2\.0 2\.0 /, '\n10.0 2.0 2.0 x'),
+      );
       return [[`--var`, `temperature=${file}`], new RegExp(`${file}:3: expected 4 numbers`)];
     },
     'files of one variable with different grids': () => {
       const other = path.join(run, 'other');
       fs.mkdirSync(other, { recursive: true });
       writeEulagDump(path.join(other, 'T_0.txt'), temperature(0), grid);
-      writeEulagDump(path.join(other, 'T_1.txt'), field(() => 300), { dimensions: [12, 10, 4], spacing: [4, 4, 5] });
-      return [['--var', `temperature=${other}/T_*.txt`], /T_1\.txt: grid 12×10×4 spacing 4,4,5 differs from its first frame .*all files of one variable must share one grid/];
+      writeEulagDump(
+        path.join(other, 'T_1.txt'),
+        field(() => 300),
+        { dimensions: [12, 10, 4], spacing: [4, 4, 5] },
+      );
+      return [
+        ['--var', `temperature=${other}/T_*.txt`],
+        /T_1\.txt: grid 12×10×4 spacing 4,4,5 differs from its first frame .*all files of one variable must share one grid/,
+      ];
     },
     'frames of different variables that do not match': () => {
       const small = path.join(run, 'small');
       fs.mkdirSync(small, { recursive: true });
-      for (const t of [0, 1]) writeEulagDump(path.join(small, `u_${t}.txt`), field(() => 1).subarray(0, 12 * 10 * 3), { dimensions: [12, 10, 3], spacing: [4, 4, 4] });
-      return [['--var', `temperature=${run}/T_*.txt`, '--var', `u=${small}/u_*.txt`], /u_0\.txt: grid 12×10×3 .* differs from temperature .*frames of all variables must match/];
+      for (const t of [0, 1])
+        writeEulagDump(path.join(small, `u_${t}.txt`), field(() => 1).subarray(0, 12 * 10 * 3), {
+          dimensions: [12, 10, 3],
+          spacing: [4, 4, 4],
+        });
+      return [
+        ['--var', `temperature=${run}/T_*.txt`, '--var', `u=${small}/u_*.txt`],
+        /u_0\.txt: grid 12×10×3 .* differs from temperature .*frames of all variables must match/,
+      ];
     },
-    'a different number of frames': () => [['--var', `temperature=${run}/T_*.txt`, '--var', `u=${run}/u_0.txt`], /--var u: has 1 time step\(s\) but temperature has 2/],
+    'a different number of frames': () => [
+      ['--var', `temperature=${run}/T_*.txt`, '--var', `u=${run}/u_0.txt`],
+      /--var u: has 1 time step\(s\) but temperature has 2/,
+    ],
     'an empty file': () => {
       const file = path.join(run, 'empty.txt');
       fs.writeFileSync(file, '');
       return [['--var', `temperature=${file}`], new RegExp(`${file}: the file is empty`)];
     },
-    'a glob that matches nothing': () => [['--var', `temperature=${run}/nothing_*.txt`], /no file matches; quote the glob/],
-    'an unknown option': () => [['--var', `temperature=${run}/T_*.txt`, '--frobnicate'], /Unknown option '--frobnicate'.*see --help/],
-    'a bad range': () => [['--var', `temperature=${run}/T_*.txt`, '--range', 'temperature=5:1'], /expected LO:HI with LO < HI/],
-    'a wind component that is not a variable': () => [['--var', `u=${run}/u_*.txt`, '--var', `v=${run}/v_*.txt`, '--wind', 'u,v,q'], /--wind: "q" is not one of the --var names/],
+    'a glob that matches nothing': () => [
+      ['--var', `temperature=${run}/nothing_*.txt`],
+      /no file matches; quote the glob/,
+    ],
+    'an unknown option': () => [
+      ['--var', `temperature=${run}/T_*.txt`, '--frobnicate'],
+      /Unknown option '--frobnicate'.*see --help/,
+    ],
+    'a bad range': () => [
+      ['--var', `temperature=${run}/T_*.txt`, '--range', 'temperature=5:1'],
+      /expected LO:HI with LO < HI/,
+    ],
+    'a wind component that is not a variable': () => [
+      ['--var', `u=${run}/u_*.txt`, '--var', `v=${run}/v_*.txt`, '--wind', 'u,v,q'],
+      /--wind: "q" is not one of the --var names/,
+    ],
     'an unreadable PNG': () => {
       const slices = path.join(run, 'slices');
       fs.mkdirSync(slices, { recursive: true });
       fs.writeFileSync(path.join(slices, 's0.png'), 'garbage');
-      return [['--var', `temperature=${slices}/*.png`, '--range', 'temperature=0:1'], /s0\.png: unreadable PNG/];
+      return [
+        ['--var', `temperature=${slices}/*.png`, '--range', 'temperature=0:1'],
+        /s0\.png: unreadable PNG/,
+      ];
     },
     'slices of different sizes': () => {
       const slices = path.join(run, 'sizes');
       fs.mkdirSync(slices, { recursive: true });
       writePng(path.join(slices, 's0.png'), new Uint8Array(4 * 3), 4, 3, 1);
       writePng(path.join(slices, 's1.png'), new Uint8Array(5 * 3), 5, 3, 1);
-      return [['--var', `temperature=${slices}/*.png`, '--range', 'temperature=0:1'], /s1\.png: slice is 5×3 but the first slice .* is 4×3/];
+      return [
+        ['--var', `temperature=${slices}/*.png`, '--range', 'temperature=0:1'],
+        /s1\.png: slice is 5×3 but the first slice .* is 4×3/,
+      ];
     },
   };
   for (const [name, make] of Object.entries(cases)) {
@@ -186,11 +307,22 @@ test('Ctrl-C leaves nothing partial and the existing dataset untouched', async (
   const values = field(() => 0);
   const bigValues = new Float32Array(250 * 250 * 25).fill(301.5);
   bigValues.set(values);
-  for (let t = 0; t < 8; t++) writeEulagDump(path.join(run, `T_${t}.txt`), bigValues, big, { format: 'E15.7' });
+  for (let t = 0; t < 8; t++)
+    writeEulagDump(path.join(run, `T_${t}.txt`), bigValues, big, { format: 'E15.7' });
   const out = path.join(folder, 'interrupt-dataset');
   fs.mkdirSync(out);
   fs.writeFileSync(path.join(out, 'dataset.json'), '{"format":"canyon-dataset","precious":true}');
-  const child = spawn(process.execPath, [path.join(REPOSITORY, 'tools/convert.js'), '--out', out, '--var', `temperature=${run}/T_*.txt`], { stdio: 'pipe' });
+  const child = spawn(
+    process.execPath,
+    [
+      path.join(REPOSITORY, 'tools/convert.js'),
+      '--out',
+      out,
+      '--var',
+      `temperature=${run}/T_*.txt`,
+    ],
+    { stdio: 'pipe' },
+  );
   let stderr = '';
   child.stderr.on('data', (chunk) => (stderr += chunk));
   await new Promise((resolve) => setTimeout(resolve, 700));
@@ -198,6 +330,12 @@ test('Ctrl-C leaves nothing partial and the existing dataset untouched', async (
   const code = await new Promise((resolve) => child.on('exit', (exitCode) => resolve(exitCode)));
   assert.equal(code, 130, `the conversion ended before the signal: ${stderr}`);
   assert.match(stderr, /interrupted: nothing was written/);
-  assert.equal(fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'), '{"format":"canyon-dataset","precious":true}');
-  assert.deepEqual(fs.readdirSync(folder).filter((name) => name.includes('.partial-')), []);
+  assert.equal(
+    fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'),
+    '{"format":"canyon-dataset","precious":true}',
+  );
+  assert.deepEqual(
+    fs.readdirSync(folder).filter((name) => name.includes('.partial-')),
+    [],
+  );
 });

@@ -12,30 +12,59 @@ import { temporaryFolder } from '../helpers/temporary.js';
 const folder = temporaryFolder();
 const out = path.join(folder, 'dataset');
 const work = path.join(folder, 'work');
-const [nx, ny, nz] = SAMPLE_GRID.dimensions;
+const [nx, ny] = SAMPLE_GRID.dimensions;
 
 test('the sample district: a shapefile, dumps converted by the converter, plausible fields', async (t) => {
   await makeSample({ out, work, frames: 2, quiet: true });
   const dataset = readDatasetJson(out);
 
   await t.test('the dataset follows the contract', () => {
-    assert.deepEqual(dataset.grid, { dimensions: [250, 250, 25], spacing: [4, 4, 4], origin: [440000, 4474000, 0], crs: 'EPSG:25830' });
+    assert.deepEqual(dataset.grid, {
+      dimensions: [250, 250, 25],
+      spacing: [4, 4, 4],
+      origin: [440000, 4474000, 0],
+      crs: 'EPSG:25830',
+    });
     assert.deepEqual(dataset.times, [0, 30]);
     assert.equal(dataset.variables.temperature.units, 'K');
     assert.deepEqual(dataset.variables.wind.components, ['u', 'v', 'w']);
-    assert.equal(fs.existsSync(path.join(work, 'dumps')), false, 'the dumps are removed after converting');
+    assert.equal(
+      fs.existsSync(path.join(work, 'dumps')),
+      false,
+      'the dumps are removed after converting',
+    );
   });
 
   await t.test('about 40 buildings with heights, in the grid CRS', async () => {
-    const collection = await shapefile.read(path.join(work, 'buildings.shp'), path.join(work, 'buildings.dbf'));
-    assert.ok(collection.features.length >= 35 && collection.features.length <= 45, `${collection.features.length}`);
+    const collection = await shapefile.read(
+      path.join(work, 'buildings.shp'),
+      path.join(work, 'buildings.dbf'),
+    );
+    assert.ok(
+      collection.features.length >= 35 && collection.features.length <= 45,
+      `${collection.features.length}`,
+    );
     for (const feature of collection.features) {
-      assert.ok(feature.properties.height >= 8 && feature.properties.height <= 84, `${feature.properties.height}`);
-      const [x, y] = feature.geometry.type === 'Polygon' ? feature.geometry.coordinates[0][0] : feature.geometry.coordinates[0][0][0];
+      assert.ok(
+        feature.properties.height >= 8 && feature.properties.height <= 84,
+        `${feature.properties.height}`,
+      );
+      const [x, y] =
+        feature.geometry.type === 'Polygon'
+          ? feature.geometry.coordinates[0][0]
+          : feature.geometry.coordinates[0][0][0];
       assert.ok(x > 440000 && x < 441000 && y > 4474000 && y < 4475000);
     }
-    assert.ok(collection.features.some((f) => f.geometry.type === 'Polygon' && f.geometry.coordinates.length > 1), 'a courtyard');
-    assert.ok(collection.features.some((f) => f.geometry.type === 'MultiPolygon'), 'a multi-part building');
+    assert.ok(
+      collection.features.some(
+        (f) => f.geometry.type === 'Polygon' && f.geometry.coordinates.length > 1,
+      ),
+      'a courtyard',
+    );
+    assert.ok(
+      collection.features.some((f) => f.geometry.type === 'MultiPolygon'),
+      'a multi-part building',
+    );
   });
 
   const size = SAMPLE_GRID.dimensions.map((n, a) => n * SAMPLE_GRID.spacing[a]);
@@ -50,27 +79,35 @@ test('the sample district: a shapefile, dumps converted by the converter, plausi
     }
   });
 
-  await t.test('the surface layer is warm, the wind grows with height from the west-south-west', () => {
-    const range = dataset.variables.temperature.range;
-    const mean = (codes, k, decode) => {
-      let sum = 0;
-      let count = 0;
-      for (let n = nx * ny * k; n < nx * ny * (k + 1); n++) if (codes[n]) (sum += decode(codes[n])), count++;
-      return sum / count;
-    };
-    assert.ok(mean(temperature[0], 0, (c) => decodeValue(c, range)) > mean(temperature[0], 20, (c) => decodeValue(c, range)) + 1);
-    const windRange = dataset.variables.wind.range;
-    const component = (c, k) => {
-      let sum = 0;
-      let count = 0;
-      for (let n = nx * ny * k; n < nx * ny * (k + 1); n++) if (wind[3 * n]) (sum += decodeValue(wind[3 * n + c], windRange)), count++;
-      return sum / count;
-    };
-    const [uTop, vTop, uGround] = [component(0, 24), component(1, 24), component(0, 0)];
-    assert.ok(uTop > 3 && vTop > 0.5, `top wind ${uTop}, ${vTop}`);
-    assert.ok(uGround < uTop / 2, `ground ${uGround} vs top ${uTop}`);
-    assert.ok(Math.abs(component(2, 12)) < 0.5, 'no mean vertical wind');
-  });
+  await t.test(
+    'the surface layer is warm, the wind grows with height from the west-south-west',
+    () => {
+      const range = dataset.variables.temperature.range;
+      const mean = (codes, k, decode) => {
+        let sum = 0;
+        let count = 0;
+        for (let n = nx * ny * k; n < nx * ny * (k + 1); n++)
+          if (codes[n]) ((sum += decode(codes[n])), count++);
+        return sum / count;
+      };
+      assert.ok(
+        mean(temperature[0], 0, (c) => decodeValue(c, range)) >
+          mean(temperature[0], 20, (c) => decodeValue(c, range)) + 1,
+      );
+      const windRange = dataset.variables.wind.range;
+      const component = (c, k) => {
+        let sum = 0;
+        let count = 0;
+        for (let n = nx * ny * k; n < nx * ny * (k + 1); n++)
+          if (wind[3 * n]) ((sum += decodeValue(wind[3 * n + c], windRange)), count++);
+        return sum / count;
+      };
+      const [uTop, vTop, uGround] = [component(0, 24), component(1, 24), component(0, 0)];
+      assert.ok(uTop > 3 && vTop > 0.5, `top wind ${uTop}, ${vTop}`);
+      assert.ok(uGround < uTop / 2, `ground ${uGround} vs top ${uTop}`);
+      assert.ok(Math.abs(component(2, 12)) < 0.5, 'no mean vertical wind');
+    },
+  );
 
   await t.test('the heat island drifts between frames', () => {
     let changed = 0;

@@ -20,7 +20,15 @@ async function ensureInput(folder) {
   try {
     await Promise.all(
       Array.from({ length: FRAMES }, (_, frame) =>
-        pool.run({ grid: SAMPLE_GRID, seed: 20121, frame, seconds: 30 * frame, folder, format: 'E15.7', variables: ['temperature'] }),
+        pool.run({
+          grid: SAMPLE_GRID,
+          seed: 20121,
+          frame,
+          seconds: 30 * frame,
+          folder,
+          format: 'E15.7',
+          variables: ['temperature'],
+        }),
       ),
     );
   } finally {
@@ -30,14 +38,19 @@ async function ensureInput(folder) {
 }
 
 function timedConversion(out, source) {
-  const output = execFileSync(process.execPath, [path.join(here, 'convertChild.js'), out, source], { encoding: 'utf8' });
+  const output = execFileSync(process.execPath, [path.join(here, 'convertChild.js'), out, source], {
+    encoding: 'utf8',
+  });
   return JSON.parse(output.trim().split('\n').at(-1));
 }
 
 export async function convertBench({ work = '.bench' } = {}) {
   const input = path.join(work, 'convert-input');
   await ensureInput(input);
-  const files = fs.readdirSync(input).filter((name) => name.endsWith('.txt')).sort();
+  const files = fs
+    .readdirSync(input)
+    .filter((name) => name.endsWith('.txt'))
+    .sort();
   const bytes = files.reduce((sum, name) => sum + fs.statSync(path.join(input, name)).size, 0);
   const out = path.join(work, 'convert-output');
   const one = timedConversion(out, path.join(input, files[0]));

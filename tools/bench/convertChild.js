@@ -4,6 +4,12 @@ import { convertDataset } from '../lib/convertDataset.js';
 
 const [out, source] = process.argv.slice(2);
 const started = performance.now();
-const dataset = await convertDataset({ out, variables: [{ name: 'temperature', source }], units: { temperature: 'K' } });
+const dataset = await convertDataset({
+  out,
+  variables: [{ name: 'temperature', source }],
+  units: { temperature: 'K' },
+});
 const seconds = (performance.now() - started) / 1000;
-process.stdout.write(`${JSON.stringify({ seconds, frames: dataset.times.length, maxRssMB: process.resourceUsage().maxRSS / 1024 })}\n`);
+process.stdout.write(
+  `${JSON.stringify({ seconds, frames: dataset.times.length, maxRssMB: process.resourceUsage().maxRSS / 1024 })}\n`,
+);

@@ -35,7 +35,8 @@ export function timeAxisSeconds(nc, dimension, frames) {
   const candidates = [dimension, 'XTIME', 'time', 'Time'];
   for (const name of candidates) {
     const variable = nc.variables.get(name);
-    if (!variable || variable.dimensions.length !== 1 || variable.dimensions[0] !== dimension) continue;
+    if (!variable || variable.dimensions.length !== 1 || variable.dimensions[0] !== dimension)
+      continue;
     const units = parseTimeUnits(variable.attributes.units);
     if (!units) continue;
     const values = Array.from(nc.read(name), Number);
@@ -47,7 +48,8 @@ export function timeAxisSeconds(nc, dimension, frames) {
   const strings = nc.variables.get('Times');
   if (strings && strings.dimensions[0] === dimension) {
     const raw = nc.read('Times');
-    const texts = typeof raw[0] === 'string' && raw[0].length > 1 ? raw : chunkStrings(raw, strings.shape[1]);
+    const texts =
+      typeof raw[0] === 'string' && raw[0].length > 1 ? raw : chunkStrings(raw, strings.shape[1]);
     const epochs = texts.map(parseDate);
     if (epochs.length === frames && epochs.every(Number.isFinite)) {
       return {

@@ -27,7 +27,8 @@ function axisOfDimension(nc, dimension, recordDimension) {
   const axis = String(attributes.axis ?? '').toLowerCase();
   if (['t', 'z', 'y', 'x'].includes(axis)) return axis;
   const standard = String(attributes.standard_name ?? '');
-  for (const [name, pattern] of Object.entries(STANDARD_NAMES)) if (pattern.test(standard)) return name;
+  for (const [name, pattern] of Object.entries(STANDARD_NAMES))
+    if (pattern.test(standard)) return name;
   const units = String(attributes.units ?? '');
   if (/\bsince\b/.test(units)) return 't';
   if (/^degrees?_?(north|n)$/i.test(units)) return 'y';
@@ -38,7 +39,8 @@ function axisOfDimension(nc, dimension, recordDimension) {
   if (type === 'lat' || type === 'geoy') return 'y';
   if (type === 'lon' || type === 'geox') return 'x';
   if (['height', 'pressure', 'geoz'].includes(type)) return 'z';
-  for (const [name, pattern] of Object.entries(NAME_PATTERNS)) if (pattern.test(dimension)) return name;
+  for (const [name, pattern] of Object.entries(NAME_PATTERNS))
+    if (pattern.test(dimension)) return name;
   if (dimension === recordDimension) return 't';
   return null;
 }
@@ -112,13 +114,21 @@ export function describeCfVariable(nc, name, options = {}) {
   const attributes = variable.attributes;
   const scale = Number(attributes.scale_factor ?? 1);
   const offset = Number(attributes.add_offset ?? 0);
-  const fills = [attributes._FillValue, attributes.missing_value].flat().filter((v) => v !== undefined && v !== null).map(Number);
+  const fills = [attributes._FillValue, attributes.missing_value]
+    .flat()
+    .filter((v) => v !== undefined && v !== null)
+    .map(Number);
   let validMin = -Infinity;
   let validMax = Infinity;
-  if (attributes.valid_range !== undefined) [validMin, validMax] = [attributes.valid_range].flat().map(Number);
+  if (attributes.valid_range !== undefined)
+    [validMin, validMax] = [attributes.valid_range].flat().map(Number);
   if (attributes.valid_min !== undefined) validMin = Number(attributes.valid_min);
   if (attributes.valid_max !== undefined) validMax = Number(attributes.valid_max);
-  const time = timeAxisSeconds(nc, positions.t === null ? null : variable.dimensions[positions.t], frames);
+  const time = timeAxisSeconds(
+    nc,
+    positions.t === null ? null : variable.dimensions[positions.t],
+    frames,
+  );
 
   return {
     file: nc.file,
@@ -155,13 +165,16 @@ function gridFromCoordinates(nc, dimensions, coordinates) {
     }
     if (axis === 'z' && (lattice.offLattice.length > 0 || coordinate.positive === 'down')) {
       // irregular or pressure levels: kept as they are, bottom first; voxels are one unit tall
-      const bottomFirst = [...coordinate.values].sort((p, q) => (coordinate.positive === 'down' ? q - p : p - q));
+      const bottomFirst = [...coordinate.values].sort((p, q) =>
+        coordinate.positive === 'down' ? q - p : p - q,
+      );
       Object.assign(levels, { values: bottomFirst, units: coordinate.units });
       spacing[a] = null;
       origin[a] = null;
     }
   });
-  const degrees = /^degrees?/i.test(coordinates.x?.units ?? '') && /^degrees?/i.test(coordinates.y?.units ?? '');
+  const degrees =
+    /^degrees?/i.test(coordinates.x?.units ?? '') && /^degrees?/i.test(coordinates.y?.units ?? '');
   if (degrees) crs = 'EPSG:4326';
   const dx = Number(nc.attributes.DX);
   const dy = Number(nc.attributes.DY);
@@ -194,7 +207,8 @@ export function readCfFrame(nc, description, t) {
   const out = new Float32Array(nx * ny * nz);
   const { scale, offset, fills, validMin, validMax, missing } = packing;
   const unpack = (value) => {
-    if (value !== value || fills.includes(value) || value < validMin || value > validMax) return NaN;
+    if (value !== value || fills.includes(value) || value < validMin || value > validMax)
+      return NaN;
     const physical = value * scale + offset;
     return physical <= -1e30 || physical === missing ? NaN : physical;
   };

@@ -36,7 +36,8 @@ export async function convertDataset(options, hooks = {}) {
   const ranges = options.ranges ?? {};
   const units = options.units ?? {};
   const wind = options.wind ?? [];
-  if (options.variables.length === 0) throw new InputError('nothing to convert: give at least one --var NAME=SOURCE');
+  if (options.variables.length === 0)
+    throw new InputError('nothing to convert: give at least one --var NAME=SOURCE');
   checkNames(options.variables, wind, ranges, units);
 
   const sources = [];
@@ -56,7 +57,10 @@ export async function convertDataset(options, hooks = {}) {
   const output = new OutputFolder(options.out);
   let pool = null;
   try {
-    pool = new WorkerPool(WORKER, Math.min(options.threads ?? Infinity, frameCount * sources.length, defaultThreads()));
+    pool = new WorkerPool(
+      WORKER,
+      Math.min(options.threads ?? Infinity, frameCount * sources.length, defaultThreads()),
+    );
     const rawFolder = output.path('.raw');
     fs.mkdirSync(rawFolder, { recursive: true });
     const rawFile = (name, t) => path.join(rawFolder, `${name}.${t}.f32`);
@@ -74,12 +78,22 @@ export async function convertDataset(options, hooks = {}) {
             const summary = await pool.run({
               type: 'read',
               frame,
-              options: { missing: options.missing, name: source.name, greyRange: ranges[source.name] },
+              options: {
+                missing: options.missing,
+                name: source.name,
+                greyRange: ranges[source.name],
+              },
               rawFile: rawFile(source.name, t),
             });
             reads++;
             bytesRead += summary.bytes;
-            progress({ phase: 'read', done: reads, total: totalReads, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+            progress({
+              phase: 'read',
+              done: reads,
+              total: totalReads,
+              bytes: bytesRead,
+              seconds: (performance.now() - started) / 1000,
+            });
             return summary;
           }),
         ),
@@ -95,7 +109,10 @@ export async function convertDataset(options, hooks = {}) {
     for (const source of scalars) {
       const index = sources.indexOf(source);
       const range = ranges[source.name] ?? dataRange(summaries[index], source.name);
-      if (!ranges[source.name]) log(`${source.name}: range ${formatRange(range)} (min/max of the data; set it with --range ${source.name}=LO:HI)`);
+      if (!ranges[source.name])
+        log(
+          `${source.name}: range ${formatRange(range)} (min/max of the data; set it with --range ${source.name}=LO:HI)`,
+        );
       variables[source.name] = {
         kind: 'scalar',
         units: units[source.name] ?? source.netcdf?.units ?? null,
@@ -118,10 +135,19 @@ export async function convertDataset(options, hooks = {}) {
           }),
         );
         range = [-extent, extent];
-        log(`wind: range ${formatRange(range)} (symmetric over ${wind.join(', ')}; set it with --range wind=LO:HI)`);
+        log(
+          `wind: range ${formatRange(range)} (symmetric over ${wind.join(', ')}; set it with --range wind=LO:HI)`,
+        );
       }
-      const windUnits = new Set(components.map((source) => units[source.name] ?? units.wind ?? source.netcdf?.units ?? null));
-      if (windUnits.size > 1) throw new InputError(`--wind ${wind.join(',')}: the components have different units (${[...windUnits].join(', ')})`);
+      const windUnits = new Set(
+        components.map(
+          (source) => units[source.name] ?? units.wind ?? source.netcdf?.units ?? null,
+        ),
+      );
+      if (windUnits.size > 1)
+        throw new InputError(
+          `--wind ${wind.join(',')}: the components have different units (${[...windUnits].join(', ')})`,
+        );
       variables.wind = {
         kind: 'vector',
         units: units.wind ?? [...windUnits][0],
@@ -137,7 +163,13 @@ export async function convertDataset(options, hooks = {}) {
     // pass 2: encode every frame into its atlas PNG
     const totalEncodes = frameCount * encodings.length;
     let encodes = 0;
-    progress({ phase: 'encode', done: 0, total: totalEncodes, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+    progress({
+      phase: 'encode',
+      done: 0,
+      total: totalEncodes,
+      bytes: bytesRead,
+      seconds: (performance.now() - started) / 1000,
+    });
     for (const encoding of encodings) fs.mkdirSync(output.path(encoding.name), { recursive: true });
     const results = await Promise.all(
       encodings.map((encoding) =>
@@ -152,7 +184,13 @@ export async function convertDataset(options, hooks = {}) {
               pngFile: output.path(variables[encoding.name].frames[t]),
             });
             encodes++;
-            progress({ phase: 'encode', done: encodes, total: totalEncodes, bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+            progress({
+              phase: 'encode',
+              done: encodes,
+              total: totalEncodes,
+              bytes: bytesRead,
+              seconds: (performance.now() - started) / 1000,
+            });
             return result;
           }),
         ),
@@ -179,7 +217,9 @@ export async function convertDataset(options, hooks = {}) {
       grid,
       atlas: layout,
       times,
-      ...(sources.find((source) => source.netcdf?.startTime) ? { startTime: sources.find((source) => source.netcdf?.startTime).netcdf.startTime } : {}),
+      ...(sources.find((source) => source.netcdf?.startTime)
+        ? { startTime: sources.find((source) => source.netcdf?.startTime).netcdf.startTime }
+        : {}),
       variables,
       sources: Object.fromEntries(sources.map((source) => [source.name, source.label])),
     };
@@ -202,27 +242,41 @@ function defaultThreads() {
 function checkNames(variables, wind, ranges, units) {
   const names = new Set();
   for (const { name } of variables) {
-    if (!/^[A-Za-z_][\w-]*$/.test(name)) throw new InputError(`--var ${name}=…: a name is letters, digits, _ and -, starting with a letter`);
+    if (!/^[A-Za-z_][\w-]*$/.test(name))
+      throw new InputError(
+        `--var ${name}=…: a name is letters, digits, _ and -, starting with a letter`,
+      );
     if (names.has(name)) throw new InputError(`--var ${name}: given twice`);
     names.add(name);
   }
   if (wind.length > 0) {
-    if (wind.length < 2 || wind.length > 3) throw new InputError(`--wind ${wind.join(',')}: give two or three variables, U,V[,W]`);
-    for (const name of wind) if (!names.has(name)) throw new InputError(`--wind: "${name}" is not one of the --var names (${[...names].join(', ')})`);
-    if (names.has('wind')) throw new InputError('--var wind: the name "wind" is taken by the --wind vector; name the variable otherwise');
+    if (wind.length < 2 || wind.length > 3)
+      throw new InputError(`--wind ${wind.join(',')}: give two or three variables, U,V[,W]`);
+    for (const name of wind)
+      if (!names.has(name))
+        throw new InputError(
+          `--wind: "${name}" is not one of the --var names (${[...names].join(', ')})`,
+        );
+    if (names.has('wind'))
+      throw new InputError(
+        '--var wind: the name "wind" is taken by the --wind vector; name the variable otherwise',
+      );
   }
   for (const name of Object.keys(ranges)) {
-    if (!names.has(name) && !(name === 'wind' && wind.length > 0)) throw new InputError(`--range ${name}=…: no variable of that name`);
+    if (!names.has(name) && !(name === 'wind' && wind.length > 0))
+      throw new InputError(`--range ${name}=…: no variable of that name`);
   }
   for (const name of Object.keys(units)) {
-    if (!names.has(name) && !(name === 'wind' && wind.length > 0)) throw new InputError(`--units ${name}=…: no variable of that name`);
+    if (!names.has(name) && !(name === 'wind' && wind.length > 0))
+      throw new InputError(`--units ${name}=…: no variable of that name`);
   }
 }
 
 /** One grid for the whole dataset: every frame of every variable must have the same. */
 function reconcileGrids(sources, summaries, options, log) {
   const first = summaries[0][0].grid;
-  const describe = (grid) => `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}`;
+  const describe = (grid) =>
+    `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}`;
   sources.forEach((source, s) => {
     summaries[s].forEach((summary, t) => {
       const reference = s === 0 ? summaries[0][0].grid : first;
@@ -232,10 +286,15 @@ function reconcileGrids(sources, summaries, options, log) {
         sameVector(summary.grid.origin, reference.origin);
       if (!same) {
         const what = frameLabel(source.frames[t]);
-        const against = s === 0 ? `its first frame (${frameLabel(sources[0].frames[0])})` : `${sources[0].name} (${frameLabel(sources[0].frames[0])})`;
+        const against =
+          s === 0
+            ? `its first frame (${frameLabel(sources[0].frames[0])})`
+            : `${sources[0].name} (${frameLabel(sources[0].frames[0])})`;
         throw new InputError(
           `${what}: grid ${describe(summary.grid)} differs from ${against}: ${describe(reference)}; ` +
-            (s === 0 ? 'all files of one variable must share one grid' : 'frames of all variables must match'),
+            (s === 0
+              ? 'all files of one variable must share one grid'
+              : 'frames of all variables must match'),
         );
       }
     });
@@ -243,7 +302,9 @@ function reconcileGrids(sources, summaries, options, log) {
   const spacing = options.spacing ?? first.spacing?.map((value) => value ?? 1) ?? [1, 1, 1];
   const origin = options.origin ?? first.origin?.map((value) => value ?? 0) ?? [0, 0, 0];
   if (!options.spacing && (!first.spacing || first.spacing.some((value) => value === null))) {
-    log(`grid: the source gives no spacing${first.spacing ? ' on every axis' : ''}; using ${spacing.join(',')} (set it with --spacing DX,DY,DZ)`);
+    log(
+      `grid: the source gives no spacing${first.spacing ? ' on every axis' : ''}; using ${spacing.join(',')} (set it with --spacing DX,DY,DZ)`,
+    );
   }
   const netcdf = sources.find((source) => source.netcdf)?.netcdf;
   const grid = {
@@ -253,13 +314,17 @@ function reconcileGrids(sources, summaries, options, log) {
     crs: options.crs ?? netcdf?.grid.crs ?? null,
   };
   if (netcdf?.grid.levels && !options.spacing) grid.levels = netcdf.grid.levels;
-  log(`grid: ${grid.dimensions.join('×')} cells of ${spacing.join('×')}, origin ${origin.join(',')}${grid.crs ? ` in ${grid.crs}` : ''}`);
+  log(
+    `grid: ${grid.dimensions.join('×')} cells of ${spacing.join('×')}, origin ${origin.join(',')}${grid.crs ? ` in ${grid.crs}` : ''}`,
+  );
   return grid;
 }
 
 function sameVector(a, b) {
   if (!a || !b) return a === b;
-  return a.every((value, n) => value === b[n] || Math.abs(value - b[n]) <= 1e-6 * Math.max(1, Math.abs(value)));
+  return a.every(
+    (value, n) => value === b[n] || Math.abs(value - b[n]) <= 1e-6 * Math.max(1, Math.abs(value)),
+  );
 }
 
 function frameLabel(frame) {
@@ -271,7 +336,8 @@ function frameLabel(frame) {
 function dataRange(summaries, name) {
   const low = Math.min(...summaries.map((summary) => summary.min));
   const high = Math.max(...summaries.map((summary) => summary.max));
-  if (!Number.isFinite(low)) throw new InputError(`--var ${name}: every value is missing; nothing to show`);
+  if (!Number.isFinite(low))
+    throw new InputError(`--var ${name}: every value is missing; nothing to show`);
   return [low, high];
 }
 

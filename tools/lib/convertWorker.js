@@ -43,9 +43,17 @@ function encode({ rawFiles, kind, range, layout, pngFile }) {
   const channels = kind === 'vector' ? 3 : 1;
   const fields = rawFiles.map(readRaw);
   const codes = scratch(`codes${channels}`, Uint8Array, fields[0].length * channels);
-  const encoded = kind === 'vector' ? encodeVectorField(fields, range, codes) : encodeScalarField(fields[0], range, codes);
+  const encoded =
+    kind === 'vector'
+      ? encodeVectorField(fields, range, codes)
+      : encodeScalarField(fields[0], range, codes);
   // slices fill whole tiles, so only tiles past the last slice keep the zeros of a new image
-  const image = packAtlas(codes, layout, channels, scratch(`image${channels}`, Uint8Array, layout.width * layout.height * channels));
+  const image = packAtlas(
+    codes,
+    layout,
+    channels,
+    scratch(`image${channels}`, Uint8Array, layout.width * layout.height * channels),
+  );
   const bytes = writePng(pngFile, image, layout.width, layout.height, channels);
   return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
 }
@@ -61,6 +69,8 @@ parentPort.on('message', async (task) => {
     if (task.type === 'encode') collectGarbage();
     parentPort.postMessage({ result });
   } catch (error) {
-    parentPort.postMessage({ error: { message: error.message, name: error.name, stack: error.stack } });
+    parentPort.postMessage({
+      error: { message: error.message, name: error.name, stack: error.stack },
+    });
   }
 });

@@ -20,19 +20,25 @@ export function readDatasetJson(folder) {
   } catch (error) {
     throw new InputError(`${file}: not valid JSON (${error.message})`);
   }
-  if (dataset.format !== 'canyon-dataset') throw new InputError(`${file}: "format" is not "canyon-dataset"`);
+  if (dataset.format !== 'canyon-dataset')
+    throw new InputError(`${file}: "format" is not "canyon-dataset"`);
   return dataset;
 }
 
 /** Codes of frame t of a variable, in voxel order (3 interleaved channels for vectors). */
 export function readFrameCodes(folder, dataset, variable, t) {
   const description = dataset.variables[variable];
-  if (!description) throw new InputError(`${folder}: no variable "${variable}" (${Object.keys(dataset.variables).join(', ')})`);
+  if (!description)
+    throw new InputError(
+      `${folder}: no variable "${variable}" (${Object.keys(dataset.variables).join(', ')})`,
+    );
   const file = path.join(folder, description.frames[t]);
   const png = readPng(file);
   const { atlas } = dataset;
   if (png.width !== atlas.width || png.height !== atlas.height) {
-    throw new InputError(`${file}: ${png.width}×${png.height}, but dataset.json says ${atlas.width}×${atlas.height}`);
+    throw new InputError(
+      `${file}: ${png.width}×${png.height}, but dataset.json says ${atlas.width}×${atlas.height}`,
+    );
   }
   return unpackAtlas(png.rgba, atlas, 4, description.kind === 'vector' ? 3 : 1);
 }

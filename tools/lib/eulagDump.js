@@ -30,7 +30,12 @@ const POWERS_OF_TEN = Array.from({ length: 309 }, (_, n) => Number(`1e${n}`));
  * memory flat instead of leaving each frame's arrays to the garbage collector.
  */
 export function eulagWorkspace() {
-  return { buffer: Buffer.allocUnsafe(CHUNK_BYTES), store: new PointStore(1 << 16), values: null, filled: null };
+  return {
+    buffer: Buffer.allocUnsafe(CHUNK_BYTES),
+    store: new PointStore(1 << 16),
+    values: null,
+    filled: null,
+  };
 }
 
 /**
@@ -56,7 +61,8 @@ function parsePoints(file, missingValue, workspace) {
   }
   try {
     const bytes = fs.fstatSync(fd).size;
-    if (bytes === 0) throw new InputError(`${file}: the file is empty; expected lines "x y z value"`);
+    if (bytes === 0)
+      throw new InputError(`${file}: the file is empty; expected lines "x y z value"`);
     const axes = [new AxisValues(), new AxisValues(), new AxisValues()];
     const { store, buffer } = workspace;
     store.count = 0;
@@ -65,7 +71,12 @@ function parsePoints(file, missingValue, workspace) {
     let line = 1;
     let offset = 0;
     const numbers = new Float64Array(4);
-    let cacheX = NaN, cacheIndexX = 0, cacheY = NaN, cacheIndexY = 0, cacheZ = NaN, cacheIndexZ = 0;
+    let cacheX = NaN,
+      cacheIndexX = 0,
+      cacheY = NaN,
+      cacheIndexY = 0,
+      cacheZ = NaN,
+      cacheIndexZ = 0;
     for (;;) {
       const read = fs.readSync(fd, buffer, carried, CHUNK_BYTES - carried, offset);
       offset += read;
@@ -87,7 +98,8 @@ function parsePoints(file, missingValue, workspace) {
         let q = p;
         for (;;) {
           let c = buffer[q];
-          while (q < lineEnd && (c === SPACE || c === TAB || c === COMMA || c === CR)) c = buffer[++q];
+          while (q < lineEnd && (c === SPACE || c === TAB || c === COMMA || c === CR))
+            c = buffer[++q];
           if (q >= lineEnd) break;
           if (count === 0 && (c === HASH || c === BANG)) {
             q = lineEnd;
@@ -162,7 +174,7 @@ function parsePoints(file, missingValue, workspace) {
                   ? mantissa * (exponent < 309 ? POWERS_OF_TEN[exponent] : Infinity)
                   : exponent > -309
                     ? mantissa / POWERS_OF_TEN[-exponent]
-                    : (mantissa / 1e300) / 10 ** (-exponent - 300);
+                    : mantissa / 1e300 / 10 ** (-exponent - 300);
             value *= sign;
           }
           if (q < lineEnd && !(c === SPACE || c === TAB || c === COMMA || c === CR)) {
@@ -172,7 +184,9 @@ function parsePoints(file, missingValue, workspace) {
           numbers[count++] = value;
         }
         if (count === 4) {
-          const x = numbers[0], y = numbers[1], z = numbers[2];
+          const x = numbers[0],
+            y = numbers[1],
+            z = numbers[2];
           let value = numbers[3];
           if (value <= MISSING_THRESHOLD || value === missingValue) value = NaN;
           if (x !== cacheX) {
@@ -222,7 +236,9 @@ function parsePoints(file, missingValue, workspace) {
       }
       carried = end - p;
       if (carried >= CHUNK_BYTES) {
-        throw new InputError(`${file}:${line}: line longer than ${CHUNK_BYTES} bytes; is this a text dump?`);
+        throw new InputError(
+          `${file}:${line}: line longer than ${CHUNK_BYTES} bytes; is this a text dump?`,
+        );
       }
       buffer.copyWithin(0, p, end);
     }
@@ -329,7 +345,8 @@ function describeGrid(lattices) {
 function duplicateError(file, store, remap, nx, ny, n, cell, lattices) {
   const [rx, ry, rz] = remap;
   let earlier = 0;
-  while (rx[store.ix[earlier]] + nx * (ry[store.iy[earlier]] + ny * rz[store.iz[earlier]]) !== cell) earlier++;
+  while (rx[store.ix[earlier]] + nx * (ry[store.iy[earlier]] + ny * rz[store.iz[earlier]]) !== cell)
+    earlier++;
   const lines = dataLineNumbers(file, [earlier, n]);
   const i = cell % nx;
   const j = Math.floor(cell / nx) % ny;
@@ -368,7 +385,9 @@ class AxisValues {
     const known = this.map.get(value);
     if (known !== undefined) return known;
     if (value !== value || !Number.isFinite(value)) {
-      throw new InputError(`${file}:${line}: coordinate ${name} is ${value}; coordinates must be finite numbers`);
+      throw new InputError(
+        `${file}:${line}: coordinate ${name} is ${value}; coordinates must be finite numbers`,
+      );
     }
     if (this.count === MAX_AXIS_VALUES) {
       throw new InputError(

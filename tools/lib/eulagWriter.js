@@ -50,9 +50,11 @@ export function writeEulagDump(file, values, grid, options = {}) {
   };
   try {
     if (options.order === 'z-fastest') {
-      for (let i = 0; i < nx; i++) for (let j = 0; j < ny; j++) for (let k = 0; k < nz; k++) writePoint(i, j, k);
+      for (let i = 0; i < nx; i++)
+        for (let j = 0; j < ny; j++) for (let k = 0; k < nz; k++) writePoint(i, j, k);
     } else {
-      for (let k = 0; k < nz; k++) for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) writePoint(i, j, k);
+      for (let k = 0; k < nz; k++)
+        for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) writePoint(i, j, k);
     }
     flush();
   } finally {

@@ -113,7 +113,14 @@ async function openHdf5(file) {
     // a dimension scale that is "a netCDF dimension but not a netCDF variable" is no coordinate
     const label = item.attrs.NAME ? String(item.attrs.NAME.value) : '';
     if (label.startsWith('This is a netCDF dimension but not a netCDF variable')) continue;
-    variables.set(name, { name, dimensions: names, shape, attributes, type: item.dtype, dataset: item });
+    variables.set(name, {
+      name,
+      dimensions: names,
+      shape,
+      attributes,
+      type: item.dtype,
+      dataset: item,
+    });
   }
   const attributes = {};
   for (const [key, attribute] of Object.entries(h5.attrs)) {
@@ -127,10 +134,14 @@ async function openHdf5(file) {
     attributes,
     read(name, fixed = {}) {
       const variable = variables.get(name);
-      const ranges = variable.shape.map((_, axis) => (axis in fixed ? [fixed[axis], fixed[axis] + 1] : []));
-      const data = variable.shape.length === 0 ? variable.dataset.value : variable.dataset.slice(ranges);
+      const ranges = variable.shape.map((_, axis) =>
+        axis in fixed ? [fixed[axis], fixed[axis] + 1] : [],
+      );
+      const data =
+        variable.shape.length === 0 ? variable.dataset.value : variable.dataset.slice(ranges);
       if (typeof data === 'string' || Array.isArray(data)) return data;
-      if (data instanceof BigInt64Array || data instanceof BigUint64Array) return Float64Array.from(data, Number);
+      if (data instanceof BigInt64Array || data instanceof BigUint64Array)
+        return Float64Array.from(data, Number);
       return data;
     },
     close() {

@@ -9,10 +9,22 @@ const COLOR_TYPES = { 1: 0, 3: 2, 4: 6 };
 /** Writes 8-bit pixels with 1 (grey), 3 (RGB) or 4 (RGBA) interleaved channels. */
 export function writePng(file, pixels, width, height, channels) {
   const colorType = COLOR_TYPES[channels];
-  const png = new PNG({ width, height, colorType, inputColorType: colorType, inputHasAlpha: channels === 4 });
+  const png = new PNG({
+    width,
+    height,
+    colorType,
+    inputColorType: colorType,
+    inputHasAlpha: channels === 4,
+  });
   png.data = Buffer.from(pixels.buffer, pixels.byteOffset, pixels.byteLength);
   // Sub filtering suits smooth fields and is quick; the adaptive default is slow on big atlases
-  const bytes = PNG.sync.write(png, { colorType, inputColorType: colorType, inputHasAlpha: channels === 4, filterType: 1, deflateLevel: 6 });
+  const bytes = PNG.sync.write(png, {
+    colorType,
+    inputColorType: colorType,
+    inputHasAlpha: channels === 4,
+    filterType: 1,
+    deflateLevel: 6,
+  });
   const partial = `${file}.partial`;
   fs.writeFileSync(partial, bytes);
   fs.renameSync(partial, file);

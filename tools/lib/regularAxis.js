@@ -11,15 +11,19 @@ const CANDIDATE_STEPS = 6;
  */
 export function regularAxis(distinct, fallbackSpacing = 1) {
   const sorted = Float64Array.from(distinct).sort();
-  if (sorted.length === 1) return { first: sorted[0], spacing: fallbackSpacing, count: 1, offLattice: [] };
+  if (sorted.length === 1)
+    return { first: sorted[0], spacing: fallbackSpacing, count: 1, offLattice: [] };
   // the lattice (step and anchor) that holds the most values; a stray value cannot win
-  const anchors = [...new Set([sorted[0], sorted[1], sorted[sorted.length >> 1], sorted[sorted.length - 1]])];
+  const anchors = [
+    ...new Set([sorted[0], sorted[1], sorted[sorted.length >> 1], sorted[sorted.length - 1]]),
+  ];
   let best = null;
   for (const step of commonSteps(sorted)) {
     for (const anchor of anchors) {
       let on = 0;
       for (const value of sorted) if (onLattice(value, anchor, step)) on++;
-      if (!best || on > best.on || (on === best.on && step > best.step)) best = { step, anchor, on };
+      if (!best || on > best.on || (on === best.on && step > best.step))
+        best = { step, anchor, on };
     }
   }
   const { step: spacing, anchor } = best;
@@ -47,9 +51,10 @@ function commonSteps(sorted) {
   for (let n = 1; n < sorted.length; n++) steps[n - 1] = sorted[n] - sorted[n - 1];
   steps.sort();
   const clusters = [];
-  for (let start = 0; start < steps.length; ) {
+  for (let start = 0; start < steps.length;) {
     let end = start + 1;
-    while (end < steps.length && steps[end] - steps[start] <= RELATIVE_TOLERANCE * steps[start]) end++;
+    while (end < steps.length && steps[end] - steps[start] <= RELATIVE_TOLERANCE * steps[start])
+      end++;
     clusters.push({ step: steps[(start + end) >> 1], count: end - start });
     start = end;
   }

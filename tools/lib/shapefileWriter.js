@@ -32,14 +32,18 @@ export function writePolygonShapefile(base, records, fields, prj = null) {
   const files = {
     shp,
     shx,
-    dbf: dbase(records.map((record) => record.properties), fields),
+    dbf: dbase(
+      records.map((record) => record.properties),
+      fields,
+    ),
     cpg: Buffer.from('UTF-8'),
     ...(prj ? { prj: Buffer.from(prj) } : {}),
   };
   for (const [extension, bytes] of Object.entries(files)) {
     fs.writeFileSync(`${base}.${extension}.partial`, bytes);
   }
-  for (const extension of Object.keys(files)) fs.renameSync(`${base}.${extension}.partial`, `${base}.${extension}`);
+  for (const extension of Object.keys(files))
+    fs.renameSync(`${base}.${extension}.partial`, `${base}.${extension}`);
 }
 
 /** Signed area of a ring (positive = counter-clockwise). */
@@ -56,7 +60,8 @@ export function ringArea(ring) {
 function polygonContent(rings) {
   // ESRI: outlines clockwise (negative area), holes counter-clockwise; closed rings
   const oriented = rings.map((ring, n) => {
-    const open = ring[0][0] === ring.at(-1)[0] && ring[0][1] === ring.at(-1)[1] ? ring.slice(0, -1) : ring;
+    const open =
+      ring[0][0] === ring.at(-1)[0] && ring[0][1] === ring.at(-1)[1] ? ring.slice(0, -1) : ring;
     const hole = n > 0 && rings.slice(0, n).some((outer) => contains(outer, open[0]));
     const clockwise = ringArea(open) < 0;
     const wanted = hole ? !clockwise : clockwise;
@@ -138,8 +143,16 @@ function dbase(rows, fields) {
     let at = headerLength + recordLength * r + 1;
     for (const field of fields) {
       const value = row[field.name];
-      let text = value === undefined || value === null ? '' : field.type === 'N' ? Number(value).toFixed(field.decimals ?? 0) : String(value);
-      if (Buffer.byteLength(text) > field.length) throw new RangeError(`DBF field ${field.name}: "${text}" is longer than ${field.length} bytes`);
+      let text =
+        value === undefined || value === null
+          ? ''
+          : field.type === 'N'
+            ? Number(value).toFixed(field.decimals ?? 0)
+            : String(value);
+      if (Buffer.byteLength(text) > field.length)
+        throw new RangeError(
+          `DBF field ${field.name}: "${text}" is longer than ${field.length} bytes`,
+        );
       text = field.type === 'N' ? text.padStart(field.length) : text;
       buffer.write(text, at, 'utf8');
       at += field.length;

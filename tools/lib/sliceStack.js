@@ -46,7 +46,12 @@ export function readSliceStack(files, greyRange) {
   });
   return {
     values,
-    grid: { dimensions: [width, height, files.length], spacing: null, origin: null, coordinates: 'indices' },
+    grid: {
+      dimensions: [width, height, files.length],
+      spacing: null,
+      origin: null,
+      coordinates: 'indices',
+    },
     points: values.length,
     bytes,
     min,

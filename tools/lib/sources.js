@@ -25,7 +25,9 @@ export async function resolveSource(name, spec, options = {}) {
     const nc = await openNetcdf(file);
     try {
       if (!variable) {
-        const names = [...nc.variables.values()].filter((v) => v.dimensions.length >= 2 && v.type !== 'char');
+        const names = [...nc.variables.values()].filter(
+          (v) => v.dimensions.length >= 2 && v.type !== 'char',
+        );
         throw new InputError(
           `--var ${name}=${spec}: name the NetCDF variable as FILE:VARIABLE; ${file} has ` +
             names.map((v) => v.name).join(', '),
@@ -37,22 +39,34 @@ export async function resolveSource(name, spec, options = {}) {
         kind: 'netcdf',
         label: `${file}:${variable}`,
         netcdf: description,
-        frames: Array.from({ length: description.frames }, (_, t) => ({ kind: 'netcdf', description, t })),
+        frames: Array.from({ length: description.frames }, (_, t) => ({
+          kind: 'netcdf',
+          description,
+          t,
+        })),
       };
     } finally {
       nc.close();
     }
   }
-  const files = globSync(spec, { absolute: false, onlyFiles: true, expandDirectories: false }).sort(naturalOrder);
+  const files = globSync(spec, { absolute: false, onlyFiles: true, expandDirectories: false }).sort(
+    naturalOrder,
+  );
   if (files.length === 0) {
     if (fs.existsSync(spec) && fs.statSync(spec).isDirectory()) {
-      throw new InputError(`--var ${name}=${spec}: is a folder; give a glob of its files, e.g. '${spec}/*.png'`);
+      throw new InputError(
+        `--var ${name}=${spec}: is a folder; give a glob of its files, e.g. '${spec}/*.png'`,
+      );
     }
-    throw new InputError(`--var ${name}=${spec}: no file matches; quote the glob so the shell leaves it alone`);
+    throw new InputError(
+      `--var ${name}=${spec}: no file matches; quote the glob so the shell leaves it alone`,
+    );
   }
   const pngs = files.filter((file) => /\.png$/i.test(file));
   if (pngs.length > 0 && pngs.length !== files.length) {
-    throw new InputError(`--var ${name}=${spec}: matches both PNG slices and other files; narrow the glob`);
+    throw new InputError(
+      `--var ${name}=${spec}: matches both PNG slices and other files; narrow the glob`,
+    );
   }
   if (pngs.length > 0) {
     // one folder is one time step; folders and slices in natural order

@@ -12,7 +12,9 @@ export class WorkerPool {
       const worker = new Worker(script);
       worker.unref();
       worker.on('message', (reply) => this.#settle(worker, reply));
-      worker.on('error', (error) => this.#settle(worker, { error: { message: error.message, stack: error.stack } }));
+      worker.on('error', (error) =>
+        this.#settle(worker, { error: { message: error.message, stack: error.stack } }),
+      );
       this.workers.push(worker);
       this.idle.push(worker);
     }

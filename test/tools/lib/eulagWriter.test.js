@@ -30,7 +30,10 @@ test('fixed decimals round half away from zero and keep the sign', () => {
 test('a written dump reads back to the same grid and values, in both line orders', () => {
   const grid = { dimensions: [5, 4, 3], spacing: [4, 4, 2] };
   const values = Float32Array.from({ length: 60 }, (_, n) => (n === 7 ? NaN : 300 + n / 7));
-  for (const [format, order] of [['E15.7', 'x-fastest'], ['fixed', 'z-fastest']]) {
+  for (const [format, order] of [
+    ['E15.7', 'x-fastest'],
+    ['fixed', 'z-fastest'],
+  ]) {
     const file = path.join(folder, `${format}.txt`);
     writeEulagDump(file, values, grid, { format, order, decimals: 5 });
     assert.equal(fs.existsSync(`${file}.partial`), false);

@@ -20,15 +20,19 @@ function slice(name, width, height, grey) {
 }
 
 test('grey g stands for LO + g (HI - LO) / 255, alpha 0 is missing, row r is voxel row j', () => {
-  const files = [0, 1, 2].map((k) => slice(`s${k}.png`, 4, 3, (i, j) => (i === 3 && j === 2 ? null : 10 * i + 30 * j + 80 * k)));
+  const files = [0, 1, 2].map((k) =>
+    slice(`s${k}.png`, 4, 3, (i, j) => (i === 3 && j === 2 ? null : 10 * i + 30 * j + 80 * k)),
+  );
   const { values, grid, missing, min, max } = readSliceStack(files, [298, 313]);
   assert.deepEqual(grid.dimensions, [4, 3, 3]);
   assert.equal(missing, 3);
-  for (let k = 0; k < 3; k++) for (let j = 0; j < 3; j++) for (let i = 0; i < 4; i++) {
-    const value = values[i + 4 * (j + 3 * k)];
-    if (i === 3 && j === 2) assert.ok(Number.isNaN(value));
-    else assert.equal(value, Math.fround(298 + ((10 * i + 30 * j + 80 * k) * 15) / 255));
-  }
+  for (let k = 0; k < 3; k++)
+    for (let j = 0; j < 3; j++)
+      for (let i = 0; i < 4; i++) {
+        const value = values[i + 4 * (j + 3 * k)];
+        if (i === 3 && j === 2) assert.ok(Number.isNaN(value));
+        else assert.equal(value, Math.fround(298 + ((10 * i + 30 * j + 80 * k) * 15) / 255));
+      }
   assert.equal(min, 298);
   // the largest grey present is 240 at (2, 2, 2); (3, 2, 2) is missing
   assert.equal(max, Math.fround(298 + (240 * 15) / 255));
@@ -37,7 +41,10 @@ test('grey g stands for LO + g (HI - LO) / 255, alpha 0 is missing, row r is vox
 test('slices of different sizes are refused, naming both', () => {
   const a = slice('a.png', 4, 3, () => 1);
   const b = slice('b.png', 4, 4, () => 1);
-  assert.throws(() => readSliceStack([a, b], [0, 1]), new RegExp(`${b}: slice is 4×4 but the first slice \\(${a}\\) is 4×3`));
+  assert.throws(
+    () => readSliceStack([a, b], [0, 1]),
+    new RegExp(`${b}: slice is 4×4 but the first slice \\(${a}\\) is 4×3`),
+  );
 });
 
 test('an unreadable PNG is named', () => {
