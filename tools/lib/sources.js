@@ -49,9 +49,12 @@ export async function resolveSource(name, spec, options = {}) {
       nc.close();
     }
   }
-  const files = globSync(spec, { absolute: false, onlyFiles: true, expandDirectories: false }).sort(
-    naturalOrder,
-  );
+  // paths stay as the user wrote them: absolute for an absolute glob, relative otherwise
+  const files = globSync(spec, {
+    absolute: path.isAbsolute(spec),
+    onlyFiles: true,
+    expandDirectories: false,
+  }).sort(naturalOrder);
   if (files.length === 0) {
     if (fs.existsSync(spec) && fs.statSync(spec).isDirectory()) {
       throw new InputError(
