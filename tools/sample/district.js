@@ -42,7 +42,8 @@ export function generateDistrict({ size, seed = 20121 }) {
       const y0 = margin + row * (plotDepth + streets);
       const x1 = x0 + plotWidth;
       const y1 = y0 + plotDepth;
-      const centre = Math.hypot((x0 + x1) / 2 - width * 0.45, (y0 + y1) / 2 - depth * 0.5) / (width / 2);
+      const centre =
+        Math.hypot((x0 + x1) / 2 - width * 0.45, (y0 + y1) / 2 - depth * 0.5) / (width / 2);
       // taller towards the centre; lognormal spread, a few towers
       let height = 12 + 30 * Math.exp(-3 * centre * centre) * Math.exp(0.35 * gaussian(random));
       if (random() < 0.08) height = 55 + 25 * random();
@@ -53,7 +54,12 @@ export function generateDistrict({ size, seed = 20121 }) {
       if (kind < 0.2) {
         // a courtyard block
         const ring = rectangle(x0 + inset, y0 + inset, x1 - inset, y1 - inset);
-        const court = rectangle(x0 + inset + 16, y0 + inset + 16, x1 - inset - 16, y1 - inset - 16).reverse();
+        const court = rectangle(
+          x0 + inset + 16,
+          y0 + inset + 16,
+          x1 - inset - 16,
+          y1 - inset - 16,
+        ).reverse();
         parts = [[ring, court]];
       } else if (kind < 0.4) {
         // an L-shaped building
@@ -73,14 +79,23 @@ export function generateDistrict({ size, seed = 20121 }) {
       } else if (kind < 0.52) {
         // two buildings of one address (a multi-part record), a passage between them
         const middle = (x0 + x1) / 2;
-        parts = [[rectangle(x0 + inset, y0 + inset, middle - 5, y1 - inset)], [rectangle(middle + 5, y0 + inset, x1 - inset, y1 - inset)]];
+        parts = [
+          [rectangle(x0 + inset, y0 + inset, middle - 5, y1 - inset)],
+          [rectangle(middle + 5, y0 + inset, x1 - inset, y1 - inset)],
+        ];
       } else {
         const shrinkX = (plotWidth - 2 * inset) * (0.15 * random());
         const shrinkY = (plotDepth - 2 * inset) * (0.15 * random());
         parts = [[rectangle(x0 + inset + shrinkX, y0 + inset + shrinkY, x1 - inset, y1 - inset)]];
       }
       const id = buildings.length + 1;
-      buildings.push({ id, name: `Block ${String.fromCharCode(65 + row)}${column + 1}`, height, storeys: Math.max(1, Math.round(height / 3)), parts });
+      buildings.push({
+        id,
+        name: `Block ${String.fromCharCode(65 + row)}${column + 1}`,
+        height,
+        storeys: Math.max(1, Math.round(height / 3)),
+        parts,
+      });
     }
   }
   return buildings;

@@ -21,7 +21,14 @@ export function prepareDistrict(mask, roof, grid) {
     const level = Float32Array.from(mask.subarray(k * plane, (k + 1) * plane));
     const smooth = blur(level, nx, ny, 2.5);
     blurred.set(smooth, k * plane);
-    gradient(smooth, nx, ny, grid.spacing, gradientX.subarray(k * plane), gradientY.subarray(k * plane));
+    gradient(
+      smooth,
+      nx,
+      ny,
+      grid.spacing,
+      gradientX.subarray(k * plane),
+      gradientY.subarray(k * plane),
+    );
   }
   const heights = blur(Float32Array.from(roof), nx, ny, 3);
   const heightX = new Float32Array(plane);
@@ -107,7 +114,9 @@ export function sampleFields(district, seconds) {
         u[cell] = windX;
         v[cell] = windY;
         w[cell] = up;
-        const island = Math.exp(-((x - islandX) ** 2 + (y - islandY) ** 2) / (2 * 170 * 170)) * Math.exp(-z / 30);
+        const island =
+          Math.exp(-((x - islandX) ** 2 + (y - islandY) ** 2) / (2 * 170 * 170)) *
+          Math.exp(-z / 30);
         // the gradient points into the building: a building to the north means its sunlit south wall
         const sunlitWall = Math.max(0, normalY) * near;
         temperature[cell] =
@@ -159,7 +168,9 @@ function valueNoise(seed) {
 /** Separable Gaussian blur of a 2D field, edges clamped. */
 function blur(field, nx, ny, sigma) {
   const radius = Math.ceil(3 * sigma);
-  const kernel = Float32Array.from({ length: 2 * radius + 1 }, (_, n) => Math.exp(-((n - radius) ** 2) / (2 * sigma * sigma)));
+  const kernel = Float32Array.from({ length: 2 * radius + 1 }, (_, n) =>
+    Math.exp(-((n - radius) ** 2) / (2 * sigma * sigma)),
+  );
   const total = kernel.reduce((a, b) => a + b, 0);
   kernel.forEach((value, n) => (kernel[n] = value / total));
   const pass = new Float32Array(field.length);
@@ -167,14 +178,16 @@ function blur(field, nx, ny, sigma) {
   for (let j = 0; j < ny; j++) {
     for (let i = 0; i < nx; i++) {
       let sum = 0;
-      for (let n = -radius; n <= radius; n++) sum += kernel[n + radius] * field[Math.min(nx - 1, Math.max(0, i + n)) + nx * j];
+      for (let n = -radius; n <= radius; n++)
+        sum += kernel[n + radius] * field[Math.min(nx - 1, Math.max(0, i + n)) + nx * j];
       pass[i + nx * j] = sum;
     }
   }
   for (let j = 0; j < ny; j++) {
     for (let i = 0; i < nx; i++) {
       let sum = 0;
-      for (let n = -radius; n <= radius; n++) sum += kernel[n + radius] * pass[i + nx * Math.min(ny - 1, Math.max(0, j + n))];
+      for (let n = -radius; n <= radius; n++)
+        sum += kernel[n + radius] * pass[i + nx * Math.min(ny - 1, Math.max(0, j + n))];
       out[i + nx * j] = sum;
     }
   }
