@@ -19,7 +19,8 @@ export default [
     rules: { 'no-unused-vars': ['error', { argsIgnorePattern: '^_' }] },
   },
   {
-    files: ['src/**/*.js', 'nodes/**/*.js'],
+    // browser code, and browser tests (their page.evaluate callbacks run in the page)
+    files: ['src/**/*.js', 'nodes/**/*.js', 'test/browser/**/*.js'],
     languageOptions: { globals: { ...globals.browser } },
   },
 ];

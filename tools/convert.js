@@ -36,6 +36,17 @@ Options
   --origin X,Y,Z         south-west-bottom corner of cell (0,0,0) (default: from the source)
   --spacing DX,DY,DZ     cell size in metres (default: from the source)
   --name TEXT            dataset name (default: the folder's name)
+
+Buildings (with the volume, or alone: then added to the dataset in --out, or a new
+buildings-only dataset when --out holds none)
+  --buildings FILE       SHP (with .shx, .dbf, optional .prj, .cpg), CityGML 1.0/2.0/3.0
+                         (.gml), CityJSON 1.0/1.1/2.0 (.json) or CityJSONSeq (.jsonl); or
+                         "mask": blocks from the volume's missing voxels standing on the ground
+  --height-field NAME    shapefile field holding the height (default: height, HEIGHT,
+                         AVGHT_M, MEANHEIGHT, H, measuredHeight…, else a storeys field)
+  --height-unit m|ft     unit of that field (default m; ft for names ending in _ft)
+  --storey-height M      metres per storey for a storeys field (default 3)
+  --crs EPSG:CODE        also the CRS of buildings that name none
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
   --help                 this text
@@ -58,6 +69,10 @@ const OPTIONS = {
   origin: { type: 'string' },
   spacing: { type: 'string' },
   name: { type: 'string' },
+  buildings: { type: 'string' },
+  'height-field': { type: 'string' },
+  'height-unit': { type: 'string' },
+  'storey-height': { type: 'string' },
   threads: { type: 'string' },
   quiet: { type: 'boolean', default: false },
   help: { type: 'boolean', default: false },
@@ -110,6 +125,13 @@ export function parseConvertArguments(argv) {
     spacing:
       values.spacing === undefined ? undefined : vector('spacing', values.spacing, (v) => v > 0),
     name: values.name,
+    buildings: values.buildings,
+    heightField: values['height-field'],
+    heightUnit: values['height-unit'] === undefined ? undefined : heightUnit(values['height-unit']),
+    storeyHeight:
+      values['storey-height'] === undefined
+        ? undefined
+        : number('storey-height', values['storey-height'], (v) => v > 0),
     threads:
       values.threads === undefined
         ? undefined
@@ -131,6 +153,12 @@ function vector(flag, text, valid) {
     throw new InputError(`--${flag} ${text}: expected three numbers X,Y,Z`);
   }
   return parts;
+}
+
+function heightUnit(text) {
+  if (text !== 'm' && text !== 'ft')
+    throw new InputError(`--height-unit ${text}: expected m or ft`);
+  return text;
 }
 
 function crs(text) {
@@ -170,9 +198,9 @@ export async function main(argv) {
     });
     bar.done();
     const seconds = (performance.now() - started) / 1000;
-    say(
-      `wrote ${options.out}: ${Object.keys(dataset.variables).join(', ')}, ${dataset.times.length} frame(s) in ${seconds.toFixed(1)} s`,
-    );
+    const parts = [...Object.keys(dataset.variables), ...(dataset.buildings ? ['buildings'] : [])];
+    const frames = dataset.times.length > 0 ? `, ${dataset.times.length} frame(s)` : '';
+    say(`wrote ${options.out}: ${parts.join(', ')}${frames} in ${seconds.toFixed(1)} s`);
     return 0;
   } catch (error) {
     if (error.name === 'InputError') {

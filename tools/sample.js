@@ -31,7 +31,8 @@ const HELP = `Usage: npm run sample -- [--out DIR] [--work DIR] [--frames N] [--
 Writes the synthetic sample district and converts it:
   WORK/buildings.shp (.shx .dbf .prj .cpg)  ${'~'}40 footprints in ${CRS}, field "height" in metres
   WORK/dumps/{temperature,u,v,w}_NNN.txt    EULAG-style dumps "x y z value", -1e34 in buildings
-  OUT/                                      the dataset (npm run convert with --wind u,v,w)
+  OUT/                                      the dataset (npm run convert with --wind u,v,w
+                                            and --buildings WORK/buildings.shp)
 
   --out DIR      dataset folder (default ${SAMPLE_DATASET})
   --work DIR     folder for the generated input (default sample)
@@ -120,6 +121,7 @@ export async function makeSample({
       crs: CRS,
       origin: ORIGIN,
       dt: SECONDS_PER_FRAME,
+      buildings: path.join(work, 'buildings.shp'),
     },
     {
       progress: convertBar.update,

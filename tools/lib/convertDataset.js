@@ -11,6 +11,8 @@ import { WorkerPool } from './workerPool.js';
 import { resolveSource } from './sources.js';
 import { atlasLayout } from '../../src/shared/atlasLayout.js';
 import { OutputFolder } from './OutputFolder.js';
+import { readDatasetJson } from './datasetReader.js';
+import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
 
 const WORKER = new URL('./convertWorker.js', import.meta.url);
 
@@ -31,13 +33,91 @@ const WORKER = new URL('./convertWorker.js', import.meta.url);
  */
 export async function convertDataset(options, hooks = {}) {
   const log = hooks.log ?? (() => {});
+  if (options.variables.length === 0 && !options.buildings) {
+    throw new InputError(
+      'nothing to convert: give at least one --var NAME=SOURCE, or --buildings FILE',
+    );
+  }
+  const previous = existingDataset(options.out);
+  const output = new OutputFolder(options.out);
+  try {
+    let dataset;
+    if (options.variables.length > 0) {
+      dataset = await convertVolume(options, output, hooks);
+      if (!options.buildings && previous?.buildings && sameGrid(previous.grid, dataset.grid)) {
+        // re-converting a volume on the same grid keeps the buildings that were there
+        fs.copyFileSync(
+          path.join(options.out, previous.buildings),
+          output.path(previous.buildings),
+        );
+        dataset.buildings = previous.buildings;
+        log(`buildings: kept ${previous.buildings} of the existing dataset (same grid)`);
+      }
+    } else if (previous) {
+      fs.cpSync(path.resolve(options.out), output.path(), { recursive: true });
+      dataset = previous;
+      if (options.name) dataset.name = options.name;
+    } else {
+      dataset = {
+        format: 'canyon-dataset',
+        version: 1,
+        name: options.name ?? path.basename(path.resolve(options.out)),
+        grid: null,
+        times: [],
+        variables: {},
+      };
+    }
+    if (options.buildings) {
+      const writeJson = () =>
+        fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
+      writeJson(); // the mask reads the volume from the folder being written
+      const { grid, summary } = await convertBuildings(
+        options,
+        {
+          grid: dataset.grid?.dimensions ? dataset.grid : null,
+          datasetFolder: options.buildings === 'mask' ? output.path() : null,
+          outputFile: output.path(BUILDINGS_FILE),
+        },
+        hooks,
+      );
+      if (!dataset.grid) dataset.grid = grid;
+      dataset.buildings = BUILDINGS_FILE;
+      // where the buildings are, in the grid frame, for framing the camera
+      dataset.buildingsExtent = summary.extent;
+    }
+    fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
+    output.commit();
+    return dataset;
+  } catch (error) {
+    output.discard();
+    throw error;
+  }
+}
+
+/** The dataset.json already in a folder, or null. */
+function existingDataset(folder) {
+  try {
+    return readDatasetJson(folder);
+  } catch {
+    return null;
+  }
+}
+
+function sameGrid(a, b) {
+  return (
+    JSON.stringify([a?.dimensions, a?.spacing, a?.origin, a?.crs]) ===
+    JSON.stringify([b?.dimensions, b?.spacing, b?.origin, b?.crs])
+  );
+}
+
+/** The volume part: both passes into `output`; returns the dataset description (not yet written). */
+async function convertVolume(options, output, hooks) {
+  const log = hooks.log ?? (() => {});
   const warn = hooks.warn ?? log;
   const progress = hooks.progress ?? (() => {});
   const ranges = options.ranges ?? {};
   const units = options.units ?? {};
   const wind = options.wind ?? [];
-  if (options.variables.length === 0)
-    throw new InputError('nothing to convert: give at least one --var NAME=SOURCE');
   checkNames(options.variables, wind, ranges, units);
 
   const sources = [];
@@ -54,7 +134,6 @@ export async function convertDataset(options, hooks = {}) {
     }
   }
 
-  const output = new OutputFolder(options.out);
   let pool = null;
   try {
     pool = new WorkerPool(
@@ -224,14 +303,9 @@ export async function convertDataset(options, hooks = {}) {
       sources: Object.fromEntries(sources.map((source) => [source.name, source.label])),
     };
     fs.rmSync(rawFolder, { recursive: true, force: true });
-    fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
-    await pool.close();
-    output.commit();
     return dataset;
-  } catch (error) {
+  } finally {
     await pool?.close();
-    output.discard();
-    throw error;
   }
 }
 

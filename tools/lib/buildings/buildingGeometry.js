@@ -1,0 +1,195 @@
+// Building geometry as triangles: footprints extruded into walls, roofs and floors, and LoD1/LoD2
+// polygons triangulated in their own plane (earcut, holes kept). Every triangle is wound so that
+// its normal points out of the building. Pure functions over plain arrays.
+import earcut from 'earcut';
+
+export const SEMANTICS = ['roof', 'wall', 'ground'];
+
+/** Signed area of a 2D ring [[x, y], …] (positive = counter-clockwise). */
+export function signedArea(ring) {
+  let sum = 0;
+  for (let n = 0, m = ring.length - 1; n < ring.length; m = n++)
+    sum += ring[m][0] * ring[n][1] - ring[n][0] * ring[m][1];
+  return sum / 2;
+}
+
+/** Newell's normal of a 3D ring (not normalised; its length is twice the area). */
+export function newellNormal(ring) {
+  let x = 0;
+  let y = 0;
+  let z = 0;
+  for (let n = 0, m = ring.length - 1; n < ring.length; m = n++) {
+    const [ax, ay, az] = ring[m];
+    const [bx, by, bz] = ring[n];
+    x += (ay - by) * (az + bz);
+    y += (az - bz) * (ax + bx);
+    z += (ax - bx) * (ay + by);
+  }
+  return [x, y, z];
+}
+
+const cross = (a, b) => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
+const subtract = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const length = (a) => Math.hypot(a[0], a[1], a[2]);
+
+/** Drops a repeated closing vertex and consecutive duplicates. */
+export function openRing(ring) {
+  const out = [];
+  for (const point of ring) {
+    const last = out[out.length - 1];
+    if (!last || point.some((value, axis) => Math.abs(value - last[axis]) > 1e-9)) out.push(point);
+  }
+  while (
+    out.length > 1 &&
+    out[0].every((value, axis) => Math.abs(value - out[out.length - 1][axis]) <= 1e-9)
+  )
+    out.pop();
+  return out;
+}
+
+/**
+ * Triangulates a planar 3D polygon [outer, ...holes] in its own plane.
+ * @returns {{ triangles: number[][][], normal: number[], degenerate: boolean, distorted: boolean }}
+ *   triangles wound like the outer ring (normal = its Newell normal, unit length); distorted
+ *   when the triangles' area differs from the polygon's (self-intersection)
+ */
+export function triangulatePolygon(rings) {
+  const clean = rings.map(openRing).filter((ring) => ring.length >= 3);
+  if (clean.length === 0)
+    return { triangles: [], normal: [0, 0, 1], degenerate: true, distorted: false };
+  const newell = newellNormal(clean[0]);
+  const area = length(newell) / 2;
+  if (!(area > 1e-6))
+    return { triangles: [], normal: [0, 0, 1], degenerate: true, distorted: false };
+  const normal = newell.map((value) => value / (2 * area));
+  // project onto the plane of the two axes other than the normal's dominant one
+  const dominant = normal.map(Math.abs).indexOf(Math.max(...normal.map(Math.abs)));
+  const [u, v] = [
+    [1, 2],
+    [2, 0],
+    [0, 1],
+  ][dominant];
+  const flat = [];
+  const holes = [];
+  const points = [];
+  for (const [n, ring] of clean.entries()) {
+    if (n > 0) holes.push(points.length);
+    for (const point of ring) {
+      flat.push(point[u], point[v]);
+      points.push(point);
+    }
+  }
+  const indices = earcut(flat, holes, 2);
+  const triangles = [];
+  let triangulated = 0;
+  for (let n = 0; n < indices.length; n += 3) {
+    let triangle = [points[indices[n]], points[indices[n + 1]], points[indices[n + 2]]];
+    const facing = cross(subtract(triangle[1], triangle[0]), subtract(triangle[2], triangle[0]));
+    if (dot(facing, normal) < 0) triangle = [triangle[0], triangle[2], triangle[1]];
+    triangulated += length(facing) / 2;
+    triangles.push(triangle);
+  }
+  const holeArea = clean.slice(1).reduce((sum, ring) => sum + length(newellNormal(ring)) / 2, 0);
+  const expected = area - holeArea;
+  const distorted =
+    triangles.length === 0 || Math.abs(triangulated - expected) > 0.01 * Math.max(expected, 1e-6);
+  return { triangles, normal, degenerate: false, distorted };
+}
+
+/**
+ * Extrudes a footprint [outer, ...holes] (2D rings) from `base` to `top`.
+ * @returns {{ roof: number[][][], wall: number[][][], ground: number[][][], degenerate: boolean, distorted: boolean }}
+ */
+export function extrudeFootprint(rings, base, top) {
+  const clean = rings.map(openRing).filter((ring) => ring.length >= 3);
+  const result = { roof: [], wall: [], ground: [], degenerate: false, distorted: false };
+  if (clean.length === 0 || !(top > base)) return { ...result, degenerate: true };
+  // outline counter-clockwise, holes clockwise: the inside is then on the left of every edge
+  const oriented = clean.map((ring, n) => {
+    const counterClockwise = signedArea(ring) > 0;
+    return (n === 0) === counterClockwise ? ring : [...ring].reverse();
+  });
+  const roof = triangulatePolygon(oriented.map((ring) => ring.map(([x, y]) => [x, y, top])));
+  if (roof.degenerate) return { ...result, degenerate: true };
+  result.distorted = roof.distorted;
+  result.roof = roof.triangles;
+  result.ground = roof.triangles.map(([a, b, c]) => [a, c, b].map(([x, y]) => [x, y, base]));
+  for (const ring of oriented) {
+    for (let n = 0; n < ring.length; n++) {
+      const [ax, ay] = ring[n];
+      const [bx, by] = ring[(n + 1) % ring.length];
+      const a0 = [ax, ay, base];
+      const b0 = [bx, by, base];
+      const b1 = [bx, by, top];
+      const a1 = [ax, ay, top];
+      result.wall.push([a0, b0, b1], [a0, b1, a1]);
+    }
+  }
+  return result;
+}
+
+/**
+ * Orients and sorts a building's 3D surfaces ({ semantic?, rings }) into roof, wall and ground
+ * triangles. Roofs face up, floors down; walls keep the file's orientation (CityGML's is outward)
+ * unless most of them face into the building, when the file's convention is taken as reversed
+ * (`trustOrientation` skips that test, for geometry made already outward).
+ */
+export function surfaceTriangles(surfaces, { trustOrientation = false } = {}) {
+  const result = { roof: [], wall: [], ground: [], degenerate: 0, distorted: 0 };
+  const faces = [];
+  for (const surface of surfaces) {
+    const polygon = triangulatePolygon(surface.rings);
+    if (polygon.degenerate) {
+      result.degenerate++;
+      continue;
+    }
+    if (polygon.distorted) result.distorted++;
+    const semantic = SEMANTICS.includes(surface.semantic)
+      ? surface.semantic
+      : polygon.normal[2] > 0.7
+        ? 'roof'
+        : polygon.normal[2] < -0.7
+          ? 'ground'
+          : 'wall';
+    faces.push({ semantic, polygon });
+  }
+  const all = faces.flatMap((face) => face.polygon.triangles.flat());
+  const centre = all
+    .reduce((sum, point) => [sum[0] + point[0], sum[1] + point[1], sum[2] + point[2]], [0, 0, 0])
+    .map((value) => value / Math.max(1, all.length));
+  let inward = 0;
+  let outward = 0;
+  for (const face of faces) {
+    if (face.semantic !== 'wall') continue;
+    const points = face.polygon.triangles.flat();
+    const middle = points
+      .reduce((sum, point) => [sum[0] + point[0], sum[1] + point[1], 0], [0, 0, 0])
+      .map((value) => value / points.length);
+    const away = [middle[0] - centre[0], middle[1] - centre[1], 0];
+    if (dot(away, face.polygon.normal) < 0) inward++;
+    else outward++;
+  }
+  const flipWalls = !trustOrientation && inward > outward;
+  for (const { semantic, polygon } of faces) {
+    const flip =
+      semantic === 'roof'
+        ? polygon.normal[2] < 0
+        : semantic === 'ground'
+          ? polygon.normal[2] > 0
+          : flipWalls;
+    for (const [a, b, c] of polygon.triangles) result[semantic].push(flip ? [a, c, b] : [a, b, c]);
+  }
+  return result;
+}
+
+/** The unit normal of a triangle. */
+export function triangleNormal([a, b, c]) {
+  const n = cross(subtract(b, a), subtract(c, a));
+  const l = length(n) || 1;
+  return [n[0] / l, n[1] / l, n[2] / l];
+}

@@ -1,0 +1,226 @@
+// Turns a building source (shapefile, CityGML, CityJSON, or a dataset's mask) into the dataset's
+// buildings.x3d, in the grid's frame: metres east, north and up from the grid origin, in the
+// grid's CRS (reprojected with proj4 when the source has another), so that the page places the
+// buildings and the volume with no Transform between them. Buildings are streamed: read,
+// triangulated and written one at a time.
+import path from 'node:path';
+import { InputError } from '../InputError.js';
+import { extrudeFootprint, surfaceTriangles } from './buildingGeometry.js';
+import { X3dBuildingsWriter } from './x3dBuildingsWriter.js';
+import { isGeographic, projector, utmZoneCrs } from './crs.js';
+import { openShapefileBuildings } from './shapefileSource.js';
+import { openCityGmlBuildings } from './cityGmlSource.js';
+import { openCityJsonBuildings } from './cityJsonSource.js';
+import { openMaskBuildings } from './maskSource.js';
+
+export const BUILDINGS_FILE = 'buildings.x3d';
+
+/** Opens the source `--buildings` names, by its extension. */
+export async function openBuildingSource(file, options, datasetFolder) {
+  if (file === 'mask') {
+    if (!datasetFolder)
+      throw new InputError(
+        '--buildings mask: needs a dataset (with --var, or an existing --out folder)',
+      );
+    return openMaskBuildings(datasetFolder);
+  }
+  if (/\.shp$/i.test(file)) return openShapefileBuildings(file, options);
+  if (/\.(gml|citygml|xml)$/i.test(file)) return openCityGmlBuildings(file);
+  if (/\.(json|jsonl)$/i.test(file)) return openCityJsonBuildings(file);
+  throw new InputError(
+    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, or "mask"`,
+  );
+}
+
+/**
+ * @param {object} options { buildings: file|'mask', heightField, heightUnit, storeyHeight, crs }
+ * @param {{ grid: object|null, datasetFolder: string|null, outputFile: string }} target grid is
+ *   the dataset's (null for a buildings-only dataset, whose frame is then chosen here)
+ * @returns {Promise<{ grid: object, summary: object }>}
+ */
+export async function convertBuildings(options, target, hooks = {}) {
+  const log = hooks.log ?? (() => {});
+  const warn = hooks.warn ?? log;
+  const source = await openBuildingSource(options.buildings, options, target.datasetFolder);
+  const label = options.buildings === 'mask' ? source.format : path.basename(options.buildings);
+  log(`buildings: ${label}: ${source.choice}`);
+  const summary = {
+    buildings: 0,
+    parts: 0,
+    outside: 0,
+    degenerate: 0,
+    distorted: 0,
+    triangles: 0,
+    shapes: 0,
+  };
+  let writer = null;
+  let transform = null;
+  let grid = target.grid;
+  let sourceCrs = null;
+  const started = performance.now();
+
+  /** Fixes the frame once the first building is read (CityGML names its CRS as it goes). */
+  const setUp = (first) => {
+    sourceCrs = source.crs ?? options.crs ?? null;
+    if (source.gridFrame) {
+      transform = (point) => point;
+    } else if (grid) {
+      if (!sourceCrs && grid.crs) {
+        throw new InputError(
+          `${options.buildings}: the buildings name no CRS and the dataset is in ${grid.crs}; give --crs EPSG:CODE for the buildings`,
+        );
+      }
+      if (sourceCrs && !grid.crs) {
+        throw new InputError(
+          `${options.buildings}: the buildings are in ${String(sourceCrs).slice(0, 40)} but the dataset has no CRS; georeference the volume with --crs and --origin`,
+        );
+      }
+      const project = projector(sourceCrs, grid.crs);
+      const [ox, oy, oz] = grid.origin;
+      transform = (point) => {
+        const [x, y] = project(point);
+        return [x - ox, y - oy, (point[2] ?? 0) - oz];
+      };
+      if (sourceCrs && sourceCrs !== grid.crs)
+        log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${grid.crs}`);
+    } else {
+      // a buildings-only dataset: a metric CRS (UTM for degrees), origin near the buildings
+      const targetCrs =
+        sourceCrs && isGeographic(sourceCrs) ? utmZoneCrs(...firstPoint(first)) : sourceCrs;
+      const project = projector(sourceCrs, targetCrs);
+      const corner = source.extent
+        ? project([source.extent[0], source.extent[1]])
+        : project(firstPoint(first));
+      const origin = [
+        Math.floor(corner[0]),
+        Math.floor(corner[1]),
+        source.extent ? Math.floor(source.extent[2]) : 0,
+      ];
+      grid = {
+        dimensions: null,
+        spacing: null,
+        origin,
+        crs: targetCrs && /^EPSG:\d+$/.test(targetCrs) ? targetCrs : targetCrs ? 'WKT' : null,
+      };
+      transform = (point) => {
+        const [x, y] = project(point);
+        return [x - origin[0], y - origin[1], (point[2] ?? 0) - origin[2]];
+      };
+      if (targetCrs !== sourceCrs)
+        log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${targetCrs}`);
+    }
+    writer = new X3dBuildingsWriter(target.outputFile, {
+      crs: grid.crs,
+      origin: grid.origin,
+      source: label,
+    });
+  };
+
+  const extent = grid?.dimensions ? grid.dimensions.map((n, a) => n * grid.spacing[a]) : null;
+  try {
+    for await (const building of source.buildings()) {
+      if (!writer) setUp(building);
+      let triangles;
+      if (building.footprint) {
+        const { base } = building.footprint;
+        const polygons = building.footprint.polygons.map((rings) =>
+          rings.map((ring) => ring.map((point) => transform([point[0], point[1], base]))),
+        );
+        const z0 = polygons[0][0][0][2];
+        triangles = { roof: [], wall: [], ground: [] };
+        for (const rings of polygons) {
+          const part = extrudeFootprint(rings, z0, z0 + building.height);
+          if (part.degenerate) summary.degenerate++;
+          if (part.distorted) summary.distorted++;
+          for (const semantic of ['roof', 'wall', 'ground'])
+            triangles[semantic].push(...part[semantic]);
+        }
+      } else {
+        const surfaces = building.surfaces.map((surface) => ({
+          semantic: surface.semantic,
+          rings: surface.rings.map((ring) => ring.map(transform)),
+        }));
+        triangles = surfaceTriangles(surfaces, { trustOrientation: building.oriented });
+        summary.degenerate += triangles.degenerate;
+        summary.distorted += triangles.distorted;
+      }
+      if (extent && !overlaps(triangles, extent)) {
+        summary.outside++;
+        continue;
+      }
+      const height = building.height ?? heightOf(triangles);
+      if (writer.add({ id: building.id, height }, triangles)) {
+        summary.buildings++;
+        summary.parts += building.parts ?? 0;
+      }
+    }
+    if (!writer)
+      throw new InputError(
+        `${options.buildings}: no buildings to convert${describeSkipped(source.skipped)}`,
+      );
+    if (summary.buildings === 0)
+      throw new InputError(
+        `${options.buildings}: none of the buildings lies on the grid (${summary.outside} outside it); check the CRS and --origin`,
+      );
+    Object.assign(summary, writer.finish());
+  } catch (error) {
+    writer?.discard();
+    throw error;
+  }
+  const seconds = (performance.now() - started) / 1000;
+  log(
+    `buildings: ${summary.buildings} buildings${summary.parts ? ` (${summary.parts} parts)` : ''}, ${summary.triangles} triangles in ${summary.shapes} shapes, ${seconds.toFixed(2)} s`,
+  );
+  for (const [reason, count] of Object.entries(source.skipped))
+    warn(`warning: buildings: skipped ${count} ${reason}`);
+  if (summary.outside)
+    warn(
+      `warning: buildings: ${summary.outside} building(s) lie outside the grid and were left out`,
+    );
+  if (summary.degenerate)
+    warn(`warning: buildings: ${summary.degenerate} degenerate polygon(s) (no area) left out`);
+  if (summary.distorted)
+    warn(
+      `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
+    );
+  return { grid, summary: { ...summary, seconds, crs: sourceCrs } };
+}
+
+function firstPoint(building) {
+  const point = building.footprint
+    ? building.footprint.polygons[0][0][0]
+    : building.surfaces[0].rings[0][0];
+  return [point[0], point[1]];
+}
+
+function overlaps(triangles, extent) {
+  for (const list of Object.values(triangles)) {
+    if (!Array.isArray(list)) continue;
+    for (const triangle of list) {
+      for (const [x, y] of triangle)
+        if (x >= 0 && y >= 0 && x <= extent[0] && y <= extent[1]) return true;
+    }
+  }
+  return false;
+}
+
+function heightOf(triangles) {
+  let low = Infinity;
+  let high = -Infinity;
+  for (const list of [triangles.roof, triangles.wall, triangles.ground]) {
+    for (const triangle of list) {
+      for (const point of triangle) {
+        low = Math.min(low, point[2]);
+        high = Math.max(high, point[2]);
+      }
+    }
+  }
+  return Number.isFinite(low) ? high - low : 0;
+}
+
+function describeSkipped(skipped) {
+  const entries = Object.entries(skipped);
+  return entries.length
+    ? ` (skipped: ${entries.map(([reason, count]) => `${count} ${reason}`).join(', ')})`
+    : '';
+}

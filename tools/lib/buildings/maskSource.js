@@ -1,0 +1,203 @@
+// Buildings from a dataset's own missing-value mask, for data with no footprints (the seed
+// paper's Madrid slices): columns of missing voxels standing on the ground become blocks. Equal
+// heights are merged into rectangles for the roofs, and walls are only made where the height
+// changes, merged along runs, so the mesh is compact (not one box per voxel). Coordinates are in
+// the grid's own frame (metres from its origin).
+import { readDatasetJson, readFrameCodes } from '../datasetReader.js';
+import { InputError } from '../InputError.js';
+
+/** Column heights (in voxels) of missing voxels standing on the ground, voxel order i + nx * j. */
+export function columnHeights(codes, dimensions, channels = 1) {
+  const [nx, ny, nz] = dimensions;
+  const heights = new Uint16Array(nx * ny);
+  let floating = 0;
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      let k = 0;
+      const missing = (level) => {
+        const p = (i + nx * (j + ny * level)) * channels;
+        for (let c = 0; c < channels; c++) if (codes[p + c] !== 0) return false;
+        return true;
+      };
+      while (k < nz && missing(k)) k++;
+      heights[i + nx * j] = k;
+      for (let above = k + 1; above < nz; above++) if (missing(above)) floating++;
+    }
+  }
+  return { heights, floating };
+}
+
+/**
+ * Blocks from a height map: one building per 4-connected group of columns, roofs as maximal
+ * rectangles of equal height, walls where the height drops, merged along each run.
+ * @returns {{ id: string, height: number, surfaces: { semantic: string, rings: number[][][] }[] }[]}
+ */
+export function blocksFromHeights(heights, nx, ny, spacing) {
+  const [dx, dy, dz] = spacing;
+  const label = new Int32Array(nx * ny).fill(-1);
+  const blocks = [];
+  const at = (i, j) => (i < 0 || j < 0 || i >= nx || j >= ny ? 0 : heights[i + nx * j]);
+  for (let start = 0; start < nx * ny; start++) {
+    if (heights[start] === 0 || label[start] >= 0) continue;
+    const id = blocks.length;
+    const queue = [start];
+    label[start] = id;
+    let top = 0;
+    const cells = [];
+    while (queue.length > 0) {
+      const cell = queue.pop();
+      cells.push(cell);
+      top = Math.max(top, heights[cell]);
+      const i = cell % nx;
+      const j = (cell - i) / nx;
+      for (const [a, b] of [
+        [i + 1, j],
+        [i - 1, j],
+        [i, j + 1],
+        [i, j - 1],
+      ]) {
+        if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+        const next = a + nx * b;
+        if (heights[next] > 0 && label[next] < 0) {
+          label[next] = id;
+          queue.push(next);
+        }
+      }
+    }
+    blocks.push({ id: `block-${id + 1}`, height: top * dz, cells, surfaces: [] });
+  }
+  // roofs: greedy rectangles of equal height inside one block
+  const used = new Uint8Array(nx * ny);
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const cell = i + nx * j;
+      const h = heights[cell];
+      if (h === 0 || used[cell]) continue;
+      let i1 = i;
+      while (i1 + 1 < nx && heights[i1 + 1 + nx * j] === h && !used[i1 + 1 + nx * j]) i1++;
+      let j1 = j;
+      grow: while (j1 + 1 < ny) {
+        for (let a = i; a <= i1; a++)
+          if (heights[a + nx * (j1 + 1)] !== h || used[a + nx * (j1 + 1)]) break grow;
+        j1++;
+      }
+      for (let b = j; b <= j1; b++) for (let a = i; a <= i1; a++) used[a + nx * b] = 1;
+      const z = h * dz;
+      blocks[label[cell]].surfaces.push({
+        semantic: 'roof',
+        rings: [
+          [
+            [i * dx, j * dy, z],
+            [(i1 + 1) * dx, j * dy, z],
+            [(i1 + 1) * dx, (j1 + 1) * dy, z],
+            [i * dx, (j1 + 1) * dy, z],
+          ],
+        ],
+      });
+    }
+  }
+  // walls: across each cell edge where the height drops, merged along the edge's line
+  const wall = (block, a, b, low, high) => {
+    const [ax, ay] = a;
+    const [bx, by] = b;
+    blocks[block].surfaces.push({
+      semantic: 'wall',
+      rings: [
+        [
+          [ax, ay, low * dz],
+          [bx, by, low * dz],
+          [bx, by, high * dz],
+          [ax, ay, high * dz],
+        ],
+      ],
+    });
+  };
+  // faces looking east (+x) and west (-x): lines x = const, runs along j
+  for (const side of [1, -1]) {
+    for (let i = 0; i < nx; i++) {
+      let run = null;
+      const close = () => {
+        if (!run) return;
+        const x = (side > 0 ? i + 1 : i) * dx;
+        // outward normal +x: walk south to north seen from the east is (x, j0) -> (x, j1)
+        if (side > 0) wall(run.block, [x, run.j0 * dy], [x, (run.j1 + 1) * dy], run.low, run.high);
+        else wall(run.block, [x, (run.j1 + 1) * dy], [x, run.j0 * dy], run.low, run.high);
+        run = null;
+      };
+      for (let j = 0; j < ny; j++) {
+        const h = at(i, j);
+        const low = at(i + side, j);
+        const block = label[i + nx * j];
+        if (h > low) {
+          if (run && run.block === block && run.low === low && run.high === h && run.j1 === j - 1)
+            run.j1 = j;
+          else {
+            close();
+            run = { block, low, high: h, j0: j, j1: j };
+          }
+        } else close();
+      }
+      close();
+    }
+  }
+  // faces looking north (+y) and south (-y): lines y = const, runs along i
+  for (const side of [1, -1]) {
+    for (let j = 0; j < ny; j++) {
+      let run = null;
+      const close = () => {
+        if (!run) return;
+        const y = (side > 0 ? j + 1 : j) * dy;
+        if (side > 0) wall(run.block, [(run.i1 + 1) * dx, y], [run.i0 * dx, y], run.low, run.high);
+        else wall(run.block, [run.i0 * dx, y], [(run.i1 + 1) * dx, y], run.low, run.high);
+        run = null;
+      };
+      for (let i = 0; i < nx; i++) {
+        const h = at(i, j);
+        const low = at(i, j + side);
+        const block = label[i + nx * j];
+        if (h > low) {
+          if (run && run.block === block && run.low === low && run.high === h && run.i1 === i - 1)
+            run.i1 = i;
+          else {
+            close();
+            run = { block, low, high: h, i0: i, i1: i };
+          }
+        } else close();
+      }
+      close();
+    }
+  }
+  return blocks.map(({ id, height, surfaces }) => ({ id, height, surfaces, oriented: true }));
+}
+
+/** The mask source for `--buildings mask` on a dataset folder. */
+export async function openMaskBuildings(folder) {
+  const dataset = readDatasetJson(folder);
+  const [name, variable] = Object.entries(dataset.variables ?? {})[0] ?? [];
+  if (!name)
+    throw new InputError(
+      `${folder}: --buildings mask needs a volume in the dataset; convert one with --var first (or together)`,
+    );
+  const codes = readFrameCodes(folder, dataset, name, 0);
+  const { heights, floating } = columnHeights(
+    codes,
+    dataset.grid.dimensions,
+    variable.kind === 'vector' ? 3 : 1,
+  );
+  const [nx, ny] = dataset.grid.dimensions;
+  const skipped =
+    floating > 0
+      ? { [`missing voxels not standing on the ground (not taken as buildings)`]: floating }
+      : {};
+  return {
+    format: `mask of ${name}`,
+    crs: dataset.grid.crs,
+    gridFrame: true,
+    extent: null,
+    skipped,
+    choice: `blocks from the missing voxels of ${name} (frame 0) standing on the ground`,
+    async *buildings() {
+      yield* blocksFromHeights(heights, nx, ny, dataset.grid.spacing);
+    },
+  };
+}

@@ -1,0 +1,157 @@
+// Streams buildings into a compact X3D file: per surface kind (roof, wall, ground) one Shape with
+// an IndexedTriangleSet, welded vertices and per-vertex normals, started anew every 65 000
+// vertices (so memory stays bounded and every mesh fits 16-bit indices). Each Shape carries the
+// ids, heights and first triangle of its buildings as metadata, for picking.
+import fs from 'node:fs';
+import { triangleNormal } from './buildingGeometry.js';
+
+const MAX_VERTICES = 65000;
+export const SURFACE_COLOURS = {
+  roof: '0.72 0.34 0.26',
+  wall: '0.86 0.84 0.8',
+  ground: '0.4 0.4 0.4',
+};
+
+class MeshChunk {
+  constructor() {
+    this.positions = [];
+    this.normals = [];
+    this.indices = [];
+    this.weld = new Map();
+    this.buildings = [];
+  }
+
+  get vertexCount() {
+    return this.positions.length / 3;
+  }
+
+  vertex(point, normal) {
+    const key = `${point[0].toFixed(3)},${point[1].toFixed(3)},${point[2].toFixed(3)},${normal[0].toFixed(2)},${normal[1].toFixed(2)},${normal[2].toFixed(2)}`;
+    let index = this.weld.get(key);
+    if (index === undefined) {
+      index = this.vertexCount;
+      this.weld.set(key, index);
+      this.positions.push(point[0], point[1], point[2]);
+      this.normals.push(normal[0], normal[1], normal[2]);
+    }
+    return index;
+  }
+
+  add(building, triangles) {
+    this.buildings.push({
+      id: building.id,
+      height: building.height,
+      firstTriangle: this.indices.length / 3,
+    });
+    for (const triangle of triangles) {
+      const normal = triangleNormal(triangle);
+      for (const point of triangle) this.indices.push(this.vertex(point, normal));
+    }
+  }
+}
+
+const escapeAttribute = (text) => String(text).replace(/[<&']/g, (c) => `&#${c.charCodeAt(0)};`);
+
+const number = (value, digits) => {
+  const text = value.toFixed(digits);
+  return text.includes('.') ? text.replace(/\.?0+$/, '') || '0' : text;
+};
+
+export class X3dBuildingsWriter {
+  /**
+   * @param {string} file
+   * @param {{ crs: string|null, origin: number[], source: string }} frame written into the header
+   */
+  constructor(file, frame) {
+    this.file = file;
+    this.partial = `${file}.partial`;
+    this.fd = fs.openSync(this.partial, 'w');
+    this.chunks = {};
+    this.shapes = 0;
+    this.triangles = 0;
+    this.buildings = 0;
+    this.extent = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+    this.write(
+      `<?xml version="1.0" encoding="UTF-8"?>\n` +
+        `<X3D profile='Interchange' version='3.3'>\n<head>\n` +
+        `<meta name='generator' content='Canyon npm run convert'/>\n` +
+        `<meta name='canyon:frame' content='metres east, north, up from the grid origin'/>\n` +
+        `<meta name='canyon:crs' content='${escapeAttribute(frame.crs ?? 'local')}'/>\n` +
+        `<meta name='canyon:origin' content='${frame.origin.join(' ')}'/>\n` +
+        `<meta name='canyon:source' content='${escapeAttribute(frame.source)}'/>\n` +
+        `</head>\n<Scene>\n<Group DEF='buildings'>\n`,
+    );
+  }
+
+  write(text) {
+    fs.writeSync(this.fd, text);
+  }
+
+  /** Adds one building: { id, height } and its triangles by surface kind (local coordinates). */
+  add(building, triangles) {
+    let any = false;
+    for (const semantic of Object.keys(SURFACE_COLOURS)) {
+      const list = triangles[semantic];
+      if (!list || list.length === 0) continue;
+      any = true;
+      let chunk = this.chunks[semantic];
+      if (chunk && chunk.vertexCount + 3 * list.length > MAX_VERTICES) {
+        this.flush(semantic);
+        chunk = null;
+      }
+      chunk ??= this.chunks[semantic] = new MeshChunk();
+      chunk.add(building, list);
+      this.triangles += list.length;
+      for (const triangle of list) {
+        for (const point of triangle) {
+          for (let axis = 0; axis < 3; axis++) {
+            if (point[axis] < this.extent[axis]) this.extent[axis] = point[axis];
+            if (point[axis] > this.extent[axis + 3]) this.extent[axis + 3] = point[axis];
+          }
+        }
+      }
+    }
+    if (any) this.buildings++;
+    return any;
+  }
+
+  flush(semantic) {
+    const chunk = this.chunks[semantic];
+    if (!chunk || chunk.indices.length === 0) return;
+    const name = `${semantic}-${this.shapes++}`;
+    const ids = chunk.buildings.map((b) => `"${String(b.id).replace(/["\\]/g, '')}"`).join(' ');
+    this.write(
+      `<Shape DEF='${name}'>\n` +
+        `<MetadataSet name='canyon:buildings' containerField='metadata'>` +
+        `<MetadataString name='id' value='${escapeAttribute(ids)}' containerField='value'></MetadataString>` +
+        `<MetadataFloat name='height' value='${chunk.buildings.map((b) => number(b.height ?? 0, 2)).join(' ')}' containerField='value'></MetadataFloat>` +
+        `<MetadataInteger name='firstTriangle' value='${chunk.buildings.map((b) => b.firstTriangle).join(' ')}' containerField='value'></MetadataInteger>` +
+        `</MetadataSet>\n` +
+        `<Appearance><Material diffuseColor='${SURFACE_COLOURS[semantic]}'></Material></Appearance>\n` +
+        `<IndexedTriangleSet solid='false' normalPerVertex='true' index='${chunk.indices.join(' ')}'>\n` +
+        `<Coordinate point='${chunk.positions.map((v) => number(v, 2)).join(' ')}'></Coordinate>\n` +
+        `<Normal vector='${chunk.normals.map((v) => number(v, 3)).join(' ')}'></Normal>\n` +
+        `</IndexedTriangleSet>\n</Shape>\n`,
+    );
+    this.chunks[semantic] = null;
+  }
+
+  /** Writes what is left and renames the file into place. */
+  finish() {
+    for (const semantic of Object.keys(SURFACE_COLOURS)) this.flush(semantic);
+    this.write(`</Group>\n</Scene>\n</X3D>\n`);
+    fs.closeSync(this.fd);
+    fs.renameSync(this.partial, this.file);
+    const extent = this.extent.map((value) => Math.round(value * 100) / 100);
+    return { shapes: this.shapes, triangles: this.triangles, buildings: this.buildings, extent };
+  }
+
+  discard() {
+    try {
+      fs.closeSync(this.fd);
+    } catch {
+      // already closed
+    }
+    fs.rmSync(this.partial, { force: true });
+  }
+}
