@@ -1,11 +1,12 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
-// default, one JSON line per part with --json. Parts: convert.
+// default, one JSON line per part with --json. Parts: convert, buildings.
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
+import { buildingsBench } from './bench/buildingsBench.js';
 
-const PARTS = { convert: convertBench };
+const PARTS = { convert: convertBench, buildings: buildingsBench };
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
@@ -26,7 +27,16 @@ for (const part of chosen) {
   const result = await PARTS[part]();
   if (values.json) process.stdout.write(`${JSON.stringify({ ...result, machine })}\n`);
   else {
-    const rows = Object.entries(result).filter(([key]) => key !== 'part');
+    const rows = Object.entries(result)
+      .filter(([key]) => key !== 'part')
+      .map(([key, value]) => [
+        key,
+        typeof value === 'object'
+          ? Object.entries(value)
+              .map(([k, v]) => `${k} ${v}`)
+              .join(', ')
+          : value,
+      ]);
     const width = Math.max(...rows.map(([key]) => key.length));
     process.stdout.write(
       `${part}\n${rows.map(([key, value]) => `  ${key.padEnd(width)}  ${value}`).join('\n')}\n\n`,

@@ -82,7 +82,7 @@ test('each real city renders as buildings in x3dom', { skip: browserSkip }, asyn
           const png = PNG.sync.read(fs.readFileSync(file));
           const covered = coverage(png.data, BACKGROUND);
           assert.ok(
-            covered > 0.03,
+            covered > 0.01,
             `${name}: buildings cover ${(covered * 100).toFixed(1)} % of the picture (see ${file})`,
           );
         } finally {

@@ -8,6 +8,7 @@ import { generateDistrict, rasterizeDistrict } from '../../tools/sample/district
 import { readDatasetJson, readFrameCodes } from '../../tools/lib/datasetReader.js';
 import { decodeValue } from '../../src/shared/valueEncoding.js';
 import { temporaryFolder } from '../helpers/temporary.js';
+import { readBuildingsX3d } from '../helpers/x3dBuildings.js';
 
 const folder = temporaryFolder();
 const out = path.join(folder, 'dataset');
@@ -33,6 +34,17 @@ test('the sample district: a shapefile, dumps converted by the converter, plausi
       false,
       'the dumps are removed after converting',
     );
+  });
+
+  await t.test('the buildings are in the dataset, in the grid frame, one per footprint', () => {
+    assert.equal(dataset.buildings, 'buildings.x3d');
+    const { ids, heights } = readBuildingsX3d(path.join(out, 'buildings.x3d'));
+    const district = generateDistrict({ size: [1000, 1000, 100], seed: 20121 });
+    assert.equal(ids.size, district.length);
+    for (const building of district)
+      assert.equal(heights.get(String(building.id)), building.height);
+    const [x0, y0, z0, x1, y1] = dataset.buildingsExtent;
+    assert.ok(x0 > 0 && y0 > 0 && z0 === 0 && x1 < 1000 && y1 < 1000);
   });
 
   await t.test('about 40 buildings with heights, in the grid CRS', async () => {

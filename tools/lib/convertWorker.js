@@ -3,13 +3,12 @@
 // pack the atlas and write its PNG. Buffers are kept from task to task, so a worker's memory
 // stays flat however many frames it converts.
 import fs from 'node:fs';
-import v8 from 'node:v8';
-import vm from 'node:vm';
 import { parentPort } from 'node:worker_threads';
 import { readFrame } from './sources.js';
 import { encodeScalarField, encodeVectorField } from '../../src/shared/valueEncoding.js';
 import { packAtlas } from '../../src/shared/atlasLayout.js';
 import { writePng } from './pngFile.js';
+import { collectGarbage } from './collectGarbage.js';
 
 const reused = new Map();
 /** A typed array of `length` kept under `key` for the next task that needs the same. */
@@ -58,14 +57,10 @@ function encode({ rawFiles, kind, range, layout, pngFile }) {
   return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
 }
 
-// V8 frees a frame's short-lived buffers (PNG filtering and deflate, mostly) only when external
-// memory has grown by tens of megabytes; collecting after each frame keeps a worker's peak flat.
-v8.setFlagsFromString('--expose-gc');
-const collectGarbage = vm.runInNewContext('gc');
-
 parentPort.on('message', async (task) => {
   try {
     const result = task.type === 'read' ? await read(task) : encode(task);
+    // a frame's PNG buffers would otherwise linger: collecting keeps the worker's peak flat
     if (task.type === 'encode') collectGarbage();
     parentPort.postMessage({ result });
   } catch (error) {

@@ -64,6 +64,15 @@ export function crsFromPrj(wkt) {
   const authority = /AUTHORITY\["EPSG","(\d+)"\]\]$/.exec(text);
   if (authority) return `EPSG:${authority[1]}`;
   if (/^GEOGCS\[/i.test(text) && /WGS[_ ]?(19)?84/i.test(text)) return 'EPSG:4326';
+  // ESRI .prj files name their system instead of citing its code
+  const name = /^PROJCS\["([^"]+)"/i.exec(text)?.[1] ?? '';
+  let match;
+  if ((match = /^ETRS_?(19)?89_UTM_Zone_(\d+)N$/i.exec(name)))
+    return `EPSG:${25800 + Number(match[2])}`;
+  if ((match = /^WGS_?(19)?84_UTM_Zone_(\d+)([NS])$/i.exec(name)))
+    return `EPSG:${(match[3].toUpperCase() === 'N' ? 32600 : 32700) + Number(match[2])}`;
+  if ((match = /^NAD_?(19)?83_UTM_Zone_(\d+)N$/i.exec(name)))
+    return `EPSG:${26900 + Number(match[2])}`;
   return text;
 }
 

@@ -4,6 +4,7 @@
 // ids, heights and first triangle of its buildings as metadata, for picking.
 import fs from 'node:fs';
 import { triangleNormal } from './buildingGeometry.js';
+import { collectGarbage } from '../collectGarbage.js';
 
 const MAX_VERTICES = 65000;
 export const SURFACE_COLOURS = {
@@ -134,6 +135,8 @@ export class X3dBuildingsWriter {
         `</IndexedTriangleSet>\n</Shape>\n`,
     );
     this.chunks[semantic] = null;
+    // the chunk's arrays and text are garbage now: free them before the next chunk grows
+    collectGarbage();
   }
 
   /** Writes what is left and renames the file into place. */
