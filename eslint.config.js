@@ -21,6 +21,6 @@ export default [
   {
     // browser code, and browser tests (their page.evaluate callbacks run in the page)
     files: ['src/**/*.js', 'nodes/**/*.js', 'test/browser/**/*.js'],
-    languageOptions: { globals: { ...globals.browser } },
+    languageOptions: { globals: { ...globals.browser, defineClass: 'readonly' } },
   },
 ];

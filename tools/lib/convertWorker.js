@@ -53,7 +53,10 @@ function encode({ rawFiles, kind, range, layout, pngFile }) {
     channels,
     scratch(`image${channels}`, Uint8Array, layout.width * layout.height * channels),
   );
-  const bytes = writePng(pngFile, image, layout.width, layout.height, channels);
+  // the layout travels in the PNG too, for markup that names only the image (Figure 2)
+  const bytes = writePng(pngFile, image, layout.width, layout.height, channels, {
+    'canyon:atlas': JSON.stringify(layout),
+  });
   return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
 }
 

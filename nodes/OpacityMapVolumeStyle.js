@@ -1,0 +1,47 @@
+// OpacityMapVolumeStyle: colour and opacity of each voxel from a transfer function image (N × 1
+// RGBA, given as an ImageTexture in containerField transferFunction), scaled by opacityFactor
+// and brightened by lightFactor, over the window of codes windowRange (default 0 255). With no
+// transfer function: a linear ramp, the voxel value as both grey and opacity (the X3D rule).
+// A table set from script (setTransferFunction) replaces the image.
+export function defineOpacityMapVolumeStyle(x3dom) {
+  return defineClass(
+    x3dom.nodeTypes.X3DNode,
+    function OpacityMapVolumeStyle(context) {
+      x3dom.nodeTypes.OpacityMapVolumeStyle.superClass.call(this, context);
+      this.addField_SFNode('transferFunction', x3dom.nodeTypes.X3DTextureNode);
+      this.addField_SFFloat(context, 'opacityFactor', 1);
+      this.addField_SFFloat(context, 'lightFactor', 1);
+      this.addField_SFVec2f(context, 'windowRange', 0, 255);
+      this.addField_SFBool(context, 'enabled', true);
+      this._table = null;
+      this._revision = 0;
+    },
+    {
+      fieldChanged() {
+        this._revision++;
+        this._nameSpace?.doc && (this._nameSpace.doc.needRender = true);
+      },
+      /** Sets the transfer function from 256 RGBA entries (bytes), shown in the next frame. */
+      setTransferFunction(table) {
+        if (!(table instanceof Uint8Array) || table.length !== 1024)
+          throw new TypeError('a transfer function is 256 RGBA bytes (a Uint8Array of 1024)');
+        this._table = table;
+        this.fieldChanged('transferFunction');
+      },
+      /** The style as plain data for the renderer. */
+      describeStyle() {
+        const texture = this._cf.transferFunction.node;
+        const url = texture?._vf.url?.[0] ? texture._nameSpace.getURL(texture._vf.url[0]) : null;
+        return {
+          kind: 'opacityMap',
+          transferFunctionUrl: this._table ? null : url,
+          table: this._table,
+          opacityFactor: this._vf.opacityFactor,
+          lightFactor: this._vf.lightFactor,
+          window: [this._vf.windowRange.x, this._vf.windowRange.y],
+          revision: this._revision,
+        };
+      },
+    },
+  );
+}

@@ -1,0 +1,95 @@
+// VolumeData: a box of `dimensions` (local units, centred on the origin, slices along local z
+// with slice 0 at -z, as X3DOM) filled by its `voxels` atlas and drawn with its `renderStyle`.
+// The atlas is an ImageTextureAtlas, or an ImageTexture with the atlas fields given here (the
+// seed paper's Figure 2), or, when none are given, the layout the converter wrote into the PNG.
+// The node parses and checks its fields and hands the renderer a plain description; it owns no
+// GL code. Script API: setFrames(urls), setFrame(index, blend), setSampleDistance(voxels).
+export const VOLUMES = new Set();
+
+export function defineVolumeData(x3dom) {
+  return defineClass(
+    x3dom.nodeTypes.X3DChildNode,
+    function VolumeData(context) {
+      x3dom.nodeTypes.VolumeData.superClass.call(this, context);
+      this.addField_SFVec3f(context, 'dimensions', 1, 1, 1);
+      this.addField_SFNode('voxels', x3dom.nodeTypes.X3DTextureNode);
+      this.addField_SFNode('renderStyle', x3dom.nodeTypes.X3DNode);
+      this.addField_SFBool(context, 'allowViewpointInside', true);
+      this.addField_SFFloat(context, 'sampleDistance', 0.5);
+      this.addField_SFInt32(context, 'numberOfSlices', 0);
+      this.addField_SFInt32(context, 'slicesOverX', 0);
+      this.addField_SFInt32(context, 'slicesOverY', 0);
+      this.addField_SFBool(context, 'render', true);
+      this._frames = null;
+      this._frame = 0;
+      this._blend = 0;
+      VOLUMES.add(this);
+    },
+    {
+      nodeChanged() {
+        VOLUMES.add(this);
+      },
+      parentRemoved() {
+        if (this._parentNodes.length === 0) VOLUMES.delete(this);
+      },
+      fieldChanged() {
+        if (this._nameSpace?.doc) this._nameSpace.doc.needRender = true;
+      },
+      /** Preloadable frames: atlas URLs (relative to the page) sharing this node's layout. */
+      setFrames(urls) {
+        this._frames = urls.map((url) => this._nameSpace.getURL(url));
+        this.setFrame(0, 0);
+      },
+      /** Shows frame `index`, blended by `blend` (0..1) toward the next one; no shader recompile. */
+      setFrame(index, blend = 0) {
+        this._frame = index;
+        this._blend = Math.min(1, Math.max(0, blend));
+        this.fieldChanged('frame');
+      },
+      setSampleDistance(voxels) {
+        if (!(voxels > 0))
+          throw new RangeError('the sample distance is a positive number of voxels');
+        this._vf.sampleDistance = voxels;
+        this.fieldChanged('sampleDistance');
+      },
+      /** The volume as plain data for the renderer. */
+      describeVolume() {
+        const voxels = this._cf.voxels.node;
+        const given = voxels?.describeAtlas?.() ?? {
+          url: voxels?._vf.url?.[0] ? voxels._nameSpace.getURL(voxels._vf.url[0]) : null,
+          numberOfSlices: this._vf.numberOfSlices,
+          slicesOverX: this._vf.slicesOverX,
+          slicesOverY: this._vf.slicesOverY,
+        };
+        const frames = this._frames ?? (given.url ? [given.url] : []);
+        const index = Math.min(this._frame, Math.max(0, frames.length - 1));
+        const style = this._cf.renderStyle.node?.describeStyle?.() ?? {
+          kind: 'opacityMap',
+          transferFunctionUrl: null,
+          table: null,
+          opacityFactor: 1,
+          lightFactor: 1,
+          window: [0, 255],
+          revision: 0,
+        };
+        const d = this._vf.dimensions;
+        return {
+          render: this._vf.render,
+          boxSize: [d.x, d.y, d.z],
+          atlas: {
+            numberOfSlices: given.numberOfSlices,
+            slicesOverX: given.slicesOverX,
+            slicesOverY: given.slicesOverY,
+          },
+          url: frames[index] ?? null,
+          nextUrl: frames[Math.min(index + 1, frames.length - 1)] ?? null,
+          prefetch: frames.slice(index + 2, index + 4),
+          blend: this._blend,
+          sampleDistance: this._vf.sampleDistance,
+          allowViewpointInside: this._vf.allowViewpointInside,
+          style,
+        };
+      },
+    },
+  );
+}

@@ -1,0 +1,18 @@
+// Registers Canyon's X3DOM nodes on the x3dom core build (which has no VolumeRendering
+// component, so nothing collides; ImageTextureAtlas replaces the core's texture of that name).
+// Base types first, then the nodes that refer to them.
+import { defineImageTextureAtlas } from './ImageTextureAtlas.js';
+import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
+import { defineVolumeData } from './VolumeData.js';
+
+export { VOLUMES } from './VolumeData.js';
+
+export function registerCanyonNodes(x3dom) {
+  x3dom.registerNodeType('ImageTextureAtlas', 'Texturing', defineImageTextureAtlas(x3dom));
+  x3dom.registerNodeType(
+    'OpacityMapVolumeStyle',
+    'VolumeRendering',
+    defineOpacityMapVolumeStyle(x3dom),
+  );
+  x3dom.registerNodeType('VolumeData', 'VolumeRendering', defineVolumeData(x3dom));
+}

@@ -1,0 +1,10 @@
+// Canyon for any page: load x3dom.js, then this; <VolumeData>, <ImageTextureAtlas> and
+// <OpacityMapVolumeStyle> markup then renders as hybrid volumes (npm run build bundles both
+// into dist/canyon.js).
+import { registerCanyonNodes } from '../nodes/index.js';
+import { installHybridRenderer } from './render/HybridRenderer.js';
+
+const x3dom = globalThis.x3dom;
+if (!x3dom) throw new Error('Canyon: load x3dom.js before canyon.js');
+registerCanyonNodes(x3dom);
+installHybridRenderer(x3dom);

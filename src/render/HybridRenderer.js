@@ -1,0 +1,309 @@
+// The hybrid renderer: x3dom draws the opaque scene (buildings, lines) as usual, but into a
+// framebuffer of ours with a depth texture (so it works on WebGL2, where x3dom's own depth maps
+// silently return colour); then each VolumeData is ray-cast over it, each ray ending at the scene
+// depth; then both are put on the canvas. Nodes describe what to draw; this file owns the GL.
+import { SHADERS, CHUNKS } from './shaders.js';
+import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
+import { VolumeTextures } from './volumeTextures.js';
+import { VOLUMES } from '../../nodes/index.js';
+
+const STEP_LIMITS = [256, 1024, 4096, 16384];
+
+/** Hooks every x3dom canvas created from now on (call before x3dom initialises). */
+export function installHybridRenderer(x3dom) {
+  const setupContext = x3dom.gfx_webgl;
+  x3dom.gfx_webgl = function canyonContext(canvas, x3dElem) {
+    const context = setupContext(canvas, x3dElem);
+    if (context) {
+      try {
+        context.canyon = new HybridRenderer(x3dom, context, x3dElem);
+      } catch (error) {
+        showError(x3dElem, `Canyon cannot render volumes here: ${error.message}`);
+      }
+    }
+    return context;
+  };
+}
+
+/** A readable message over the scene (and in the console); the rest keeps rendering. */
+export function showError(x3dElem, message) {
+  console.error(`Canyon: ${message}`);
+  if (!x3dElem || typeof document === 'undefined') return;
+  let box = x3dElem.querySelector(':scope > .canyon-errors');
+  if (!box) {
+    box = document.createElement('div');
+    box.className = 'canyon-errors';
+    box.setAttribute('role', 'alert');
+    box.style.cssText =
+      'position:absolute;left:8px;top:8px;right:8px;z-index:10;font:13px system-ui,sans-serif;color:#fff;pointer-events:none';
+    if (getComputedStyle(x3dElem).position === 'static') x3dElem.style.position = 'relative';
+    x3dElem.appendChild(box);
+  }
+  if ([...box.children].some((line) => line.textContent === message)) return;
+  const line = document.createElement('div');
+  line.textContent = message;
+  line.style.cssText =
+    'background:rgba(140,20,20,.85);padding:4px 8px;margin-bottom:4px;border-radius:3px';
+  box.appendChild(line);
+}
+
+export class HybridRenderer {
+  constructor(x3dom, context, x3dElem) {
+    const gl = context.ctx3d;
+    this.x3dom = x3dom;
+    this.context = context;
+    this.x3dElem = x3dElem;
+    this.gl = gl;
+    this.webgl2 =
+      typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext;
+    this.programs = new Map();
+    this.targets = null;
+    this.redirect = false;
+    this.frames = 0;
+    this.textures = this.webgl2
+      ? new VolumeTextures(gl, (entry) => {
+          if (entry.state === 'error') showError(x3dElem, entry.error);
+          for (const volume of VOLUMES)
+            if (volume._nameSpace?.doc) volume._nameSpace.doc.needRender = true;
+        })
+      : null;
+    // x3dom binds the default framebuffer (null) for its main pass; send it to ours instead
+    const bind = gl.bindFramebuffer.bind(gl);
+    this.bindFramebuffer = bind;
+    gl.bindFramebuffer = (target, framebuffer) =>
+      bind(
+        target,
+        framebuffer === null && this.redirect ? this.targets.sceneFramebuffer : framebuffer,
+      );
+    const renderScene = context.renderScene.bind(context);
+    context.renderScene = (viewarea, vrFrameData) => {
+      const volumes = [...VOLUMES].filter(
+        (volume) => volume._nameSpace?.doc === viewarea._doc && volume._vf.render,
+      );
+      if (volumes.length === 0 || vrFrameData) {
+        renderScene(viewarea, vrFrameData);
+        return;
+      }
+      if (!this.webgl2) {
+        renderScene(viewarea, vrFrameData);
+        showError(x3dElem, 'volumes need WebGL 2, which this browser does not offer here');
+        return;
+      }
+      this.ensureTargets(context.canvas.width, context.canvas.height);
+      this.redirect = true;
+      try {
+        renderScene(viewarea, vrFrameData);
+      } finally {
+        this.redirect = false;
+      }
+      this.drawVolumes(viewarea, volumes);
+      this.frames++;
+    };
+    gl.canvas.addEventListener?.('webglcontextrestored', () => {
+      this.programs.clear();
+      this.targets = null;
+      this.textures = new VolumeTextures(gl, this.textures.onChange);
+    });
+  }
+
+  program(name, defines) {
+    const key = `${name}|${definesKey(defines)}`;
+    if (!this.programs.has(key)) {
+      // a program that fails to build is remembered as failed, not rebuilt every frame
+      try {
+        const fragment = assembleShader(SHADERS[name], CHUNKS, defines);
+        const vertex = assembleShader(SHADERS.fullscreenVertex, CHUNKS);
+        this.programs.set(key, compileProgram(this.gl, vertex, fragment));
+      } catch (error) {
+        this.programs.set(key, error);
+      }
+    }
+    const program = this.programs.get(key);
+    if (program instanceof Error) throw program;
+    return program;
+  }
+
+  ensureTargets(width, height) {
+    const gl = this.gl;
+    if (this.targets && this.targets.width === width && this.targets.height === height) return;
+    if (this.targets) {
+      for (const texture of [
+        this.targets.sceneColour,
+        this.targets.sceneDepth,
+        this.targets.volumeColour,
+      ])
+        gl.deleteTexture(texture);
+      gl.deleteFramebuffer(this.targets.sceneFramebuffer);
+      gl.deleteFramebuffer(this.targets.volumeFramebuffer);
+    }
+    const texture = (internal, format, type) => {
+      const t = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, t);
+      gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, format, type, null);
+      // depth textures need NEAREST on WebGL2; colour is read texel for texel anyway
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      return t;
+    };
+    const sceneColour = texture(gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
+    const sceneDepth = texture(gl.DEPTH24_STENCIL8, gl.DEPTH_STENCIL, gl.UNSIGNED_INT_24_8);
+    const volumeColour = texture(gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
+    const sceneFramebuffer = gl.createFramebuffer();
+    this.bindFramebuffer(gl.FRAMEBUFFER, sceneFramebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, sceneColour, 0);
+    gl.framebufferTexture2D(
+      gl.FRAMEBUFFER,
+      gl.DEPTH_STENCIL_ATTACHMENT,
+      gl.TEXTURE_2D,
+      sceneDepth,
+      0,
+    );
+    const volumeFramebuffer = gl.createFramebuffer();
+    this.bindFramebuffer(gl.FRAMEBUFFER, volumeFramebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, volumeColour, 0);
+    this.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.targets = {
+      width,
+      height,
+      sceneColour,
+      sceneDepth,
+      volumeColour,
+      sceneFramebuffer,
+      volumeFramebuffer,
+    };
+  }
+
+  drawVolumes(viewarea, volumes) {
+    const gl = this.gl;
+    const { width, height } = this.targets;
+    const view = viewarea.getViewMatrix();
+    const projection = viewarea.getProjectionMatrix();
+    // back to front, by the depth of each box centre
+    const drawn = volumes
+      .map((volume) => {
+        const model = volume.getCurrentTransform();
+        const centre = view.mult(model).multMatrixPnt(new this.x3dom.fields.SFVec3f(0, 0, 0));
+        return { volume, model, depth: centre.z };
+      })
+      .sort((a, b) => a.depth - b.depth);
+
+    this.bindFramebuffer(gl.FRAMEBUFFER, this.targets.volumeFramebuffer);
+    gl.viewport(0, 0, width, height);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.SCISSOR_TEST);
+    gl.colorMask(true, true, true, true);
+    gl.depthMask(false);
+    gl.clearColor(0, 0, 0, 0);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    for (const { volume, model } of drawn) {
+      const description = volume.describeVolume();
+      try {
+        this.drawVolume(description, projection.mult(view).mult(model).inverse(), volume);
+      } catch (error) {
+        showError(this.x3dElem, error.message);
+      }
+    }
+    gl.disable(gl.BLEND);
+    this.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, width, height);
+    const present = this.program('presentFragment', {});
+    gl.useProgram(present.program);
+    this.bindTexture(0, this.targets.sceneColour, present.uniforms.u_scene);
+    this.bindTexture(1, this.targets.volumeColour, present.uniforms.u_volumes);
+    gl.uniform2f(present.uniforms.u_viewportSize, width, height);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    // hand the GL state back to x3dom as it expects it
+    gl.useProgram(null);
+    gl.depthMask(true);
+    gl.enable(gl.DEPTH_TEST);
+    this.context.stateManager.initStates();
+  }
+
+  bindTexture(unit, texture, location) {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.uniform1i(location, unit);
+  }
+
+  drawVolume(description, clipToModel, volume) {
+    if (!description.url) {
+      showError(
+        this.x3dElem,
+        'a VolumeData has no voxels: give it an ImageTextureAtlas (or an ImageTexture) in containerField "voxels"',
+      );
+      return;
+    }
+    const atlas = this.textures.atlas(description.url);
+    const next =
+      description.blend > 0 && description.nextUrl !== description.url
+        ? this.textures.atlas(description.nextUrl)
+        : atlas;
+    for (const url of description.prefetch) this.textures.atlas(url);
+    const transferFunction = this.textures.transferFunction(description.style);
+    if (atlas.state !== 'ready' || next.state !== 'ready' || transferFunction.state !== 'ready')
+      return;
+    const layout = resolveLayout(description.atlas, atlas);
+    if (typeof layout === 'string') throw new Error(`${description.url}: ${layout}`);
+    const gl = this.gl;
+    const tile = [atlas.width / layout.slicesOverX, atlas.height / layout.slicesOverY];
+    const diagonal = Math.hypot(tile[0], tile[1], layout.numberOfSlices);
+    const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
+    const maxSteps = STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
+    const blend = next !== atlas;
+    const { program, uniforms } = this.program('volumeFragment', {
+      MAX_STEPS: maxSteps,
+      FRAME_BLEND: blend,
+    });
+    gl.useProgram(program);
+    this.bindTexture(0, atlas.texture, uniforms.u_atlas);
+    this.bindTexture(1, next.texture, uniforms.u_atlasNext);
+    this.bindTexture(2, transferFunction.texture, uniforms.u_transferFunction);
+    this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
+    gl.uniform1f(uniforms.u_frameBlend, description.blend);
+    gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
+    gl.uniformMatrix4fv(uniforms.u_clipToModel, false, clipToModel.toGL());
+    gl.uniform3fv(uniforms.u_boxSizeMC, description.boxSize);
+    gl.uniform2fv(uniforms.u_tilePixels, tile);
+    gl.uniform3f(
+      uniforms.u_atlasSlices,
+      layout.slicesOverX,
+      layout.slicesOverY,
+      layout.numberOfSlices,
+    );
+    gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
+    gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
+    gl.uniform2fv(uniforms.u_window, description.style.window);
+    gl.uniform1f(uniforms.u_opacityFactor, description.style.opacityFactor);
+    gl.uniform1f(uniforms.u_lightFactor, description.style.lightFactor);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
+  }
+}
+
+/** The atlas layout: the markup's fields, else the layout written into the PNG; or a message. */
+export function resolveLayout(given, atlas) {
+  const layout =
+    given.numberOfSlices > 0 && given.slicesOverX > 0 && given.slicesOverY > 0
+      ? given
+      : atlas.layout;
+  if (!layout)
+    return 'the atlas layout is unknown: give numberOfSlices, slicesOverX and slicesOverY (on the ImageTextureAtlas, or on the VolumeData for an ImageTexture)';
+  if (layout.slicesOverX * layout.slicesOverY < layout.numberOfSlices) {
+    return `${layout.numberOfSlices} slices do not fit in ${layout.slicesOverX} × ${layout.slicesOverY} tiles`;
+  }
+  if (
+    atlas.layout &&
+    atlas.layout.width &&
+    (atlas.layout.width !== atlas.width || atlas.layout.height !== atlas.height)
+  ) {
+    return `the image is ${atlas.width}×${atlas.height} but its layout says ${atlas.layout.width}×${atlas.layout.height}`;
+  }
+  return layout;
+}

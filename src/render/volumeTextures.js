@@ -1,0 +1,145 @@
+// GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
+// missing voxels never bleed through filtering), transfer functions (from an image or a table),
+// kept in a small cache so that playing frames does not reload them, and loaded in the background.
+import { readPngText } from '../shared/pngText.js';
+
+const MAX_FRAMES = 12;
+
+/** A 256 × 1 ramp: grey and opacity equal to the value (the X3D default). */
+export function rampTable() {
+  const table = new Uint8Array(1024);
+  for (let n = 0; n < 256; n++) table.set([n, n, n, n], 4 * n);
+  return table;
+}
+
+export class VolumeTextures {
+  constructor(gl, onChange) {
+    this.gl = gl;
+    this.onChange = onChange;
+    this.atlases = new Map();
+    this.transferFunctions = new Map();
+  }
+
+  texture(width, height, format, internal, data, filter = this.gl.LINEAR) {
+    const gl = this.gl;
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, format, gl.UNSIGNED_BYTE, data);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    return texture;
+  }
+
+  /** The atlas of a URL: { state: 'loading' | 'ready' | 'error', texture, width, height, layout, error }. */
+  atlas(url) {
+    let entry = this.atlases.get(url);
+    if (entry) {
+      // most recently used last
+      this.atlases.delete(url);
+      this.atlases.set(url, entry);
+      return entry;
+    }
+    entry = { state: 'loading', url };
+    this.atlases.set(url, entry);
+    this.load(entry).catch((error) => {
+      entry.state = 'error';
+      entry.error = error.message;
+      this.onChange(entry);
+    });
+    this.evict();
+    return entry;
+  }
+
+  async load(entry) {
+    const response = await fetch(entry.url);
+    if (!response.ok)
+      throw new Error(`cannot load the atlas ${entry.url} (HTTP ${response.status})`);
+    const bytes = await response.arrayBuffer();
+    const text = readPngText(bytes);
+    let bitmap;
+    try {
+      bitmap = await createImageBitmap(new Blob([bytes]), {
+        premultiplyAlpha: 'none',
+        colorSpaceConversion: 'none',
+      });
+    } catch {
+      throw new Error(`the atlas ${entry.url} is not an image the browser can decode`);
+    }
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const context = canvas.getContext('2d', { willReadFrequently: true });
+    context.drawImage(bitmap, 0, 0);
+    const pixels = context.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const coded = new Uint8Array(bitmap.width * bitmap.height * 2);
+    for (let n = 0, p = 0; n < coded.length; n += 2, p += 4) {
+      const code = pixels[p];
+      coded[n] = code;
+      coded[n + 1] = code === 0 || pixels[p + 3] === 0 ? 0 : 255;
+    }
+    const gl = this.gl;
+    entry.texture = this.texture(bitmap.width, bitmap.height, gl.RG, gl.RG8, coded);
+    entry.width = bitmap.width;
+    entry.height = bitmap.height;
+    entry.layout = text['canyon:atlas'] ? JSON.parse(text['canyon:atlas']) : null;
+    entry.state = 'ready';
+    bitmap.close();
+    this.onChange(entry);
+  }
+
+  evict() {
+    while (this.atlases.size > MAX_FRAMES) {
+      const [url, entry] = this.atlases.entries().next().value;
+      if (entry.texture) this.gl.deleteTexture(entry.texture);
+      this.atlases.delete(url);
+    }
+  }
+
+  /** The transfer function texture of a style (its table, its image, or the ramp). */
+  transferFunction(style) {
+    const key = style.table ? `table:${style.revision}` : (style.transferFunctionUrl ?? 'ramp');
+    let entry = this.transferFunctions.get(key);
+    if (entry) return entry;
+    const gl = this.gl;
+    if (style.table || !style.transferFunctionUrl) {
+      for (const [old, value] of this.transferFunctions) {
+        if (old.startsWith('table:') && value.texture) {
+          gl.deleteTexture(value.texture);
+          this.transferFunctions.delete(old);
+        }
+      }
+      entry = {
+        state: 'ready',
+        texture: this.texture(256, 1, gl.RGBA, gl.RGBA8, style.table ?? rampTable()),
+      };
+      this.transferFunctions.set(key, entry);
+      return entry;
+    }
+    entry = { state: 'loading', url: style.transferFunctionUrl };
+    this.transferFunctions.set(key, entry);
+    (async () => {
+      const response = await fetch(entry.url);
+      if (!response.ok)
+        throw new Error(`cannot load the transfer function ${entry.url} (HTTP ${response.status})`);
+      const bitmap = await createImageBitmap(await response.blob(), {
+        premultiplyAlpha: 'none',
+        colorSpaceConversion: 'none',
+      });
+      const canvas = new OffscreenCanvas(bitmap.width, 1);
+      const context = canvas.getContext('2d', { willReadFrequently: true });
+      context.drawImage(bitmap, 0, 0);
+      const row = context.getImageData(0, 0, bitmap.width, 1).data;
+      entry.texture = this.texture(bitmap.width, 1, gl.RGBA, gl.RGBA8, new Uint8Array(row.buffer));
+      entry.state = 'ready';
+      this.onChange(entry);
+    })().catch((error) => {
+      entry.state = 'error';
+      entry.error = error.message;
+      this.onChange(entry);
+    });
+    return entry;
+  }
+}
