@@ -49,7 +49,8 @@ void main() {
   vec3 voxels = vec3(u_tilePixels, u_atlasSlices.z);
   vec3 toVoxels = voxels / u_boxSizeMC;
   float lengthVoxels = length(direction * toVoxels) * (exit - entry);
-  float steps = max(1.0, ceil(lengthVoxels / u_sampleDistanceVoxels));
+  // (the small slack keeps a path of exactly n steps from rounding up to n + 1)
+  float steps = max(1.0, ceil(lengthVoxels / u_sampleDistanceVoxels - 1e-3));
   float stepT = (exit - entry) / steps;
   float stepVoxels = lengthVoxels / steps;
   vec4 accumulated = vec4(0.0);

@@ -46,7 +46,8 @@ export function writePng(file, pixels, width, height, channels, text = {}) {
   });
   const chunks = Object.entries(text).map(([keyword, value]) => textChunk(keyword, value));
   // signature (8 bytes) and IHDR (25 bytes) first, then the text
-  if (chunks.length > 0) bytes = Buffer.concat([bytes.subarray(0, 33), ...chunks, bytes.subarray(33)]);
+  if (chunks.length > 0)
+    bytes = Buffer.concat([bytes.subarray(0, 33), ...chunks, bytes.subarray(33)]);
   const partial = `${file}.partial`;
   fs.writeFileSync(partial, bytes);
   fs.renameSync(partial, file);
