@@ -1,11 +1,64 @@
+import fs from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
-// The viewer is a static site: index.html at the root, datasets under public/ (served and copied
+const vendor = {
+  'vendor/x3dom.js': fileURLToPath(new URL('./node_modules/x3dom/x3dom.js', import.meta.url)),
+  'vendor/x3dom.css': fileURLToPath(new URL('./node_modules/x3dom/x3dom.css', import.meta.url)),
+};
+
+/**
+ * x3dom is a classic script that must define its globals before Canyon's module registers its
+ * nodes: pages load it from vendor/, which this plugin serves in development and copies into
+ * the build.
+ */
+function x3domVendor() {
+  return {
+    name: 'canyon-x3dom-vendor',
+    configureServer(server) {
+      // pages that embed Canyon as a user would (<script src="canyon.js">) get the library
+      // build, made once per server start
+      let library = null;
+      for (const name of ['canyon.js', 'canyon.css']) {
+        server.middlewares.use(`/${name}`, async (request, response) => {
+          library ??= import('./tools/buildLibrary.js').then(async ({ buildLibrary }) => {
+            const folder = fileURLToPath(
+              new URL('./node_modules/.canyon-library/', import.meta.url),
+            );
+            await buildLibrary(folder);
+            return folder;
+          });
+          const folder = await library;
+          response.setHeader('content-type', name.endsWith('.js') ? 'text/javascript' : 'text/css');
+          response.end(fs.readFileSync(`${folder}${name}`));
+        });
+      }
+      for (const [name, file] of Object.entries(vendor)) {
+        server.middlewares.use(`/${name}`, (request, response) => {
+          response.setHeader('content-type', name.endsWith('.js') ? 'text/javascript' : 'text/css');
+          response.end(fs.readFileSync(file));
+        });
+      }
+    },
+    generateBundle() {
+      for (const [name, file] of Object.entries(vendor))
+        this.emitFile({ type: 'asset', fileName: name, source: fs.readFileSync(file) });
+    },
+  };
+}
+
+// The viewer is a static site: the pages at the root, datasets under public/ (served and copied
 // as they are), everything else bundled into dist/.
 export default defineConfig({
   root: '.',
   publicDir: 'public',
   base: './',
+  plugins: [x3domVendor()],
   server: { port: 5173, strictPort: false },
-  build: { outDir: 'dist', emptyOutDir: true, chunkSizeWarningLimit: 2000 },
+  build: {
+    outDir: 'dist',
+    emptyOutDir: true,
+    chunkSizeWarningLimit: 2000,
+    rollupOptions: { input: { index: 'index.html', hybrid: 'hybrid.html' } },
+  },
 });

@@ -3,8 +3,13 @@
 // into dist/canyon.js).
 import { registerCanyonNodes } from '../nodes/index.js';
 import { installHybridRenderer } from './render/HybridRenderer.js';
+import { repairPaperMarkup } from './compat/paperMarkup.js';
 
 const x3dom = globalThis.x3dom;
 if (!x3dom) throw new Error('Canyon: load x3dom.js before canyon.js');
 registerCanyonNodes(x3dom);
 installHybridRenderer(x3dom);
+// x3dom reads the scene at window load; the markup is whole from DOMContentLoaded on
+if (document.readyState === 'loading')
+  document.addEventListener('DOMContentLoaded', () => repairPaperMarkup(document));
+else repairPaperMarkup(document);

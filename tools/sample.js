@@ -11,6 +11,7 @@ import { writePolygonShapefile } from './lib/shapefileWriter.js';
 import { WorkerPool } from './lib/workerPool.js';
 import { convertDataset } from './lib/convertDataset.js';
 import { progressBar } from './lib/progressBar.js';
+import { writeFigure2Files } from './sample/figure2.js';
 
 export const SAMPLE_DATASET = 'public/datasets/sample';
 export const SAMPLE_GRID = { dimensions: [250, 250, 25], spacing: [4, 4, 4] };
@@ -134,6 +135,7 @@ export async function makeSample({
   );
   convertBar.done();
   if (!keepDumps) fs.rmSync(dumps, { recursive: true, force: true });
+  if (path.resolve(out) === path.resolve(SAMPLE_DATASET)) writeFigure2Files(out, 'public/figure2');
   say(`wrote ${out}${keepDumps ? '' : ` (removed the dumps; --keep-dumps keeps them)`}`);
   return dataset;
 }

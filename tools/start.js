@@ -20,7 +20,11 @@ if (!fs.existsSync(path.join(SAMPLE_DATASET, 'dataset.json'))) {
 const vite = await import('vite');
 if (values.build) {
   await vite.build({ root, logLevel: 'info' });
-  process.stdout.write('dist/ is a static site: serve it with any HTTP server.\n');
+  const { buildLibrary } = await import('./buildLibrary.js');
+  await buildLibrary();
+  process.stdout.write(
+    'dist/ is a static site: serve it with any HTTP server; dist/canyon.js (+ canyon.css) embeds Canyon in any page.\n',
+  );
 } else {
   const server = await vite.createServer({
     root,

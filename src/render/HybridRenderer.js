@@ -203,6 +203,10 @@ export class HybridRenderer {
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     for (const { volume, model } of drawn) {
       const description = volume.describeVolume();
+      if (description.unsupported) {
+        showError(this.x3dElem, description.unsupported);
+        continue;
+      }
       try {
         this.drawVolume(description, projection.mult(view).mult(model).inverse(), volume);
       } catch (error) {

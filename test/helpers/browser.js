@@ -56,6 +56,8 @@ export async function serve(routes) {
       }
       response.writeHead(200, {
         'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream',
+        // pages on the Vite server read data from here, another origin
+        'access-control-allow-origin': '*',
       });
       response.end(body);
     });

@@ -1,0 +1,100 @@
+// The pages Canyon ships, and X3DOM's own volume markup, rendered in headless Chromium: each
+// must draw its volume (with its buildings), and its screenshot goes to test/output/.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { PNG } from 'pngjs';
+import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
+import { browserSkip, coverage, launchBrowser, serve } from '../helpers/browser.js';
+import { startVite } from '../helpers/viteServer.js';
+
+const output = path.join(REPOSITORY, 'test/output');
+const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
+const sampleSkip = fs.existsSync(sample) ? false : 'needs the sample dataset: npm run sample';
+
+async function open(browser, url, { width, height, ready }) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.setViewport({ width, height });
+  await page.goto(url);
+  await page.waitForFunction(ready, { timeout: 90000 });
+  await page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
+  return { page, errors };
+}
+
+async function shot(page, name, clip) {
+  const file = path.join(output, `${name}.png`);
+  await page.screenshot({ path: file, clip });
+  return PNG.sync.read(fs.readFileSync(file));
+}
+
+test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip }, async (t) => {
+  fs.mkdirSync(output, { recursive: true });
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  const volumeDrawn = (id) =>
+    `(document.getElementById('${id}')?._x3domNode?._canyonDrawn ?? 0) > 0`;
+  try {
+    await t.test(
+      'the sample district: temperature volume with its buildings',
+      { skip: sampleSkip },
+      async () => {
+        const { page, errors } = await open(browser, `${vite.origin}/hybrid.html`, {
+          width: 800,
+          height: 600,
+          ready: volumeDrawn('temperature'),
+        });
+        const png = await shot(page, 'hybrid-sample', { x: 0, y: 0, width: 800, height: 600 });
+        await page.close();
+        assert.deepEqual(errors, []);
+        assert.ok(
+          coverage(png.data, [20, 23, 26], 30) > 0.1,
+          'the district fills part of the view',
+        );
+      },
+    );
+
+    await t.test("the seed paper's Figure 2 markup, as written", { skip: sampleSkip }, async () => {
+      const { page, errors } = await open(browser, `${vite.origin}/figure2/index.html`, {
+        width: 600,
+        height: 620,
+        ready: volumeDrawn('volume'),
+      });
+      const message = await page.evaluate(
+        () => document.querySelector('.canyon-errors')?.textContent ?? '',
+      );
+      const png = await shot(page, 'figure2', { x: 8, y: 66, width: 500, height: 500 });
+      await page.close();
+      assert.deepEqual(errors, []);
+      assert.match(message, /StreamLineFlowStyle \(wind streamlines\) is not available yet/);
+      assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.15, 'the volume and the buildings show');
+    });
+
+    const teapot = sharedData('atlas/lebarba_teapot.raw.png');
+    await t.test(
+      'X3DOM volume markup with a 4096² CT atlas of 16 × 16 slices',
+      { skip: teapot.skip },
+      async () => {
+        const data = await serve({ '/': path.dirname(teapot.file) });
+        const atlas = `${data.origin}/${path.basename(teapot.file)}`;
+        const url = `${vite.origin}/test/browser/pages/x3domAtlas.html?atlas=${encodeURIComponent(atlas)}`;
+        const { page, errors } = await open(browser, url, {
+          width: 400,
+          height: 400,
+          ready: 'window.drawn === true',
+        }).finally(() => data.close());
+        const png = await shot(page, 'x3dom-ct-atlas', { x: 0, y: 0, width: 400, height: 400 });
+        await page.close();
+        assert.deepEqual(errors, []);
+        assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.05, 'the CT volume shows');
+      },
+    );
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});
