@@ -8,10 +8,10 @@ import { PNG } from 'pngjs';
 import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { browserSkip, coverage, launchBrowser, serve } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { makeSample } from '../../tools/sample.js';
 
 const output = path.join(REPOSITORY, 'test/output');
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
-const sampleSkip = fs.existsSync(sample) ? false : 'needs the sample dataset: npm run sample';
 
 async function open(browser, url, { width, height, ready }) {
   const page = await browser.newPage();
@@ -34,31 +34,26 @@ async function shot(page, name, clip) {
 
 test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip }, async (t) => {
   fs.mkdirSync(output, { recursive: true });
+  // the pages show the sample dataset, as npm start makes it
+  if (!fs.existsSync(sample)) await makeSample({ quiet: true });
   const vite = await startVite();
   const browser = await launchBrowser();
   const volumeDrawn = (id) =>
     `(document.getElementById('${id}')?._x3domNode?._canyonDrawn ?? 0) > 0`;
   try {
-    await t.test(
-      'the sample district: temperature volume with its buildings',
-      { skip: sampleSkip },
-      async () => {
-        const { page, errors } = await open(browser, `${vite.origin}/hybrid.html`, {
-          width: 800,
-          height: 600,
-          ready: volumeDrawn('temperature'),
-        });
-        const png = await shot(page, 'hybrid-sample', { x: 0, y: 0, width: 800, height: 600 });
-        await page.close();
-        assert.deepEqual(errors, []);
-        assert.ok(
-          coverage(png.data, [20, 23, 26], 30) > 0.1,
-          'the district fills part of the view',
-        );
-      },
-    );
+    await t.test('the sample district: temperature volume with its buildings', async () => {
+      const { page, errors } = await open(browser, `${vite.origin}/hybrid.html`, {
+        width: 800,
+        height: 600,
+        ready: volumeDrawn('temperature'),
+      });
+      const png = await shot(page, 'hybrid-sample', { x: 0, y: 0, width: 800, height: 600 });
+      await page.close();
+      assert.deepEqual(errors, []);
+      assert.ok(coverage(png.data, [20, 23, 26], 30) > 0.1, 'the district fills part of the view');
+    });
 
-    await t.test("the seed paper's Figure 2 markup, as written", { skip: sampleSkip }, async () => {
+    await t.test("the seed paper's Figure 2 markup, as written", async () => {
       const { page, errors } = await open(browser, `${vite.origin}/figure2/index.html`, {
         width: 600,
         height: 620,
