@@ -20,7 +20,7 @@ export default [
   },
   {
     // browser code, and browser tests (their page.evaluate callbacks run in the page)
-    files: ['src/**/*.js', 'nodes/**/*.js', 'test/browser/**/*.js'],
+    files: ['src/**/*.js', 'nodes/**/*.js', 'test/browser/**/*.js', 'tools/bench/renderPage.js'],
     languageOptions: { globals: { ...globals.browser, defineClass: 'readonly' } },
   },
 ];

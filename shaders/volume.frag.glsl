@@ -2,12 +2,16 @@
 // analytically (perspective or orthographic, camera inside or out), ending at the opaque scene
 // depth (a building hit point), stepping in voxels with opacity correction, compositing front to
 // back with premultiplied alpha and stopping early once nearly opaque. Missing voxels are a mask.
-// Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend).
+// Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
+// into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values).
 precision highp float;
 precision highp sampler2D;
+precision highp sampler3D;
 
 uniform sampler2D u_atlas;
 uniform sampler2D u_atlasNext;
+uniform sampler3D u_volume;
+uniform sampler3D u_volumeNext;
 uniform float u_frameBlend;
 uniform sampler2D u_transferFunction;
 uniform sampler2D u_sceneDepth;
@@ -19,6 +23,7 @@ uniform vec3 u_atlasSlices;
 uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
 uniform vec2 u_window;
+uniform vec2 u_visible;
 uniform float u_opacityFactor;
 uniform float u_lightFactor;
 
@@ -29,6 +34,21 @@ out vec4 fragColor;
 #include <sampleAtlas>
 #include <transferFunction>
 #include <composite>
+
+vec2 sampleFrame(vec3 voxel, vec3 voxels) {
+#ifdef TEXTURE_3D
+  vec2 value = texture(u_volume, voxel / voxels).rg;
+#ifdef FRAME_BLEND
+  value = mix(value, texture(u_volumeNext, voxel / voxels).rg, u_frameBlend);
+#endif
+#else
+  vec2 value = sampleAtlas(u_atlas, voxel, u_tilePixels, u_atlasSlices, u_atlasSize);
+#ifdef FRAME_BLEND
+  value = mix(value, sampleAtlas(u_atlasNext, voxel, u_tilePixels, u_atlasSlices, u_atlasSize), u_frameBlend);
+#endif
+#endif
+  return value;
+}
 
 void main() {
   vec2 screen = gl_FragCoord.xy / u_viewportSize;
@@ -58,14 +78,12 @@ void main() {
     if (float(n) >= steps || accumulated.a >= 0.99) break;
     vec3 pointMC = nearMC + direction * (entry + (float(n) + 0.5) * stepT);
     vec3 voxel = (pointMC / u_boxSizeMC + 0.5) * voxels;
-    vec2 value = sampleAtlas(u_atlas, voxel, u_tilePixels, u_atlasSlices, u_atlasSize);
-#ifdef FRAME_BLEND
-    value = mix(value, sampleAtlas(u_atlasNext, voxel, u_tilePixels, u_atlasSlices, u_atlasSize), u_frameBlend);
-#endif
+    vec2 value = sampleFrame(voxel, voxels);
     // fewer than half of the neighbours valid: a missing (building) voxel, contributing nothing
     if (value.y < 0.5) continue;
     float code = value.x / value.y * 255.0;
-    vec4 sampleColour = classify(u_transferFunction, code, u_window, u_opacityFactor, u_lightFactor);
+    vec4 sampleColour = classify(u_transferFunction, code, u_window, u_visible, u_opacityFactor, u_lightFactor);
+    if (sampleColour.a <= 0.0) continue;
     accumulated = compositeFrontToBack(accumulated, sampleColour, stepVoxels);
   }
   fragColor = accumulated;

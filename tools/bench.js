@@ -1,17 +1,26 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
-// default, one JSON line per part with --json. Parts: convert, buildings.
+// default, one JSON line per part with --json. Parts: convert, buildings, render
+// (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1 --frames).
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
 import { buildingsBench } from './bench/buildingsBench.js';
+import { renderBench } from './bench/renderBench.js';
 
-const PARTS = { convert: convertBench, buildings: buildingsBench };
+const PARTS = { convert: convertBench, buildings: buildingsBench, render: renderBench };
 
+const RENDER_OPTIONS = ['dataset', 'size', 'sd', 'window', 'opacity', 'buildings', 'frames'];
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { json: { type: 'boolean' } },
+  options: {
+    json: { type: 'boolean' },
+    ...Object.fromEntries(RENDER_OPTIONS.map((name) => [name, { type: 'string' }])),
+  },
 });
+const renderOptions = Object.fromEntries(
+  RENDER_OPTIONS.filter((name) => values[name] !== undefined).map((name) => [name, values[name]]),
+);
 const chosen = positionals.length > 0 ? positionals : Object.keys(PARTS);
 for (const part of chosen) {
   if (!PARTS[part]) {
@@ -24,7 +33,7 @@ for (const part of chosen) {
 const machine = `${os.cpus()[0]?.model ?? 'cpu'} × ${os.availableParallelism()}, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
 if (!values.json) process.stdout.write(`Canyon benchmarks on ${machine}\n\n`);
 for (const part of chosen) {
-  const result = await PARTS[part]();
+  const result = await PARTS[part](part === 'render' ? renderOptions : {});
   if (values.json) process.stdout.write(`${JSON.stringify({ ...result, machine })}\n`);
   else {
     const rows = Object.entries(result)

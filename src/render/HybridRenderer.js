@@ -14,6 +14,11 @@ export function installHybridRenderer(x3dom) {
   const setupContext = x3dom.gfx_webgl;
   x3dom.gfx_webgl = function canyonContext(canvas, x3dElem) {
     const context = setupContext(canvas, x3dElem);
+    if (!context)
+      showError(
+        x3dElem,
+        'WebGL is not available in this browser (or is switched off), so the scene cannot be drawn',
+      );
     if (context) {
       try {
         context.canyon = new HybridRenderer(x3dom, context, x3dElem);
@@ -58,6 +63,11 @@ export class HybridRenderer {
       typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext;
     this.programs = new Map();
     this.targets = null;
+    // the 3D texture path is the fast one; ?canyon-atlas-2d in the page's address forces the 2D
+    // atlas path (for comparisons and tests)
+    this.useTexture3D = !(
+      typeof location !== 'undefined' && /[?&]canyon-atlas-2d\b/.test(location.search)
+    );
     this.redirect = false;
     this.frames = 0;
     this.textures = this.webgl2
@@ -106,13 +116,13 @@ export class HybridRenderer {
     });
   }
 
-  program(name, defines) {
-    const key = `${name}|${definesKey(defines)}`;
+  program(name, defines, vertexName = 'fullscreenVertex') {
+    const key = `${name}|${vertexName}|${definesKey(defines)}`;
     if (!this.programs.has(key)) {
       // a program that fails to build is remembered as failed, not rebuilt every frame
       try {
         const fragment = assembleShader(SHADERS[name], CHUNKS, defines);
-        const vertex = assembleShader(SHADERS.fullscreenVertex, CHUNKS);
+        const vertex = assembleShader(SHADERS[vertexName], CHUNKS);
         this.programs.set(key, compileProgram(this.gl, vertex, fragment));
       } catch (error) {
         this.programs.set(key, error);
@@ -208,7 +218,8 @@ export class HybridRenderer {
         continue;
       }
       try {
-        this.drawVolume(description, projection.mult(view).mult(model).inverse(), volume);
+        const modelToClip = projection.mult(view).mult(model);
+        this.drawVolume(description, modelToClip.inverse(), volume, modelToClip);
       } catch (error) {
         showError(this.x3dElem, error.message);
       }
@@ -236,7 +247,70 @@ export class HybridRenderer {
     gl.uniform1i(location, unit);
   }
 
-  drawVolume(description, clipToModel, volume) {
+  /** A vertex array of the unit cube (±0.5), 12 triangles wound counter-clockwise from outside. */
+  boxArray(program) {
+    if (this.box) return this.box;
+    const gl = this.gl;
+    const faces = [
+      [
+        [1, 0, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+      ],
+      [
+        [-1, 0, 0],
+        [0, 0, 1],
+        [0, 1, 0],
+      ],
+      [
+        [0, 1, 0],
+        [0, 0, 1],
+        [1, 0, 0],
+      ],
+      [
+        [0, -1, 0],
+        [1, 0, 0],
+        [0, 0, 1],
+      ],
+      [
+        [0, 0, 1],
+        [1, 0, 0],
+        [0, 1, 0],
+      ],
+      [
+        [0, 0, -1],
+        [0, 1, 0],
+        [1, 0, 0],
+      ],
+    ];
+    const corners = [];
+    for (const [normal, u, v] of faces) {
+      const corner = (a, b) =>
+        normal.map((n, axis) => 0.5 * n + 0.5 * a * u[axis] + 0.5 * b * v[axis]);
+      corners.push(
+        corner(-1, -1),
+        corner(1, -1),
+        corner(1, 1),
+        corner(-1, -1),
+        corner(1, 1),
+        corner(-1, 1),
+      );
+    }
+    const array = gl.createVertexArray();
+    gl.bindVertexArray(array);
+    const buffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(corners.flat()), gl.STATIC_DRAW);
+    const location = gl.getAttribLocation(program, 'a_corner');
+    gl.enableVertexAttribArray(location);
+    gl.vertexAttribPointer(location, 3, gl.FLOAT, false, 0, 0);
+    gl.bindVertexArray(null);
+    gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    this.box = array;
+    return array;
+  }
+
+  drawVolume(description, clipToModel, volume, modelToClip) {
     if (!description.url) {
       showError(
         this.x3dElem,
@@ -261,18 +335,34 @@ export class HybridRenderer {
     const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
     const maxSteps = STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
     const blend = next !== atlas;
-    const { program, uniforms } = this.program('volumeFragment', {
-      MAX_STEPS: maxSteps,
-      FRAME_BLEND: blend,
-    });
+    const volumeTexture = this.useTexture3D ? this.textures.volume(atlas, layout) : null;
+    const nextVolume = volumeTexture && blend ? this.textures.volume(next, layout) : volumeTexture;
+    const texture3D = Boolean(volumeTexture && nextVolume);
+    const { program, uniforms } = this.program(
+      'volumeFragment',
+      { MAX_STEPS: maxSteps, FRAME_BLEND: blend, TEXTURE_3D: texture3D },
+      'boxVertex',
+    );
     gl.useProgram(program);
-    this.bindTexture(0, atlas.texture, uniforms.u_atlas);
-    this.bindTexture(1, next.texture, uniforms.u_atlasNext);
+    if (texture3D) {
+      for (const [unit, texture, location] of [
+        [4, volumeTexture, uniforms.u_volume],
+        [5, nextVolume, uniforms.u_volumeNext],
+      ]) {
+        gl.activeTexture(gl.TEXTURE0 + unit);
+        gl.bindTexture(gl.TEXTURE_3D, texture);
+        gl.uniform1i(location, unit);
+      }
+    } else {
+      this.bindTexture(0, atlas.texture, uniforms.u_atlas);
+      this.bindTexture(1, next.texture, uniforms.u_atlasNext);
+    }
     this.bindTexture(2, transferFunction.texture, uniforms.u_transferFunction);
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
     gl.uniformMatrix4fv(uniforms.u_clipToModel, false, clipToModel.toGL());
+    gl.uniformMatrix4fv(uniforms.u_modelToClip, false, modelToClip.toGL());
     gl.uniform3fv(uniforms.u_boxSizeMC, description.boxSize);
     gl.uniform2fv(uniforms.u_tilePixels, tile);
     gl.uniform3f(
@@ -284,9 +374,17 @@ export class HybridRenderer {
     gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
     gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
     gl.uniform2fv(uniforms.u_window, description.style.window);
+    gl.uniform2fv(uniforms.u_visible, transferFunction.visible);
     gl.uniform1f(uniforms.u_opacityFactor, description.style.opacityFactor);
     gl.uniform1f(uniforms.u_lightFactor, description.style.lightFactor);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    // the box's back faces: each covered pixel once, camera inside or out
+    gl.bindVertexArray(this.boxArray(program));
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.FRONT);
+    gl.frontFace(gl.CCW);
+    gl.drawArrays(gl.TRIANGLES, 0, 36);
+    gl.disable(gl.CULL_FACE);
+    gl.bindVertexArray(null);
     volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
   }
 }

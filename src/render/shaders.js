@@ -1,5 +1,6 @@
 // The shader files, as text (Vite's ?raw imports), by name.
 import fullscreenVertex from '../../shaders/fullscreen.vert.glsl?raw';
+import boxVertex from '../../shaders/box.vert.glsl?raw';
 import volumeFragment from '../../shaders/volume.frag.glsl?raw';
 import presentFragment from '../../shaders/present.frag.glsl?raw';
 import rayBox from '../../shaders/chunks/rayBox.glsl?raw';
@@ -8,5 +9,5 @@ import sampleAtlas from '../../shaders/chunks/sampleAtlas.glsl?raw';
 import transferFunction from '../../shaders/chunks/transferFunction.glsl?raw';
 import composite from '../../shaders/chunks/composite.glsl?raw';
 
-export const SHADERS = { fullscreenVertex, volumeFragment, presentFragment };
+export const SHADERS = { fullscreenVertex, boxVertex, volumeFragment, presentFragment };
 export const CHUNKS = { rayBox, depthReconstruction, sampleAtlas, transferFunction, composite };

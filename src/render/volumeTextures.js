@@ -1,5 +1,6 @@
 // GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
-// missing voxels never bleed through filtering), transfer functions (from an image or a table),
+// missing voxels never bleed through filtering; on WebGL2 also copied into a 3D texture, one
+// fetch a sample), transfer functions (from an image or a table),
 // kept in a small cache so that playing frames does not reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
 
@@ -10,6 +11,23 @@ export function rampTable() {
   const table = new Uint8Array(1024);
   for (let n = 0; n < 256; n++) table.set([n, n, n, n], 4 * n);
   return table;
+}
+
+/**
+ * The part of a table (as texture coordinates 0..1, widened by one entry for the linear
+ * filtering) where opacity is not zero; [1, 0] when it is nowhere.
+ */
+export function visibleRange(table) {
+  const entries = table.length / 4;
+  let first = -1;
+  let last = -1;
+  for (let n = 0; n < entries; n++) {
+    if (table[4 * n + 3] === 0) continue;
+    if (first < 0) first = n;
+    last = n;
+  }
+  if (first < 0) return [1, 0];
+  return [Math.max(0, (first - 0.5) / entries), Math.min(1, (last + 1.5) / entries)];
 }
 
 export class VolumeTextures {
@@ -82,6 +100,7 @@ export class VolumeTextures {
     }
     const gl = this.gl;
     entry.texture = this.texture(bitmap.width, bitmap.height, gl.RG, gl.RG8, coded);
+    entry.coded = coded;
     entry.width = bitmap.width;
     entry.height = bitmap.height;
     entry.layout = text['canyon:atlas'] ? JSON.parse(text['canyon:atlas']) : null;
@@ -90,10 +109,61 @@ export class VolumeTextures {
     this.onChange(entry);
   }
 
+  /**
+   * The atlas as a 3D texture (RG8, trilinear, clamped: the bottom and top slices never blend
+   * with anything beyond them), made once the layout is known; null for fractional tiles.
+   */
+  volume(entry, layout) {
+    if (entry.volume !== undefined) return entry.volume;
+    const tileWidth = entry.width / layout.slicesOverX;
+    const tileHeight = entry.height / layout.slicesOverY;
+    if (!Number.isInteger(tileWidth) || !Number.isInteger(tileHeight) || !entry.coded) {
+      entry.volume = null;
+      return null;
+    }
+    const gl = this.gl;
+    const depth = layout.numberOfSlices;
+    const voxels = new Uint8Array(tileWidth * tileHeight * depth * 2);
+    for (let k = 0; k < depth; k++) {
+      const column = (k % layout.slicesOverX) * tileWidth;
+      const row = Math.floor(k / layout.slicesOverX) * tileHeight;
+      for (let j = 0; j < tileHeight; j++) {
+        const from = ((row + j) * entry.width + column) * 2;
+        voxels.set(
+          entry.coded.subarray(from, from + tileWidth * 2),
+          (k * tileHeight + j) * tileWidth * 2,
+        );
+      }
+    }
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_3D, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.texImage3D(
+      gl.TEXTURE_3D,
+      0,
+      gl.RG8,
+      tileWidth,
+      tileHeight,
+      depth,
+      0,
+      gl.RG,
+      gl.UNSIGNED_BYTE,
+      voxels,
+    );
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    for (const wrap of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R])
+      gl.texParameteri(gl.TEXTURE_3D, wrap, gl.CLAMP_TO_EDGE);
+    entry.volume = texture;
+    entry.coded = null;
+    return texture;
+  }
+
   evict() {
     while (this.atlases.size > MAX_FRAMES) {
       const [url, entry] = this.atlases.entries().next().value;
       if (entry.texture) this.gl.deleteTexture(entry.texture);
+      if (entry.volume) this.gl.deleteTexture(entry.volume);
       this.atlases.delete(url);
     }
   }
@@ -111,9 +181,11 @@ export class VolumeTextures {
           this.transferFunctions.delete(old);
         }
       }
+      const table = style.table ?? rampTable();
       entry = {
         state: 'ready',
-        texture: this.texture(256, 1, gl.RGBA, gl.RGBA8, style.table ?? rampTable()),
+        texture: this.texture(256, 1, gl.RGBA, gl.RGBA8, table),
+        visible: visibleRange(table),
       };
       this.transferFunctions.set(key, entry);
       return entry;
@@ -133,6 +205,7 @@ export class VolumeTextures {
       context.drawImage(bitmap, 0, 0);
       const row = context.getImageData(0, 0, bitmap.width, 1).data;
       entry.texture = this.texture(bitmap.width, 1, gl.RGBA, gl.RGBA8, new Uint8Array(row.buffer));
+      entry.visible = visibleRange(new Uint8Array(row.buffer));
       entry.state = 'ready';
       this.onChange(entry);
     })().catch((error) => {

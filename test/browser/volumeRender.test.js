@@ -117,6 +117,74 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
         near(centre, [255 * (1 - (1 - ALPHA) ** 4), 0, 0], 'four valid voxels');
       },
     );
+
+    await t.test('two frames blend in the shader by the blend weight', async () => {
+      // red everywhere, opacity growing with the code: alpha = code / 4 (bytes)
+      const table = Array.from({ length: 256 }, (_, code) => [
+        255,
+        0,
+        0,
+        Math.floor(code / 4),
+      ]).flat();
+      const low = atlas('constant-120', () => 120);
+      const high = atlas('constant-200', () => 200);
+      const { centre } = await centrePixel(browser, vite.origin, {
+        atlas: low,
+        next: high,
+        blend: '0.5',
+        table: JSON.stringify(table),
+      });
+      near(centre, [255 * (1 - (1 - 40 / 255) ** 8), 0, 0], 'half way between codes 120 and 200');
+    });
+
+    await t.test(
+      'an atlas that fails to load is reported, and the rest of the scene still renders',
+      async () => {
+        const page = await browser.newPage();
+        const messages = [];
+        page.on(
+          'console',
+          (message) => message.type() === 'error' && messages.push(message.text()),
+        );
+        await page.setViewport({ width: 64, height: 64 });
+        const parameters = new URLSearchParams({
+          table: JSON.stringify(TABLE),
+          atlas: '/test/output/analytic/absent.png',
+          box: '1',
+        });
+        await page.goto(`${vite.origin}/test/browser/pages/analytic.html?${parameters}`);
+        await page.waitForFunction('window.drawn === true', { timeout: 60000 });
+        await page.evaluate(
+          () =>
+            new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+        );
+        const banner = await page.evaluate(() => {
+          const box = document.querySelector('.canyon-errors');
+          const text = box?.textContent ?? '';
+          // out of the way of the pixel under it
+          if (box) box.style.display = 'none';
+          return text;
+        });
+        const shotPng = PNG.sync.read(
+          await page.screenshot({ clip: { x: 0, y: 0, width: 64, height: 64 } }),
+        );
+        await page.close();
+        // a static server answers 404; Vite's development server answers with its page instead
+        assert.match(
+          banner,
+          /the atlas .*absent\.png (is not an image the browser can decode|\(HTTP 404\))/,
+        );
+        assert.ok(
+          messages.some((text) => /Canyon: .*the atlas .*absent\.png/.test(text)),
+          'and in the console, with the URL',
+        );
+        near(
+          Array.from(shotPng.data.subarray(4 * (32 * 64 + 32), 4 * (32 * 64 + 32) + 3)),
+          [0, 255, 0],
+          'the slab still shows',
+        );
+      },
+    );
   } finally {
     await browser.close();
     await vite.close();

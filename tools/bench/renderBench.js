@@ -1,0 +1,175 @@
+// Render benchmark: milliseconds per frame of Canyon's hybrid ray caster in headless Chromium on
+// SwiftShader, with the standard bench view and transfer function of ../shared/bench/peers, and
+// the vtk.js peer on the same dataset in the same run (when ../shared/bench/peers is there) so the
+// two can be compared as a ratio. Screenshots of both go to .bench/render/.
+import fs from 'node:fs';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { launchBrowser, serve } from '../lib/chromium.js';
+import { convertDataset } from '../lib/convertDataset.js';
+import { SAMPLE_DATASET } from '../sample.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const peers = path.resolve(root, '../shared/bench/peers');
+const madridSlices = path.resolve(root, '../shared/data/madrid-aqm/greyscale');
+
+/** One Canyon measurement: { msPerFrame: { median, p95, n }, … }. */
+export async function measureCanyon(options) {
+  const {
+    dataset,
+    size = '800x600',
+    sd = '0.5',
+    window = '1:255',
+    opacity = '0.05',
+    buildings = '1',
+    frames = '10',
+    screenshot = null,
+  } = options;
+  const [width, height] = size.split('x').map(Number);
+  const vite = await createServer({
+    root,
+    logLevel: 'silent',
+    server: { port: 0, host: '127.0.0.1', hmr: false },
+  });
+  await vite.listen();
+  const data = await serve({ '/': path.resolve(dataset) });
+  const browser = await launchBrowser();
+  try {
+    const page = await browser.newPage();
+    await page.setViewport({ width, height });
+    const query = new URLSearchParams({
+      dataset: `${data.origin}/`,
+      w: width,
+      h: height,
+      sd,
+      window,
+      opacity,
+      buildings,
+    });
+    await page.goto(
+      `http://127.0.0.1:${vite.httpServer.address().port}/tools/bench/render.html?${query}`,
+    );
+    await page.waitForFunction('window.ready === true', { timeout: 180000 });
+    const result = await page.evaluate((n) => window.runBench(n), Number(frames));
+    if (screenshot) await page.screenshot({ path: screenshot });
+    return {
+      renderer: 'canyon',
+      dataset: path.basename(path.resolve(dataset)),
+      size,
+      sampleDistanceVoxels: Number(sd),
+      buildings: buildings === '1',
+      window,
+      opacity: Number(opacity),
+      msPerFrame: result,
+    };
+  } finally {
+    await browser.close();
+    await data.close();
+    await vite.close();
+  }
+}
+
+/** The vtk.js peer on the same dataset, from a writable copy of ../shared/bench/peers. */
+function measurePeer(work, options) {
+  if (!fs.existsSync(path.join(peers, 'run.mjs'))) return null;
+  const copy = path.join(work, 'peers');
+  if (!fs.existsSync(path.join(copy, 'node_modules'))) {
+    fs.cpSync(peers, copy, { recursive: true });
+    execFileSync('npm', ['install', '--no-audit', '--no-fund', '--silent'], {
+      cwd: copy,
+      stdio: 'ignore',
+    });
+  }
+  const args = [
+    'run.mjs',
+    path.resolve(options.dataset),
+    '--size',
+    options.size ?? '800x600',
+    '--sd',
+    options.sd ?? '0.5',
+    '--frames',
+    options.frames ?? '10',
+    '--buildings',
+    options.buildings ?? '1',
+    '--window',
+    options.window ?? '1:255',
+    '--opacity',
+    options.opacity ?? '0.05',
+  ];
+  if (options.screenshot) args.push('--screenshot', options.screenshot);
+  const output = execFileSync(process.execPath, args, { cwd: copy, encoding: 'utf8' });
+  return JSON.parse(output.trim().split('\n').at(-1));
+}
+
+/** The Madrid slices as a dataset with buildings from their mask (made once). */
+async function madridDataset(work) {
+  const out = path.join(work, 'madrid');
+  if (fs.existsSync(path.join(out, 'dataset.json')) || !fs.existsSync(madridSlices))
+    return fs.existsSync(path.join(out, 'dataset.json')) ? out : null;
+  await convertDataset({
+    out,
+    name: 'Madrid campus (seed paper)',
+    variables: [{ name: 'temperature', source: `${madridSlices}/*.png` }],
+    ranges: { temperature: [298, 313] },
+    units: { temperature: 'K' },
+    spacing: [4, 4, 4],
+    buildings: 'mask',
+  });
+  return out;
+}
+
+export async function renderBench({ work = '.bench', ...options } = {}) {
+  const folder = path.join(work, 'render');
+  fs.mkdirSync(folder, { recursive: true });
+  if (options.dataset) {
+    const canyon = await measureCanyon({ ...options, screenshot: path.join(folder, 'canyon.png') });
+    const peer =
+      options.peer === false
+        ? null
+        : measurePeer(folder, { ...options, screenshot: path.resolve(folder, 'vtk.png') });
+    return {
+      part: 'render',
+      ...canyon,
+      ...(peer
+        ? {
+            peer: { renderer: peer.peer, msPerFrame: peer.msPerFrame },
+            ratioToPeer: +(canyon.msPerFrame.median / peer.msPerFrame.median).toFixed(3),
+          }
+        : {}),
+    };
+  }
+  const result = { part: 'render' };
+  const cases = [['sample', SAMPLE_DATASET, '1:255']];
+  const madrid = await madridDataset(folder);
+  if (madrid) cases.push(['madrid', madrid, '150:180']);
+  for (const [name, dataset, window] of cases) {
+    for (const buildings of ['1', '0']) {
+      const label = `${name}${buildings === '1' ? 'WithBuildings' : 'VolumeOnly'}`;
+      const canyon = await measureCanyon({
+        dataset,
+        window,
+        buildings,
+        screenshot: path.join(folder, `${label}-canyon.png`),
+      });
+      const entry = {
+        canyonMedianMs: +canyon.msPerFrame.median.toFixed(1),
+        canyonP95Ms: +canyon.msPerFrame.p95.toFixed(1),
+      };
+      const peer = measurePeer(folder, {
+        dataset,
+        window,
+        buildings,
+        screenshot: path.resolve(folder, `${label}-vtk.png`),
+      });
+      if (peer)
+        Object.assign(entry, {
+          vtkMedianMs: +peer.msPerFrame.median.toFixed(1),
+          ratio: +(canyon.msPerFrame.median / peer.msPerFrame.median).toFixed(3),
+        });
+      result[label] = entry;
+    }
+  }
+  return result;
+}

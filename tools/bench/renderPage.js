@@ -1,0 +1,72 @@
+// The render benchmark's page: one frame of a dataset (?dataset=URL) with the standard bench
+// view and transfer function of ../shared/bench/peers (the vtk.js peer draws the same), its
+// buildings when ?buildings=1, at ?w × ?h. window.runBench(n) draws n frames synchronously,
+// reading a pixel back after each so the GPU work is counted, and returns median and p95 ms.
+import { GEOGRAPHIC_ROTATION, overviewViewpoint } from '../../src/shared/viewpoint.js';
+import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
+
+const query = new URLSearchParams(location.search);
+const base = query.get('dataset').replace(/\/?$/, '/');
+const width = Number(query.get('w') ?? 800);
+const height = Number(query.get('h') ?? 600);
+const [low, high] = (query.get('window') ?? '1:255').split(':').map(Number);
+const opacity = Number(query.get('opacity') ?? 0.05);
+const sampleDistance = Number(query.get('sd') ?? 0.5);
+const withBuildings = query.get('buildings') !== '0';
+const variable = query.get('variable') ?? 'temperature';
+
+const dataset = await (await fetch(`${base}dataset.json`)).json();
+const size = dataset.grid.dimensions.map((n, a) => n * dataset.grid.spacing[a]);
+const view = overviewViewpoint([0, 0, 0], size, width / height);
+const frame = dataset.variables[variable].frames[Number(query.get('frame') ?? 0)];
+document.body.innerHTML = `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false"><scene>
+<environment frustumCulling="false"></environment>
+<background skyColor="0 0 0"></background>
+<directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
+<viewpoint position="${view.position.join(' ')}" orientation="${view.orientation.join(' ')}" fieldOfView="${view.fieldOfView}" zNear="${view.distance / 50}" zFar="${view.distance * 3}"></viewpoint>
+<transform rotation="${GEOGRAPHIC_ROTATION.join(' ')}">
+${withBuildings && dataset.buildings ? `<inline url="${base}${dataset.buildings}"></inline>` : ''}
+<transform translation="${size.map((s) => s / 2).join(' ')}">
+<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}">
+<imagetextureatlas containerField="voxels" url="${base}${frame}" numberOfSlices="${dataset.atlas.numberOfSlices}" slicesOverX="${dataset.atlas.slicesOverX}" slicesOverY="${dataset.atlas.slicesOverY}"></imagetextureatlas>
+<opacitymapvolumestyle id="style"></opacitymapvolumestyle>
+</volumedata></transform></transform></scene></x3d>`;
+
+// x3dom reads the document at load; if that has passed while the dataset was fetched, rescan
+if (document.readyState === 'complete' && globalThis.x3dom.canvases.length === 0)
+  globalThis.x3dom.reload();
+
+const ready = () => {
+  const style = document.getElementById('style')?._x3domNode;
+  const volume = document.getElementById('volume')?._x3domNode;
+  if (!style || !volume) return requestAnimationFrame(ready);
+  style.setTransferFunction(benchTransferFunction(low, high, opacity));
+  const poll = () =>
+    (volume._canyonDrawn ?? 0) > 1 ? (window.ready = true) : requestAnimationFrame(poll);
+  poll();
+};
+ready();
+
+window.runBench = (count) => {
+  const canvas = document.getElementById('scene').runtime.canvas;
+  const gl = canvas.gl.ctx3d;
+  const pixel = new Uint8Array(4);
+  const draw = () => {
+    canvas.doc.needRender = true;
+    canvas.doc.render(canvas.gl);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+  };
+  for (let n = 0; n < 3; n++) draw();
+  const times = [];
+  for (let n = 0; n < count; n++) {
+    const started = performance.now();
+    draw();
+    times.push(performance.now() - started);
+  }
+  times.sort((a, b) => a - b);
+  return {
+    median: times[count >> 1],
+    p95: times[Math.min(count - 1, Math.floor(count * 0.95))],
+    n: count,
+  };
+};
