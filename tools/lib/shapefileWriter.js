@@ -2,6 +2,7 @@
 // outer rings clockwise, holes counter-clockwise, every ring closed. Used by the sample generator
 // and by tests that need footprints.
 import fs from 'node:fs';
+import { insideRing } from './buildings/buildingGeometry.js';
 
 const POLYGON = 5;
 
@@ -62,7 +63,8 @@ function polygonContent(rings) {
   const oriented = rings.map((ring, n) => {
     const open =
       ring[0][0] === ring.at(-1)[0] && ring[0][1] === ring.at(-1)[1] ? ring.slice(0, -1) : ring;
-    const hole = n > 0 && rings.slice(0, n).some((outer) => contains(outer, open[0]));
+    const hole =
+      n > 0 && rings.slice(0, n).some((outer) => insideRing(outer, open[0][0], open[0][1]));
     const clockwise = ringArea(open) < 0;
     const wanted = hole ? !clockwise : clockwise;
     const ordered = wanted ? open : [...open].reverse();
@@ -86,16 +88,6 @@ function polygonContent(rings) {
     content.writeDoubleLE(y, base + 16 * n + 8);
   });
   return content;
-}
-
-function contains(ring, [x, y]) {
-  let inside = false;
-  for (let a = 0, b = ring.length - 1; a < ring.length; b = a++) {
-    const [xa, ya] = ring[a];
-    const [xb, yb] = ring[b];
-    if (ya > y !== yb > y && x < ((xb - xa) * (y - ya)) / (yb - ya) + xa) inside = !inside;
-  }
-  return inside;
 }
 
 function boundingBox(points) {

@@ -2,6 +2,8 @@
 // from the grid's south-west corner), with courtyard blocks (a hole), L-shaped and two-part
 // buildings, mid-rise blocks and a few towers, and the voxel mask they occupy.
 
+import { insideRing } from '../lib/buildings/buildingGeometry.js';
+
 /** A small seeded generator (mulberry32), so the sample is the same on every machine. */
 export function seededRandom(seed) {
   let state = seed >>> 0;
@@ -140,14 +142,4 @@ export function rasterizeDistrict(buildings, grid) {
     }
   }
   return { mask, roof };
-}
-
-function insideRing(ring, x, y) {
-  let inside = false;
-  for (let a = 0, b = ring.length - 1; a < ring.length; b = a++) {
-    const [xa, ya] = ring[a];
-    const [xb, yb] = ring[b];
-    if (ya > y !== yb > y && x < ((xb - xa) * (y - ya)) / (yb - ya) + xa) inside = !inside;
-  }
-  return inside;
 }

@@ -5,6 +5,27 @@ import earcut from 'earcut';
 
 export const SEMANTICS = ['roof', 'wall', 'ground'];
 
+/** CityGML and CityJSON semantic surface types, as the kinds of surface Canyon draws. */
+export const SURFACE_TYPES = {
+  RoofSurface: 'roof',
+  WallSurface: 'wall',
+  GroundSurface: 'ground',
+  OuterFloorSurface: 'ground',
+  OuterCeilingSurface: 'roof',
+  ClosureSurface: 'other',
+};
+
+/** Whether (x, y) lies inside a 2D ring [[x, y], …] (even-odd rule). */
+export function insideRing(ring, x, y) {
+  let inside = false;
+  for (let a = 0, b = ring.length - 1; a < ring.length; b = a++) {
+    const [xa, ya] = ring[a];
+    const [xb, yb] = ring[b];
+    if (ya > y !== yb > y && x < ((xb - xa) * (y - ya)) / (yb - ya) + xa) inside = !inside;
+  }
+  return inside;
+}
+
 /** Signed area of a 2D ring [[x, y], …] (positive = counter-clockwise). */
 export function signedArea(ring) {
   let sum = 0;

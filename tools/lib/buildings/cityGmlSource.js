@@ -7,16 +7,9 @@ import fs from 'node:fs';
 import { SaxesParser } from 'saxes';
 import { InputError } from '../InputError.js';
 import { epsgFromName, horizontalCrs } from './crs.js';
+import { SURFACE_TYPES } from './buildingGeometry.js';
 
 const CHUNK_BYTES = 1 << 20;
-const SEMANTIC = {
-  RoofSurface: 'roof',
-  WallSurface: 'wall',
-  GroundSurface: 'ground',
-  OuterFloorSurface: 'ground',
-  OuterCeilingSurface: 'roof',
-  ClosureSurface: 'other',
-};
 const LOD_PREFERENCE = [2, 1, 3, 4];
 
 const localName = (name) => name.slice(name.indexOf(':') + 1);
@@ -187,7 +180,7 @@ function context(stack) {
   let footprint = false;
   for (let n = stack.length - 1; n >= 0; n--) {
     const name = stack[n];
-    if (semantic === null && SEMANTIC[name]) semantic = SEMANTIC[name];
+    if (semantic === null && SURFACE_TYPES[name]) semantic = SURFACE_TYPES[name];
     const match = /^lod(\d)(\w+)$/.exec(name);
     if (lod === null && match) {
       lod = Number(match[1]);

@@ -7,15 +7,9 @@ import fs from 'node:fs';
 import readline from 'node:readline';
 import { InputError } from '../InputError.js';
 import { epsgFromName, horizontalCrs } from './crs.js';
+import { SURFACE_TYPES } from './buildingGeometry.js';
 
 const VERSIONS = ['1.0', '1.1', '2.0'];
-const SEMANTIC = {
-  RoofSurface: 'roof',
-  WallSurface: 'wall',
-  GroundSurface: 'ground',
-  OuterFloorSurface: 'ground',
-  OuterCeilingSurface: 'roof',
-};
 
 function checkHeader(file, document, line = null) {
   const where = line ? `${file}:${line}` : file;
@@ -135,7 +129,7 @@ function* buildingsOf(objects, vertices, skipped) {
 function surfacesOf(geometry, vertices) {
   const types = geometry.semantics?.surfaces ?? [];
   const semanticOf = (index) =>
-    index === null || index === undefined ? null : (SEMANTIC[types[index]?.type] ?? 'other');
+    index === null || index === undefined ? null : (SURFACE_TYPES[types[index]?.type] ?? 'other');
   const surface = (boundary, value) => ({
     semantic: semanticOf(value),
     rings: boundary.map((ring) => ring.map((v) => vertices[v])),
