@@ -138,6 +138,38 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
     });
 
     await t.test(
+      'an atlas of fractional tiles (35 px over 4 tiles), not resized, samples right',
+      async () => {
+        fs.mkdirSync(output, { recursive: true });
+        writePng(path.join(output, 'fractional.png'), new Uint8Array(35 * 18).fill(200), 35, 18, 1);
+        const { centre } = await centrePixel(browser, vite.origin, {
+          atlas: '/test/output/analytic/fractional.png',
+        });
+        near(centre, [255 * (1 - (1 - ALPHA) ** 8), 0, 0], 'centre');
+      },
+    );
+
+    await t.test(
+      'an atlas whose slices do not fit its tiles is refused with a message',
+      async () => {
+        const page = await browser.newPage();
+        await page.setViewport({ width: 64, height: 64 });
+        const parameters = new URLSearchParams({
+          table: JSON.stringify(TABLE),
+          atlas: constant,
+          slices: '9',
+        });
+        await page.goto(`${vite.origin}/test/browser/pages/analytic.html?${parameters}`);
+        await page.waitForFunction('window.drawn === true', { timeout: 60000 });
+        const banner = await page.evaluate(
+          () => document.querySelector('.canyon-errors')?.textContent ?? '',
+        );
+        await page.close();
+        assert.match(banner, /constant\.png: 9 slices do not fit in 4 × 2 tiles/);
+      },
+    );
+
+    await t.test(
       'an atlas that fails to load is reported, and the rest of the scene still renders',
       async () => {
         const page = await browser.newPage();
