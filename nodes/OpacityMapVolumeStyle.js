@@ -14,18 +14,19 @@ export function defineOpacityMapVolumeStyle(x3dom) {
       this.addField_SFVec2f(context, 'windowRange', 0, 255);
       this.addField_SFBool(context, 'enabled', true);
       this._table = null;
-      this._revision = 0;
+      // counts tables set from script, so the renderer uploads each once (and no more)
+      this._tableRevision = 0;
     },
     {
       fieldChanged() {
-        this._revision++;
-        this._nameSpace?.doc && (this._nameSpace.doc.needRender = true);
+        if (this._nameSpace?.doc) this._nameSpace.doc.needRender = true;
       },
       /** Sets the transfer function from 256 RGBA entries (bytes), shown in the next frame. */
       setTransferFunction(table) {
         if (!(table instanceof Uint8Array) || table.length !== 1024)
           throw new TypeError('a transfer function is 256 RGBA bytes (a Uint8Array of 1024)');
         this._table = table;
+        this._tableRevision++;
         this.fieldChanged('transferFunction');
       },
       /** The style as plain data for the renderer. */
@@ -39,7 +40,7 @@ export function defineOpacityMapVolumeStyle(x3dom) {
           opacityFactor: this._vf.opacityFactor,
           lightFactor: this._vf.lightFactor,
           window: [this._vf.windowRange.x, this._vf.windowRange.y],
-          revision: this._revision,
+          revision: this._tableRevision,
         };
       },
     },

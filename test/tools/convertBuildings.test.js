@@ -552,6 +552,7 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
     '--quiet',
   );
   assert.equal(readDatasetJson(out).buildings, 'buildings.x3d');
+  assert.deepEqual(readDatasetJson(out).buildingsExtent, [8, 8, 0, 20, 20, 12]);
 });
 
 test('buildings without a CRS cannot join a georeferenced dataset unless --crs says theirs', () => {

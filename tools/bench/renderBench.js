@@ -106,8 +106,8 @@ function measurePeer(work, options) {
 /** The Madrid slices as a dataset with buildings from their mask (made once). */
 async function madridDataset(work) {
   const out = path.join(work, 'madrid');
-  if (fs.existsSync(path.join(out, 'dataset.json')) || !fs.existsSync(madridSlices))
-    return fs.existsSync(path.join(out, 'dataset.json')) ? out : null;
+  if (fs.existsSync(path.join(out, 'dataset.json'))) return out;
+  if (!fs.existsSync(madridSlices)) return null;
   await convertDataset({
     out,
     name: 'Madrid campus (seed paper)',

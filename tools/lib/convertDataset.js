@@ -51,6 +51,7 @@ export async function convertDataset(options, hooks = {}) {
           output.path(previous.buildings),
         );
         dataset.buildings = previous.buildings;
+        if (previous.buildingsExtent) dataset.buildingsExtent = previous.buildingsExtent;
         log(`buildings: kept ${previous.buildings} of the existing dataset (same grid)`);
       }
     } else if (previous) {

@@ -59,6 +59,7 @@ function openClassic(file) {
     });
   }
   const attributes = Object.fromEntries(reader.globalAttributes.map((a) => [a.name, a.value]));
+  let decoded = null;
   return {
     format: 'netcdf-3',
     file,
@@ -67,11 +68,16 @@ function openClassic(file) {
     attributes,
     read(name, fixed = {}) {
       const variable = variables.get(name);
-      let data = reader.getDataVariable(name);
-      if (variable.type === 'char') return data;
-      // record variables come as one array per record
-      if (data.length > 0 && typeof data[0] === 'object' && data[0] !== null) data = data.flat();
-      return hyperslab(Float64Array.from(data), variable.shape, fixed);
+      if (variable.type === 'char') return reader.getDataVariable(name);
+      // netcdfjs decodes a whole variable at once: keep the last one, so that reading its time
+      // steps one by one decodes it once, not once per step
+      if (decoded?.name !== name) {
+        let data = reader.getDataVariable(name);
+        // record variables come as one array per record
+        if (data.length > 0 && typeof data[0] === 'object' && data[0] !== null) data = data.flat();
+        decoded = { name, data: Float64Array.from(data) };
+      }
+      return hyperslab(decoded.data, variable.shape, fixed);
     },
     close() {},
   };
