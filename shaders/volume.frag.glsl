@@ -1,7 +1,8 @@
 // The hybrid ray caster: one ray per pixel through a VolumeData's box, entering and leaving it
 // analytically (perspective or orthographic, camera inside or out), ending at the opaque scene
-// depth (a building hit point), stepping in voxels with opacity correction, compositing front to
-// back with premultiplied alpha and stopping early once nearly opaque. Missing voxels are a mask.
+// depth (a building hit point), stepping a fixed number of voxels (the last step partial) through
+// a table classified and opacity-corrected for that step, compositing front to back with
+// premultiplied alpha and stopping early once nearly opaque. Missing voxels are a mask.
 // Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
 // into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values).
 precision highp float;
@@ -22,10 +23,7 @@ uniform vec2 u_tilePixels;
 uniform vec3 u_atlasSlices;
 uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
-uniform vec2 u_window;
-uniform vec2 u_visible;
-uniform float u_opacityFactor;
-uniform float u_lightFactor;
+uniform vec4 u_toEntry;
 
 out vec4 fragColor;
 
@@ -35,19 +33,30 @@ out vec4 fragColor;
 #include <transferFunction>
 #include <composite>
 
-vec2 sampleFrame(vec3 voxel, vec3 voxels) {
+// position: texture coordinates of the volume (0..1 over the box)
+vec2 sampleFrame(vec3 position, vec3 voxels) {
 #ifdef TEXTURE_3D
-  vec2 value = texture(u_volume, voxel / voxels).rg;
+  vec2 value = textureLod(u_volume, position, 0.0).rg;
 #ifdef FRAME_BLEND
-  value = mix(value, texture(u_volumeNext, voxel / voxels).rg, u_frameBlend);
+  value = mix(value, textureLod(u_volumeNext, position, 0.0).rg, u_frameBlend);
 #endif
 #else
+  vec3 voxel = position * voxels;
   vec2 value = sampleAtlas(u_atlas, voxel, u_tilePixels, u_atlasSlices, u_atlasSize);
 #ifdef FRAME_BLEND
   value = mix(value, sampleAtlas(u_atlasNext, voxel, u_tilePixels, u_atlasSlices, u_atlasSize), u_frameBlend);
 #endif
 #endif
   return value;
+}
+
+// the classified step at a point: the table's colour of the valid neighbours' mean code, or
+// nothing where fewer than half of the neighbours are valid (a missing, building voxel); without
+// branches, which cost more per sample than the table read they would save
+vec4 classifiedSample(vec3 position, vec3 voxels) {
+  vec2 value = sampleFrame(position, voxels);
+  vec4 colour = classify(u_transferFunction, value.x / max(value.y, 0.01), u_toEntry);
+  return colour * step(0.5, value.y);
 }
 
 void main() {
@@ -67,24 +76,25 @@ void main() {
   if (exit <= entry) discard;
 
   vec3 voxels = vec3(u_tilePixels, u_atlasSlices.z);
-  vec3 toVoxels = voxels / u_boxSizeMC;
-  float lengthVoxels = length(direction * toVoxels) * (exit - entry);
-  // (the small slack keeps a path of exactly n steps from rounding up to n + 1)
-  float steps = max(1.0, ceil(lengthVoxels / u_sampleDistanceVoxels - 1e-3));
-  float stepT = (exit - entry) / steps;
-  float stepVoxels = lengthVoxels / steps;
+  // the ray in texture coordinates (0..1 over the box), and its length in voxels
+  vec3 start = (nearMC + direction * entry) / u_boxSizeMC + 0.5;
+  vec3 span = direction * (exit - entry) / u_boxSizeMC;
+  float lengthVoxels = length(span * voxels);
+  // whole steps (the small slack keeps a path of exactly n steps from becoming n + a sliver),
+  // then one partial step for what is left
+  float steps = floor(lengthVoxels / u_sampleDistanceVoxels + 1e-3);
+  float rest = max(lengthVoxels - steps * u_sampleDistanceVoxels, 0.0) / u_sampleDistanceVoxels;
+  vec3 stepTC = span * (u_sampleDistanceVoxels / lengthVoxels);
+  vec3 position = start + 0.5 * stepTC;
   vec4 accumulated = vec4(0.0);
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || accumulated.a >= 0.99) break;
-    vec3 pointMC = nearMC + direction * (entry + (float(n) + 0.5) * stepT);
-    vec3 voxel = (pointMC / u_boxSizeMC + 0.5) * voxels;
-    vec2 value = sampleFrame(voxel, voxels);
-    // fewer than half of the neighbours valid: a missing (building) voxel, contributing nothing
-    if (value.y < 0.5) continue;
-    float code = value.x / value.y * 255.0;
-    vec4 sampleColour = classify(u_transferFunction, code, u_window, u_visible, u_opacityFactor, u_lightFactor);
-    if (sampleColour.a <= 0.0) continue;
-    accumulated = compositeFrontToBack(accumulated, sampleColour, stepVoxels);
+    accumulated = compositeFrontToBack(accumulated, classifiedSample(position, voxels));
+    position += stepTC;
+  }
+  if (rest > 1e-3 && accumulated.a < 0.99) {
+    vec3 last = start + (steps + 0.5 * rest) * stepTC;
+    accumulated = compositeFrontToBack(accumulated, partialStep(classifiedSample(last, voxels), rest));
   }
   fragColor = accumulated;
 }

@@ -6,6 +6,7 @@ import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
 import { VOLUMES } from '../../nodes/index.js';
+import { codeToTableEntry } from '../shared/transferFunctions.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
 
@@ -357,7 +358,12 @@ export class HybridRenderer {
       this.bindTexture(0, atlas.texture, uniforms.u_atlas);
       this.bindTexture(1, next.texture, uniforms.u_atlasNext);
     }
-    this.bindTexture(2, transferFunction.texture, uniforms.u_transferFunction);
+    const table = this.textures.classified(
+      transferFunction,
+      description.style,
+      description.sampleDistance,
+    );
+    this.bindTexture(2, table.texture, uniforms.u_transferFunction);
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
@@ -373,10 +379,8 @@ export class HybridRenderer {
     );
     gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
     gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
-    gl.uniform2fv(uniforms.u_window, description.style.window);
-    gl.uniform2fv(uniforms.u_visible, transferFunction.visible);
-    gl.uniform1f(uniforms.u_opacityFactor, description.style.opacityFactor);
-    gl.uniform1f(uniforms.u_lightFactor, description.style.lightFactor);
+    const toEntry = codeToTableEntry(...description.style.window, table.entries, table.factor);
+    gl.uniform4f(uniforms.u_toEntry, toEntry.scale, toEntry.offset, toEntry.min, toEntry.max);
     // the box's back faces: each covered pixel once, camera inside or out
     gl.bindVertexArray(this.boxArray(program));
     gl.enable(gl.CULL_FACE);

@@ -1,34 +1,19 @@
 // GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
 // missing voxels never bleed through filtering; on WebGL2 also copied into a 3D texture, one
-// fetch a sample), transfer functions (from an image or a table),
-// kept in a small cache so that playing frames does not reload them, and loaded in the background.
+// fetch a sample), transfer functions (from an image or a table, classified for the current
+// opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that playing frames does not
+// reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
+import {
+  classifiedTable,
+  rampTable,
+  resampledTable,
+  resamplingFactor,
+} from '../shared/transferFunctions.js';
 
 const MAX_FRAMES = 12;
-
-/** A 256 × 1 ramp: grey and opacity equal to the value (the X3D default). */
-export function rampTable() {
-  const table = new Uint8Array(1024);
-  for (let n = 0; n < 256; n++) table.set([n, n, n, n], 4 * n);
-  return table;
-}
-
-/**
- * The part of a table (as texture coordinates 0..1, widened by one entry for the linear
- * filtering) where opacity is not zero; [1, 0] when it is nowhere.
- */
-export function visibleRange(table) {
-  const entries = table.length / 4;
-  let first = -1;
-  let last = -1;
-  for (let n = 0; n < entries; n++) {
-    if (table[4 * n + 3] === 0) continue;
-    if (first < 0) first = n;
-    last = n;
-  }
-  if (first < 0) return [1, 0];
-  return [Math.max(0, (first - 0.5) / entries), Math.min(1, (last + 1.5) / entries)];
-}
+// entries of a classified table after resampling (within WebGL2's smallest texture size limit)
+const TABLE_ENTRIES = 2048;
 
 export class VolumeTextures {
   constructor(gl, onChange) {
@@ -176,17 +161,13 @@ export class VolumeTextures {
     const gl = this.gl;
     if (style.table || !style.transferFunctionUrl) {
       for (const [old, value] of this.transferFunctions) {
-        if (old.startsWith('table:') && value.texture) {
-          gl.deleteTexture(value.texture);
+        if (old.startsWith('table:')) {
+          if (value.classified) gl.deleteTexture(value.classified.texture);
           this.transferFunctions.delete(old);
         }
       }
       const table = style.table ?? rampTable();
-      entry = {
-        state: 'ready',
-        texture: this.texture(256, 1, gl.RGBA, gl.RGBA8, table),
-        visible: visibleRange(table),
-      };
+      entry = { state: 'ready', table };
       this.transferFunctions.set(key, entry);
       return entry;
     }
@@ -204,8 +185,7 @@ export class VolumeTextures {
       const context = canvas.getContext('2d', { willReadFrequently: true });
       context.drawImage(bitmap, 0, 0);
       const row = context.getImageData(0, 0, bitmap.width, 1).data;
-      entry.texture = this.texture(bitmap.width, 1, gl.RGBA, gl.RGBA8, new Uint8Array(row.buffer));
-      entry.visible = visibleRange(new Uint8Array(row.buffer));
+      entry.table = new Uint8Array(row.buffer);
       entry.state = 'ready';
       this.onChange(entry);
     })().catch((error) => {
@@ -214,5 +194,31 @@ export class VolumeTextures {
       this.onChange(entry);
     });
     return entry;
+  }
+
+  /**
+   * A loaded transfer function classified for a style's opacity and light factors and a step of
+   * stepVoxels, resampled for nearest-entry reads: { texture (RGBA32F, premultiplied), entries (of the
+   * table), factor (of the resampling) }; made again only when one of them changes.
+   */
+  classified(entry, style, stepVoxels) {
+    const key = `${style.opacityFactor}|${style.lightFactor}|${stepVoxels}`;
+    if (entry.classified?.key === key) return entry.classified;
+    const gl = this.gl;
+    const table = classifiedTable(entry.table, { ...style, stepVoxels });
+    const limit = Math.min(TABLE_ENTRIES, gl.getParameter(gl.MAX_TEXTURE_SIZE));
+    const entries = table.length / 4;
+    const factor = resamplingFactor(entries, limit);
+    const values = resampledTable(table, factor);
+    const texture = entry.classified?.texture ?? gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, entries * factor, 1, 0, gl.RGBA, gl.FLOAT, values);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    entry.classified = { key, texture, entries, factor };
+    return entry.classified;
   }
 }

@@ -1,5 +1,12 @@
 // Transfer function tables: 256 RGBA entries (bytes), indexed by code, alpha = opacity per voxel.
 
+/** A 256 × 1 ramp: grey and opacity equal to the value (the X3D default). */
+export function rampTable() {
+  const table = new Uint8Array(1024);
+  for (let n = 0; n < 256; n++) table.set([n, n, n, n], 4 * n);
+  return table;
+}
+
 /**
  * The bench transfer function of ../shared/bench/peers (the same as the vtk.js peer draws):
  * code 0 transparent; over the window [low, high] of codes colour runs blue → green → red and
@@ -25,4 +32,70 @@ export function benchTransferFunction(low = 1, high = 255, maxOpacity = 0.05) {
     table.set([...rgb.map((c) => Math.round(c * 255)), Math.round(alpha * 255)], 4 * code);
   }
   return table;
+}
+
+/**
+ * A transfer function ready for the ray caster: each entry's colour brightened by lightFactor
+ * (clamped to 1), its opacity per voxel scaled by opacityFactor and corrected to one step of
+ * stepVoxels (1 − (1 − a)^step), and the colour premultiplied by that opacity. Compositing a step
+ * is then one multiply-add, with no pow per sample. table: N RGBA entries (bytes, alpha =
+ * opacity per voxel). Returns N × 4 floats.
+ */
+export function classifiedTable(table, { opacityFactor = 1, lightFactor = 1, stepVoxels = 1 }) {
+  const classified = new Float32Array(table.length);
+  for (let n = 0; n < table.length; n += 4) {
+    const opacity = Math.min(1, Math.max(0, (table[n + 3] / 255) * opacityFactor));
+    const alpha = opacity >= 1 ? 1 : 1 - Math.pow(1 - opacity, stepVoxels);
+    for (let c = 0; c < 3; c++)
+      classified[n + c] = Math.min(1, (table[n + c] / 255) * lightFactor) * alpha;
+    classified[n + 3] = alpha;
+  }
+  return classified;
+}
+
+/**
+ * A table (N entries × 4 floats) resampled to N × factor entries for nearest-entry lookups, which
+ * are much cheaper per sample than linear filtering (on SwiftShader the table read was the
+ * largest cost of a step): entry j holds the linear interpolation of the table at texture
+ * coordinate (j + 0.5) / (N · factor), as a linear-filtered read there would return. With an odd
+ * factor the centres of the original entries are resampled exactly.
+ */
+export function resampledTable(table, factor) {
+  if (!Number.isInteger(factor) || factor < 1 || factor % 2 === 0)
+    throw new RangeError('the resampling factor is an odd whole number');
+  const entries = table.length / 4;
+  const resampled = new Float32Array(table.length * factor);
+  for (let j = 0; j < entries * factor; j++) {
+    const at = Math.min(entries - 1, Math.max(0, (j + 0.5) / factor - 0.5));
+    const below = Math.floor(at);
+    const above = Math.min(entries - 1, below + 1);
+    const weight = at - below;
+    for (let c = 0; c < 4; c++)
+      resampled[4 * j + c] = table[4 * below + c] * (1 - weight) + table[4 * above + c] * weight;
+  }
+  return resampled;
+}
+
+/** The largest odd factor that keeps a table of `entries` within `limit` entries (at least 1). */
+export function resamplingFactor(entries, limit) {
+  const factor = Math.max(1, Math.floor(limit / entries));
+  return factor % 2 === 0 ? factor - 1 : factor;
+}
+
+/**
+ * Maps a normalised code (0..1, as the atlas texture returns it) to a position in a table of
+ * `entries` stretched over the window [low, high] of codes (0..255), in entries: the window's ends
+ * at the centres of the first and last entries (0.5 and entries − 0.5), so code c of a 256-entry
+ * table over the full window falls at the centre of entry c. For the table resampled by `factor`
+ * (resampledTable) the position is in its entries. Returns { scale, offset, min, max }:
+ * position = clamp(v·scale + offset, min, max); the entry read is its whole part.
+ */
+export function codeToTableEntry(low, high, entries, factor = 1) {
+  const width = Math.max(high - low, 1e-6);
+  return {
+    scale: ((255 * (entries - 1)) / width) * factor,
+    offset: ((-low / width) * (entries - 1) + 0.5) * factor,
+    min: 0.5 * factor,
+    max: (entries - 0.5) * factor,
+  };
 }

@@ -177,16 +177,21 @@ test('GLSL chunks, one pixel each', { skip: browserSkip }, async (t) => {
     );
 
     await t.test(
-      'composite: opacity correction makes the result independent of the step',
+      'composite: premultiplied steps, and a partial step matching its share of a whole one',
       async () => {
         const results = await runCases(page, [
-          'compositeFrontToBack(vec4(0.0), vec4(1.0, 0.5, 0.0, 0.2), 1.0)',
-          'compositeFrontToBack(compositeFrontToBack(vec4(0.0), vec4(1.0, 0.5, 0.0, 0.2), 0.5), vec4(1.0, 0.5, 0.0, 0.2), 0.5)',
-          'compositeFrontToBack(vec4(0.2, 0.0, 0.0, 0.5), vec4(0.0, 0.0, 1.0, 1.0), 1.0)',
+          'compositeFrontToBack(vec4(0.0), vec4(0.2, 0.1, 0.0, 0.2))',
+          'compositeFrontToBack(vec4(0.2, 0.0, 0.0, 0.5), vec4(0.0, 0.0, 1.0, 1.0))',
+          // two half steps of a = 1 - sqrt(0.8) make one whole step of 0.2
+          'compositeFrontToBack(compositeFrontToBack(vec4(0.0), partialStep(vec4(0.2, 0.1, 0.0, 0.2), 0.5)), partialStep(vec4(0.2, 0.1, 0.0, 0.2), 0.5))',
+          'partialStep(vec4(0.0), 0.3)',
+          'partialStep(vec4(0.5, 0.0, 0.0, 1.0), 0.25)',
         ]);
-        close(results[0], [0.2, 0.1, 0, 0.2], 1e-6, 'one voxel');
-        close(results[1], [0.2, 0.1, 0, 0.2], 1e-5, 'two half voxels');
-        close(results[2], [0.2, 0, 0.5, 1], 1e-6, 'an opaque voxel behind a half transparent one');
+        close(results[0], [0.2, 0.1, 0, 0.2], 1e-6, 'one step');
+        close(results[1], [0.2, 0, 0.5, 1], 1e-6, 'an opaque step behind a half transparent one');
+        close(results[2], [0.2, 0.1, 0, 0.2], 1e-5, 'two half steps');
+        close(results[3], [0, 0, 0, 0], 0, 'a transparent step stays transparent (no NaN)');
+        close(results[4], [0.5, 0, 0, 1], 1e-6, 'an opaque step is opaque at any length');
       },
     );
 
