@@ -5,6 +5,7 @@
 import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
+import { forgetX3domGl } from './contextRestore.js';
 import { VOLUMES } from '../../nodes/index.js';
 import { codeToTableEntry } from '../shared/transferFunctions.js';
 
@@ -31,10 +32,12 @@ export function installHybridRenderer(x3dom) {
   };
 }
 
-/** A readable message over the scene (and in the console); the rest keeps rendering. */
+/** A readable message over the scene (and in the console, once); the rest keeps rendering. */
 export function showError(x3dElem, message) {
-  console.error(`Canyon: ${message}`);
-  if (!x3dElem || typeof document === 'undefined') return;
+  if (!x3dElem || typeof document === 'undefined') {
+    console.error(`Canyon: ${message}`);
+    return;
+  }
   let box = x3dElem.querySelector(':scope > .canyon-errors');
   if (!box) {
     box = document.createElement('div');
@@ -46,11 +49,27 @@ export function showError(x3dElem, message) {
     x3dElem.appendChild(box);
   }
   if ([...box.children].some((line) => line.textContent === message)) return;
+  console.error(`Canyon: ${message}`);
   const line = document.createElement('div');
   line.textContent = message;
   line.style.cssText =
     'background:rgba(140,20,20,.85);padding:4px 8px;margin-bottom:4px;border-radius:3px';
   box.appendChild(line);
+}
+
+/**
+ * Whether x3dom would draw a node: it and every ancestor have render on, and a Switch above it
+ * has chosen its branch.
+ */
+export function isRendered(node) {
+  for (let child = null, at = node; at; child = at, at = at._parentNodes?.[0]) {
+    if (at._vf?.render === false) return false;
+    if (child && at.typeName?.() === 'Switch') {
+      const chosen = at._cf?.children?.nodes?.[at._vf.whichChoice];
+      if (chosen !== child) return false;
+    }
+  }
+  return true;
 }
 
 export class HybridRenderer {
@@ -71,6 +90,8 @@ export class HybridRenderer {
     );
     this.redirect = false;
     this.frames = 0;
+    this.lost = false;
+    this.restored = 0;
     this.textures = this.webgl2
       ? new VolumeTextures(gl, (entry) => {
           if (entry.state === 'error') showError(x3dElem, entry.error);
@@ -88,8 +109,9 @@ export class HybridRenderer {
       );
     const renderScene = context.renderScene.bind(context);
     context.renderScene = (viewarea, vrFrameData) => {
+      if (this.lost || gl.isContextLost()) return;
       const volumes = [...VOLUMES].filter(
-        (volume) => volume._nameSpace?.doc === viewarea._doc && volume._vf.render,
+        (volume) => volume._nameSpace?.doc === viewarea._doc && isRendered(volume),
       );
       if (volumes.length === 0 || vrFrameData) {
         renderScene(viewarea, vrFrameData);
@@ -110,10 +132,20 @@ export class HybridRenderer {
       this.drawVolumes(viewarea, volumes);
       this.frames++;
     };
+    // a lost context: nothing is drawn until it comes back; then every GL object (ours and
+    // x3dom's) is made again and the scene redrawn
+    gl.canvas.addEventListener?.('webglcontextlost', () => {
+      this.lost = true;
+    });
     gl.canvas.addEventListener?.('webglcontextrestored', () => {
+      this.lost = false;
       this.programs.clear();
       this.targets = null;
+      this.box = null;
       this.textures = new VolumeTextures(gl, this.textures.onChange);
+      this.restored++;
+      const canvas = x3dom.canvases.find((candidate) => candidate.gl === context);
+      if (canvas?.doc) forgetX3domGl(x3dom, context, canvas.doc);
     });
   }
 

@@ -39,7 +39,8 @@ function atlas(name, f) {
   return `/test/output/analytic/${name}.png`;
 }
 
-async function centrePixel(browser, origin, query) {
+/** The render of the analytic page; `action(page)` runs once it has drawn, before the shot. */
+async function centrePixel(browser, origin, query, action = null) {
   const page = await browser.newPage();
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
@@ -59,6 +60,7 @@ async function centrePixel(browser, origin, query) {
   await page.evaluate(
     () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
   );
+  if (action) await action(page);
   const shot = PNG.sync.read(
     await page.screenshot({ clip: { x: 0, y: 0, width: 64, height: 64 } }),
   );
@@ -92,7 +94,8 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
     );
 
     await t.test('the result does not depend on the sample distance', async () => {
-      for (const sd of ['0.25', '1', '2']) {
+      // 0.3 and 3 leave a partial last step (8 voxels = 26 × 0.3 + 0.2)
+      for (const sd of ['0.25', '0.3', '1', '2', '3']) {
         const { centre } = await centrePixel(browser, vite.origin, { atlas: constant, sd });
         near(centre, [255 * (1 - (1 - ALPHA) ** 8), 0, 0], `sample distance ${sd}`);
       }
@@ -117,6 +120,81 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
         near(centre, [255 * (1 - (1 - ALPHA) ** 4), 0, 0], 'four valid voxels');
       },
     );
+
+    await t.test('two volumes, one behind the other, composite in depth order', async () => {
+      const { centre } = await centrePixel(browser, vite.origin, { atlas: constant, second: '1' });
+      near(centre, [255 * (1 - (1 - ALPHA) ** 16), 0, 0], 'both paths of 8 voxels');
+    });
+
+    await t.test(
+      'a lost WebGL context is restored: the volume and the geometry draw again',
+      async () => {
+        const before = await centrePixel(browser, vite.origin, { atlas: constant, box: '1' });
+        const after = await centrePixel(
+          browser,
+          vite.origin,
+          { atlas: constant, box: '1' },
+          async (page) => {
+            await page.evaluate(() => {
+              const canvas = document.querySelector('canvas');
+              window.contextEvents = [];
+              for (const kind of ['webglcontextlost', 'webglcontextrestored'])
+                canvas.addEventListener(kind, () => window.contextEvents.push(kind));
+              window.loseContext = canvas.getContext('webgl2').getExtension('WEBGL_lose_context');
+              window.loseContext.loseContext();
+            });
+            await page.waitForFunction('window.contextEvents.length === 1', { timeout: 10000 });
+            const count = await page.evaluate(() => {
+              window.loseContext.restoreContext();
+              return document.getElementById('volume')._x3domNode._canyonDrawn;
+            });
+            await page.waitForFunction('window.contextEvents.length === 2', { timeout: 10000 });
+            // the next frames rebuild everything; the volume is drawn again
+            const drawn = await page
+              .waitForFunction(
+                (before) => {
+                  const volume = document.getElementById('volume')._x3domNode;
+                  volume._nameSpace.doc.needRender = true;
+                  return volume._canyonDrawn > before;
+                },
+                { timeout: 10000, polling: 100 },
+                count,
+              )
+              .then(() => true);
+            assert.ok(drawn, 'the volume is drawn after the context came back');
+            await page.evaluate(
+              () =>
+                new Promise((resolve) =>
+                  requestAnimationFrame(() => requestAnimationFrame(resolve)),
+                ),
+            );
+          },
+        );
+        near(after.centre, before.centre, 'the slab behind the front half, as before');
+        near(after.edge, before.edge, 'the volume beside it, as before');
+      },
+    );
+
+    await t.test('without WebGL the page says so instead of showing a blank canvas', async () => {
+      const page = await browser.newPage();
+      await page.evaluateOnNewDocument(() => {
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+          return /webgl/i.test(kind) ? null : getContext.call(this, kind, ...rest);
+        };
+      });
+      const errors = [];
+      page.on('pageerror', (error) => errors.push(error.message));
+      const parameters = new URLSearchParams({ table: JSON.stringify(TABLE), atlas: constant });
+      await page.goto(`${vite.origin}/test/browser/pages/analytic.html?${parameters}`);
+      await page.waitForSelector('.canyon-errors', { timeout: 30000 });
+      const banner = await page.evaluate(
+        () => document.querySelector('.canyon-errors').textContent,
+      );
+      await page.close();
+      assert.match(banner, /WebGL is not available in this browser/);
+      assert.deepEqual(errors, []);
+    });
 
     await t.test('two frames blend in the shader by the blend weight', async () => {
       // red everywhere, opacity growing with the code: alpha = code / 4 (bytes)
