@@ -1,5 +1,6 @@
-// The pages Canyon ships, and X3DOM's own volume markup, rendered in headless Chromium: each
-// must draw its volume (with its buildings), and its screenshot goes to test/output/.
+// The pages Canyon ships, X3DOM's own volume markup and the seed paper's Madrid data, rendered in
+// headless Chromium: each must draw its volume (with its buildings) and match its golden image
+// (test/golden, budget in test/golden/budget.json); screenshots go to test/output/.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -9,6 +10,9 @@ import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { browserSkip, coverage, launchBrowser, serve } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { makeSample } from '../../tools/sample.js';
+import { madridDataset, MADRID } from '../../tools/lib/madridDataset.js';
+import { assertGolden } from '../helpers/golden.js';
+import { temporaryFolder } from '../helpers/temporary.js';
 
 const output = path.join(REPOSITORY, 'test/output');
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
@@ -38,6 +42,7 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
   if (!fs.existsSync(sample)) await makeSample({ quiet: true });
   const vite = await startVite();
   const browser = await launchBrowser();
+  const version = await browser.version();
   const volumeDrawn = (id) =>
     `(document.getElementById('${id}')?._x3domNode?._canyonDrawn ?? 0) > 0`;
   try {
@@ -51,7 +56,41 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
       await page.close();
       assert.deepEqual(errors, []);
       assert.ok(coverage(png.data, [20, 23, 26], 30) > 0.1, 'the district fills part of the view');
+      assertGolden('sample-district', png, version);
     });
+
+    const paperFunction = sharedData('madrid-aqm/initTransferColors_aqm.json');
+    await t.test(
+      "the seed paper's Madrid slices with its own 18-point transfer function",
+      { skip: paperFunction.skip },
+      async () => {
+        const folder = await madridDataset(path.join(temporaryFolder(), 'madrid'));
+        const data = await serve({ '/': folder, '/presets/': MADRID });
+        const query = new URLSearchParams({
+          dataset: `${data.origin}/`,
+          preset: `${data.origin}/presets/initTransferColors_aqm.json`,
+          // the campus's air lies in codes 150..180 (307-309 K): the window spreads the 16
+          // points over it, as the paper's window-level editor does
+          window: '150:180',
+          opacity: '0.3',
+        });
+        const { page, errors } = await open(
+          browser,
+          `${vite.origin}/tools/bench/render.html?${query}`,
+          { width: 800, height: 600, ready: 'window.ready === true' },
+        ).finally(() => data.close());
+        const png = await shot(page, 'madrid-paper-function', {
+          x: 0,
+          y: 0,
+          width: 800,
+          height: 600,
+        });
+        await page.close();
+        assert.deepEqual(errors, []);
+        assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.2, 'the campus fills part of the view');
+        assertGolden('madrid-paper-function', png, version);
+      },
+    );
 
     await t.test("the seed paper's Figure 2 markup, as written", async () => {
       const { page, errors } = await open(browser, `${vite.origin}/figure2/index.html`, {
@@ -62,11 +101,18 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
       const message = await page.evaluate(
         () => document.querySelector('.canyon-errors')?.textContent ?? '',
       );
+      // the markup as written shows x3dom's log, statistics (timings) and loading progress: not in
+      // the golden image
+      await page.addStyleTag({
+        content:
+          '.x3dom-log, #x3dom-state-viewer, .canyon-errors { visibility: hidden !important }',
+      });
       const png = await shot(page, 'figure2', { x: 8, y: 66, width: 500, height: 500 });
       await page.close();
       assert.deepEqual(errors, []);
       assert.match(message, /StreamLineFlowStyle \(wind streamlines\) is not available yet/);
       assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.15, 'the volume and the buildings show');
+      assertGolden('figure2', png, version);
     });
 
     const teapot = sharedData('atlas/lebarba_teapot.raw.png');
@@ -86,6 +132,7 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
         await page.close();
         assert.deepEqual(errors, []);
         assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.05, 'the CT volume shows');
+        assertGolden('x3dom-ct-atlas', png, version);
       },
     );
   } finally {

@@ -8,12 +8,11 @@ import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { createServer } from 'vite';
 import { launchBrowser, serve } from '../lib/chromium.js';
-import { convertDataset } from '../lib/convertDataset.js';
+import { madridDataset } from '../lib/madridDataset.js';
 import { SAMPLE_DATASET } from '../sample.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const peers = path.resolve(root, '../shared/bench/peers');
-const madridSlices = path.resolve(root, '../shared/data/madrid-aqm/greyscale');
 
 /** One Canyon measurement: { msPerFrame: { median, p95, n }, … }. */
 export async function measureCanyon(options) {
@@ -103,23 +102,6 @@ function measurePeer(work, options) {
   return JSON.parse(output.trim().split('\n').at(-1));
 }
 
-/** The Madrid slices as a dataset with buildings from their mask (made once). */
-async function madridDataset(work) {
-  const out = path.join(work, 'madrid');
-  if (fs.existsSync(path.join(out, 'dataset.json'))) return out;
-  if (!fs.existsSync(madridSlices)) return null;
-  await convertDataset({
-    out,
-    name: 'Madrid campus (seed paper)',
-    variables: [{ name: 'temperature', source: `${madridSlices}/*.png` }],
-    ranges: { temperature: [298, 313] },
-    units: { temperature: 'K' },
-    spacing: [4, 4, 4],
-    buildings: 'mask',
-  });
-  return out;
-}
-
 export async function renderBench({ work = '.bench', ...options } = {}) {
   const folder = path.join(work, 'render');
   fs.mkdirSync(folder, { recursive: true });
@@ -142,7 +124,7 @@ export async function renderBench({ work = '.bench', ...options } = {}) {
   }
   const result = { part: 'render' };
   const cases = [['sample', SAMPLE_DATASET, '1:255']];
-  const madrid = await madridDataset(folder);
+  const madrid = await madridDataset(path.join(folder, 'madrid'));
   if (madrid) cases.push(['madrid', madrid, '150:180']);
   for (const [name, dataset, window] of cases) {
     for (const buildings of ['1', '0']) {

@@ -1,9 +1,11 @@
 // The render benchmark's page: one frame of a dataset (?dataset=URL) with the standard bench
 // view and transfer function of ../shared/bench/peers (the vtk.js peer draws the same), its
-// buildings when ?buildings=1, at ?w × ?h. window.runBench(n) draws n frames synchronously,
+// buildings when ?buildings=1, at ?w × ?h; with ?preset=URL an 18-point preset instead (the
+// golden images use it for the seed paper's own function). window.runBench(n) draws n frames synchronously,
 // reading a pixel back after each so the GPU work is counted, and returns median and p95 ms.
-import { GEOGRAPHIC_ROTATION, overviewViewpoint } from '../../src/shared/viewpoint.js';
 import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
+import { datasetSceneMarkup } from '../../src/shared/sceneMarkup.js';
+import { parsePreset, tableFromPoints } from '../../src/shared/transferPoints.js';
 
 const query = new URLSearchParams(location.search);
 const base = query.get('dataset').replace(/\/?$/, '/');
@@ -11,26 +13,23 @@ const width = Number(query.get('w') ?? 800);
 const height = Number(query.get('h') ?? 600);
 const [low, high] = (query.get('window') ?? '1:255').split(':').map(Number);
 const opacity = Number(query.get('opacity') ?? 0.05);
-const sampleDistance = Number(query.get('sd') ?? 0.5);
-const withBuildings = query.get('buildings') !== '0';
-const variable = query.get('variable') ?? 'temperature';
+const presetUrl = query.get('preset');
 
 const dataset = await (await fetch(`${base}dataset.json`)).json();
-const size = dataset.grid.dimensions.map((n, a) => n * dataset.grid.spacing[a]);
-const view = overviewViewpoint([0, 0, 0], size, width / height);
-const frame = dataset.variables[variable].frames[Number(query.get('frame') ?? 0)];
-document.body.innerHTML = `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false"><scene>
-<environment frustumCulling="false"></environment>
-<background skyColor="0 0 0"></background>
-<directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
-<viewpoint position="${view.position.join(' ')}" orientation="${view.orientation.join(' ')}" fieldOfView="${view.fieldOfView}" zNear="${view.distance / 50}" zFar="${view.distance * 3}"></viewpoint>
-<transform rotation="${GEOGRAPHIC_ROTATION.join(' ')}">
-${withBuildings && dataset.buildings ? `<inline url="${base}${dataset.buildings}"></inline>` : ''}
-<transform translation="${size.map((s) => s / 2).join(' ')}">
-<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}">
-<imagetextureatlas containerField="voxels" url="${base}${frame}" numberOfSlices="${dataset.atlas.numberOfSlices}" slicesOverX="${dataset.atlas.slicesOverX}" slicesOverY="${dataset.atlas.slicesOverY}"></imagetextureatlas>
-<opacitymapvolumestyle id="style"></opacitymapvolumestyle>
-</volumedata></transform></transform></scene></x3d>`;
+// ?preset=URL: an 18-point preset over the window, scaled by ?opacity; else the bench function
+const preset = presetUrl ? parsePreset(await (await fetch(presetUrl)).json(), presetUrl) : null;
+document.body.innerHTML = `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false">${datasetSceneMarkup(
+  dataset,
+  base,
+  {
+    variable: query.get('variable') ?? 'temperature',
+    frame: Number(query.get('frame') ?? 0),
+    width,
+    height,
+    buildings: query.get('buildings') !== '0',
+    sampleDistance: Number(query.get('sd') ?? 0.5),
+  },
+)}</x3d>`;
 
 // x3dom reads the document at load; if that has passed while the dataset was fetched, rescan
 if (document.readyState === 'complete' && globalThis.x3dom.canvases.length === 0)
@@ -40,7 +39,10 @@ const ready = () => {
   const style = document.getElementById('style')?._x3domNode;
   const volume = document.getElementById('volume')?._x3domNode;
   if (!style || !volume) return requestAnimationFrame(ready);
-  style.setTransferFunction(benchTransferFunction(low, high, opacity));
+  if (preset) {
+    style.setTransferFunction(tableFromPoints(preset.points, [low, high]));
+    document.getElementById('style').setAttribute('opacityFactor', String(opacity));
+  } else style.setTransferFunction(benchTransferFunction(low, high, opacity));
   const poll = () =>
     (volume._canyonDrawn ?? 0) > 1 ? (window.ready = true) : requestAnimationFrame(poll);
   poll();

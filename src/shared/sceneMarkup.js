@@ -1,0 +1,66 @@
+// The X3D markup of a dataset folder's scene (the dataset.json contract): its buildings inline and
+// one VolumeData of a variable, under the Transform that turns geographic z-up content y-up, with
+// an oblique overview camera. Pages that open any dataset (the app, the benchmark, the golden
+// images) write this one scene, so they all show the same thing. Ids in the markup: `volume`,
+// `style`, `view`, `buildings`.
+import { GEOGRAPHIC_ROTATION, overviewViewpoint } from './viewpoint.js';
+
+/** Text safe inside a double-quoted XML/HTML attribute. */
+export function attribute(value) {
+  return String(value)
+    .replace(/&/g, '&amp;')
+    .replace(/"/g, '&quot;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;');
+}
+
+/** The box of a dataset's grid in metres (east, north, up). */
+export function gridSize(dataset) {
+  return dataset.grid.dimensions.map((count, axis) => count * dataset.grid.spacing[axis]);
+}
+
+/**
+ * The inner markup of an <x3d> element for a dataset.
+ * @param {object} dataset parsed dataset.json
+ * @param {string} base the folder's URL, ending in '/'
+ * @param {object} options variable (default: the first scalar), frame, width and height (for the
+ *   camera's aspect), buildings (draw them), sampleDistance (voxels), background (RGB 0..1)
+ */
+export function datasetSceneMarkup(dataset, base, options = {}) {
+  const {
+    variable = Object.keys(dataset.variables).find(
+      (name) => dataset.variables[name].kind === 'scalar',
+    ),
+    frame = 0,
+    width = 800,
+    height = 600,
+    buildings = true,
+    sampleDistance = 0.5,
+    background = [0, 0, 0],
+  } = options;
+  const entry = dataset.variables[variable];
+  if (!entry)
+    throw new Error(
+      `${base}dataset.json has no variable "${variable}" (it has: ${Object.keys(dataset.variables).join(', ')})`,
+    );
+  const size = gridSize(dataset);
+  const view = overviewViewpoint([0, 0, 0], size, width / height);
+  const atlas = dataset.atlas;
+  const url = (relative) => attribute(`${base}${relative}`);
+  const buildingsInline =
+    buildings && dataset.buildings
+      ? `<inline id="buildings" url="${url(dataset.buildings)}"></inline>`
+      : '';
+  return `<scene>
+<environment frustumCulling="false"></environment>
+<background skyColor="${background.join(' ')}"></background>
+<directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
+<viewpoint id="view" position="${view.position.join(' ')}" orientation="${view.orientation.join(' ')}" fieldOfView="${view.fieldOfView}" centerOfRotation="${view.centre.join(' ')}" zNear="${view.distance / 50}" zFar="${view.distance * 3}"></viewpoint>
+<transform rotation="${GEOGRAPHIC_ROTATION.join(' ')}">
+${buildingsInline}
+<transform translation="${size.map((s) => s / 2).join(' ')}">
+<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}">
+<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
+<opacitymapvolumestyle id="style"></opacitymapvolumestyle>
+</volumedata></transform></transform></scene>`;
+}
