@@ -59,6 +59,8 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     chunkSizeWarningLimit: 2000,
-    rollupOptions: { input: { index: 'index.html', hybrid: 'hybrid.html' } },
+    rollupOptions: {
+      input: { index: 'index.html', slices: 'slices.html', hybrid: 'hybrid.html' },
+    },
   },
 });

@@ -29,6 +29,25 @@ export function defineOpacityMapVolumeStyle(x3dom) {
         this._tableRevision++;
         this.fieldChanged('transferFunction');
       },
+      /** Global opacity: scales every entry's opacity (0 hides the volume). */
+      setOpacityFactor(factor) {
+        if (!(factor >= 0)) throw new RangeError('the opacity factor is a number ≥ 0');
+        this._vf.opacityFactor = factor;
+        this.fieldChanged('opacityFactor');
+      },
+      /** Light factor: brightens colours (1 leaves them as the table has them). */
+      setLightFactor(factor) {
+        if (!(factor >= 0)) throw new RangeError('the light factor is a number ≥ 0');
+        this._vf.lightFactor = factor;
+        this.fieldChanged('lightFactor');
+      },
+      /** The window of codes [low, high] stretched over the whole table. */
+      setWindow(low, high) {
+        if (!(low >= 0 && high <= 255 && high > low))
+          throw new RangeError('the window is two codes, 0 ≤ low < high ≤ 255');
+        this._vf.windowRange = new x3dom.fields.SFVec2f(low, high);
+        this.fieldChanged('windowRange');
+      },
       /** The style as plain data for the renderer. */
       describeStyle() {
         const texture = this._cf.transferFunction.node;

@@ -4,6 +4,7 @@
 // opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that playing frames does not
 // reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
+import { imagePixels } from './imagePixels.js';
 import {
   classifiedTable,
   rampTable,
@@ -64,33 +65,26 @@ export class VolumeTextures {
       throw new Error(`cannot load the atlas ${entry.url} (HTTP ${response.status})`);
     const bytes = await response.arrayBuffer();
     const text = readPngText(bytes);
-    let bitmap;
+    let image;
     try {
-      bitmap = await createImageBitmap(new Blob([bytes]), {
-        premultiplyAlpha: 'none',
-        colorSpaceConversion: 'none',
-      });
+      image = await imagePixels(new Blob([bytes]));
     } catch {
       throw new Error(`the atlas ${entry.url} is not an image the browser can decode`);
     }
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const context = canvas.getContext('2d', { willReadFrequently: true });
-    context.drawImage(bitmap, 0, 0);
-    const pixels = context.getImageData(0, 0, bitmap.width, bitmap.height).data;
-    const coded = new Uint8Array(bitmap.width * bitmap.height * 2);
+    const pixels = image.data;
+    const coded = new Uint8Array(image.width * image.height * 2);
     for (let n = 0, p = 0; n < coded.length; n += 2, p += 4) {
       const code = pixels[p];
       coded[n] = code;
       coded[n + 1] = code === 0 || pixels[p + 3] === 0 ? 0 : 255;
     }
     const gl = this.gl;
-    entry.texture = this.texture(bitmap.width, bitmap.height, gl.RG, gl.RG8, coded);
+    entry.texture = this.texture(image.width, image.height, gl.RG, gl.RG8, coded);
     entry.coded = coded;
-    entry.width = bitmap.width;
-    entry.height = bitmap.height;
+    entry.width = image.width;
+    entry.height = image.height;
     entry.layout = text['canyon:atlas'] ? JSON.parse(text['canyon:atlas']) : null;
     entry.state = 'ready';
-    bitmap.close();
     this.onChange(entry);
   }
 
@@ -177,15 +171,10 @@ export class VolumeTextures {
       const response = await fetch(entry.url);
       if (!response.ok)
         throw new Error(`cannot load the transfer function ${entry.url} (HTTP ${response.status})`);
-      const bitmap = await createImageBitmap(await response.blob(), {
-        premultiplyAlpha: 'none',
-        colorSpaceConversion: 'none',
-      });
-      const canvas = new OffscreenCanvas(bitmap.width, 1);
-      const context = canvas.getContext('2d', { willReadFrequently: true });
-      context.drawImage(bitmap, 0, 0);
-      const row = context.getImageData(0, 0, bitmap.width, 1).data;
-      entry.table = new Uint8Array(row.buffer);
+      const image = await imagePixels(await response.blob());
+      // the first row: N entries
+      const row = image.data.subarray(0, image.width * 4);
+      entry.table = new Uint8Array(row);
       entry.state = 'ready';
       this.onChange(entry);
     })().catch((error) => {

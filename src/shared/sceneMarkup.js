@@ -3,7 +3,7 @@
 // an oblique overview camera. Pages that open any dataset (the app, the benchmark, the golden
 // images) write this one scene, so they all show the same thing. Ids in the markup: `volume`,
 // `style`, `view`, `buildings`.
-import { GEOGRAPHIC_ROTATION, overviewViewpoint } from './viewpoint.js';
+import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
 
 /** Text safe inside a double-quoted XML/HTML attribute. */
 export function attribute(value) {
@@ -24,7 +24,8 @@ export function gridSize(dataset) {
  * @param {object} dataset parsed dataset.json
  * @param {string} base the folder's URL, ending in '/'
  * @param {object} options variable (default: the first scalar), frame, width and height (for the
- *   camera's aspect), buildings (draw them), sampleDistance (voxels), background (RGB 0..1)
+ *   camera's aspect), buildings (draw them), sampleDistance (voxels), background (RGB 0..1),
+ *   camera ({ eye, target, up } in the world; default the oblique overview)
  */
 export function datasetSceneMarkup(dataset, base, options = {}) {
   const {
@@ -37,6 +38,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     buildings = true,
     sampleDistance = 0.5,
     background = [0, 0, 0],
+    camera = null,
   } = options;
   const entry = dataset.variables[variable];
   if (!entry)
@@ -44,7 +46,15 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
       `${base}dataset.json has no variable "${variable}" (it has: ${Object.keys(dataset.variables).join(', ')})`,
     );
   const size = gridSize(dataset);
-  const view = overviewViewpoint([0, 0, 0], size, width / height);
+  const overview = overviewViewpoint([0, 0, 0], size, width / height);
+  const view = camera
+    ? {
+        ...overview,
+        position: camera.eye,
+        orientation: lookAtOrientation(camera.eye, camera.target, camera.up),
+        centre: camera.target,
+      }
+    : overview;
   const atlas = dataset.atlas;
   const url = (relative) => attribute(`${base}${relative}`);
   const buildingsInline =

@@ -11,6 +11,38 @@ export const POINT_COUNT = 18;
 export const MOVABLE_POINTS = 16;
 export const DEFAULT_WINDOW = [1, 254];
 
+// cold to warm (ColorBrewer RdYlBu, reversed), for the default points
+const THERMAL = [
+  [49, 54, 149],
+  [69, 117, 180],
+  [116, 173, 209],
+  [171, 217, 233],
+  [224, 243, 248],
+  [255, 255, 191],
+  [254, 224, 144],
+  [253, 174, 97],
+  [244, 109, 67],
+  [215, 48, 39],
+  [165, 0, 38],
+];
+
+/**
+ * The editor's points before any preset: missing transparent, then cold blue to warm red with
+ * opacity rising (quadratically) from clear to strong, so that warm air stands out; code 255 as the last point.
+ */
+export function defaultPoints() {
+  const points = [[0, 0, 0, 0]];
+  for (let i = 0; i < MOVABLE_POINTS; i++) {
+    const x = (i / (MOVABLE_POINTS - 1)) * (THERMAL.length - 1);
+    const n = Math.min(THERMAL.length - 2, Math.floor(x));
+    const f = x - n;
+    const colour = THERMAL[n].map((v, c) => Math.round(v + f * (THERMAL[n + 1][c] - v)));
+    points.push([...colour, Math.round(8 + 247 * (i / (MOVABLE_POINTS - 1)) ** 1.5)]);
+  }
+  points.push([...points[MOVABLE_POINTS]]);
+  return points;
+}
+
 /** The codes (0..255, fractional) of the 18 points for a window [low, high]. */
 export function pointCodes([low, high] = DEFAULT_WINDOW) {
   const width = (high - low) / MOVABLE_POINTS;

@@ -1,0 +1,63 @@
+// The frames of a variable in the page: all fetched in the background (two at a time) so that
+// playback never waits, with progress, and decoded on demand for the histogram. The renderer
+// reads the same URLs, which the browser then has in its cache.
+import { codeHistogram } from './histogram.js';
+import { imagePixels } from '../render/imagePixels.js';
+
+export class Frames {
+  /** @param {string[]} urls absolute frame URLs; onProgress(loaded, total, failedUrl | null) */
+  constructor(urls, onProgress) {
+    this.urls = urls;
+    this.onProgress = onProgress;
+    this.blobs = new Map();
+    this.histograms = new Map();
+    this.loaded = 0;
+    this.failed = [];
+  }
+
+  /** Fetches every frame; resolves when all have arrived or failed. */
+  async prefetch(concurrency = 2) {
+    let next = 0;
+    const worker = async () => {
+      while (next < this.urls.length) {
+        const url = this.urls[next++];
+        await this.blob(url).catch(() => {});
+      }
+    };
+    await Promise.all(Array.from({ length: concurrency }, worker));
+  }
+
+  blob(url) {
+    if (!this.blobs.has(url)) {
+      const loading = fetch(url).then(async (response) => {
+        if (!response.ok)
+          throw new Error(`the frame ${url} cannot be loaded (HTTP ${response.status})`);
+        return response.blob();
+      });
+      this.blobs.set(url, loading);
+      loading.then(
+        () => {
+          this.loaded++;
+          this.onProgress(this.loaded, this.urls.length, null);
+        },
+        (error) => {
+          this.failed.push(url);
+          this.onProgress(this.loaded, this.urls.length, error.message);
+        },
+      );
+    }
+    return this.blobs.get(url);
+  }
+
+  /** The code histogram of frame `index` (missing voxels left out). */
+  histogram(index) {
+    const url = this.urls[index];
+    if (!this.histograms.has(url)) {
+      this.histograms.set(
+        url,
+        this.blob(url).then(async (blob) => codeHistogram((await imagePixels(blob)).data)),
+      );
+    }
+    return this.histograms.get(url);
+  }
+}

@@ -1,0 +1,115 @@
+// The viewer's shareable state in the page address, so that a link reopens the same view:
+// dataset, variable, time (frame index plus blend, "t=3.5"), transfer function (18 points as
+// hex RGBA), window, global opacity, light factor, camera (eye, target, up in the world frame)
+// and hidden layers. Defaults are left out of the address. Pure: no DOM.
+import { DEFAULT_WINDOW, POINT_COUNT } from '../shared/transferPoints.js';
+
+export const DEFAULT_STATE = Object.freeze({
+  dataset: 'datasets/sample/',
+  variable: null,
+  time: 0,
+  points: null,
+  window: DEFAULT_WINDOW,
+  opacity: 0.3,
+  light: 1,
+  camera: null,
+  hidden: [],
+});
+
+const round = (value, digits) => Number(value.toFixed(digits));
+
+/** 18 points [r, g, b, a] as 144 hex digits. */
+export function encodePoints(points) {
+  return points
+    .map((point) => point.map((value) => Math.round(value).toString(16).padStart(2, '0')).join(''))
+    .join('');
+}
+
+export function decodePoints(text) {
+  if (!/^[0-9a-f]+$/i.test(text) || text.length !== POINT_COUNT * 8)
+    throw new Error(`tf= must be ${POINT_COUNT} colours of 8 hex digits (rrggbbaa)`);
+  return Array.from({ length: POINT_COUNT }, (_, n) =>
+    [0, 1, 2, 3].map((c) => parseInt(text.slice(8 * n + 2 * c, 8 * n + 2 * c + 2), 16)),
+  );
+}
+
+/** The query string (without '?') of a state; defaults are omitted. */
+export function stateToQuery(state) {
+  const query = new URLSearchParams();
+  if (state.dataset && state.dataset !== DEFAULT_STATE.dataset) query.set('dataset', state.dataset);
+  if (state.variable) query.set('variable', state.variable);
+  if (state.time) query.set('t', String(round(state.time, 3)));
+  if (state.points) query.set('tf', encodePoints(state.points));
+  if (state.window && state.window.join() !== DEFAULT_STATE.window.join())
+    query.set('window', state.window.map((v) => round(v, 2)).join(','));
+  if (state.opacity !== DEFAULT_STATE.opacity)
+    query.set('opacity', String(round(state.opacity, 3)));
+  if (state.light !== DEFAULT_STATE.light) query.set('light', String(round(state.light, 3)));
+  if (state.camera)
+    query.set(
+      'camera',
+      [...state.camera.eye, ...state.camera.target, ...state.camera.up]
+        .map((v) => round(v, 3))
+        .join(','),
+    );
+  if (state.hidden?.length) query.set('hide', state.hidden.join(','));
+  return query.toString();
+}
+
+/**
+ * The state in a query string, over the defaults. Values that do not parse are reported in
+ * `problems` (one readable line each) and left at their defaults, so a damaged link still opens.
+ */
+export function queryToState(search) {
+  const query = new URLSearchParams(search);
+  const state = { ...DEFAULT_STATE, hidden: [] };
+  const problems = [];
+  const number = (name, check) => {
+    if (!query.has(name)) return undefined;
+    const value = Number(query.get(name));
+    if (!Number.isFinite(value) || !check(value)) {
+      problems.push(`${name}=${query.get(name)} is not usable; using the default`);
+      return undefined;
+    }
+    return value;
+  };
+  if (query.get('dataset')) state.dataset = query.get('dataset').replace(/\/?$/, '/');
+  if (query.get('variable')) state.variable = query.get('variable');
+  state.time = number('t', (v) => v >= 0) ?? state.time;
+  state.opacity = number('opacity', (v) => v >= 0 && v <= 10) ?? state.opacity;
+  state.light = number('light', (v) => v >= 0 && v <= 10) ?? state.light;
+  if (query.has('tf')) {
+    try {
+      state.points = decodePoints(query.get('tf'));
+    } catch (error) {
+      problems.push(`${error.message}; using the default transfer function`);
+    }
+  }
+  if (query.has('window')) {
+    const window = query.get('window').split(',').map(Number);
+    if (
+      window.length === 2 &&
+      window.every(Number.isFinite) &&
+      0 <= window[0] &&
+      window[0] < window[1] &&
+      window[1] <= 255
+    )
+      state.window = window;
+    else
+      problems.push(
+        `window=${query.get('window')} is not "low,high" codes in 0..255; using the default`,
+      );
+  }
+  if (query.has('camera')) {
+    const values = query.get('camera').split(',').map(Number);
+    if (values.length === 9 && values.every(Number.isFinite))
+      state.camera = {
+        eye: values.slice(0, 3),
+        target: values.slice(3, 6),
+        up: values.slice(6, 9),
+      };
+    else problems.push(`camera= needs 9 numbers (eye, target, up); using the overview`);
+  }
+  if (query.get('hide')) state.hidden = query.get('hide').split(',').filter(Boolean);
+  return { state, problems };
+}

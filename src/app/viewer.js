@@ -1,0 +1,278 @@
+// The viewer page: opens a dataset folder (?dataset=URL, default the sample), draws its
+// temperature as a volume with its buildings, and gives the seed paper's controls (18-point
+// transfer function with window level, global opacity, light factor, time with playback,
+// navigation buttons) plus layers, a colour legend in physical units, the histogram behind the
+// editor, presets, and an address that reopens the same view.
+import $ from './jqueryUi.js';
+import { TransferEditor } from './transferEditor.js';
+import { TimeControls } from './timeControls.js';
+import { Navigation } from './navigation.js';
+import { Frames } from './frames.js';
+import { drawLegend } from './legend.js';
+import { queryToState, stateToQuery } from './urlState.js';
+import { datasetSceneMarkup, gridSize } from '../shared/sceneMarkup.js';
+import { overviewViewpoint, geographicToWorld } from '../shared/viewpoint.js';
+import { defaultPoints, parsePreset, presetJson } from '../shared/transferPoints.js';
+
+const byId = (id) => document.getElementById(id);
+
+/** A message in the page's banner (and the console); errors stay until the page reloads. */
+function banner(message, kind = 'error') {
+  const box = byId('banner');
+  const line = document.createElement('div');
+  line.className = kind;
+  line.textContent = message;
+  box.appendChild(line);
+  box.hidden = false;
+  (kind === 'error' ? console.error : console.warn)(`Canyon: ${message}`);
+}
+
+function status(text) {
+  byId('status').textContent = text;
+}
+
+async function loadDataset(base) {
+  const url = new URL('dataset.json', base);
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (error) {
+    throw new Error(`Cannot reach ${url} (${error.message}). Check the ?dataset= address.`, {
+      cause: error,
+    });
+  }
+  if (!response.ok)
+    throw new Error(
+      `No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`,
+    );
+  let dataset;
+  try {
+    dataset = await response.json();
+  } catch {
+    throw new Error(`${url} is not JSON: is this a Canyon dataset folder?`);
+  }
+  if (dataset?.format !== 'canyon-dataset')
+    throw new Error(`${url} is not a Canyon dataset (format "${dataset?.format}")`);
+  return dataset;
+}
+
+/** Resolves once x3dom has made the nodes of the scene and its runtime. */
+function whenReady(x3dElement) {
+  return new Promise((resolve) => {
+    const poll = () => {
+      const style = byId('style')?._x3domNode;
+      const volume = byId('volume')?._x3domNode;
+      if (style && volume && x3dElement.runtime?.canvas?.doc?._viewarea) resolve({ style, volume });
+      else requestAnimationFrame(poll);
+    };
+    poll();
+  });
+}
+
+async function main() {
+  const { state, problems } = queryToState(location.search);
+  for (const problem of problems) banner(problem, 'warning');
+  const base = new URL(state.dataset, location.href);
+  status(`Loading ${new URL('dataset.json', base)}…`);
+  const dataset = await loadDataset(base);
+  const scalars = Object.keys(dataset.variables).filter(
+    (name) => dataset.variables[name].kind === 'scalar',
+  );
+  if (scalars.length === 0)
+    throw new Error(`${base}dataset.json has no scalar variable to draw as a volume`);
+  const variable = scalars.includes(state.variable) ? state.variable : scalars[0];
+  if (state.variable && state.variable !== variable)
+    banner(
+      `the dataset has no scalar variable "${state.variable}"; showing ${variable}`,
+      'warning',
+    );
+  const entry = dataset.variables[variable];
+  byId('dataset-name').textContent = dataset.name ?? base.href;
+  document.title = `Canyon: ${dataset.name ?? 'dataset'}`;
+
+  // the scene
+  const view = byId('view');
+  const width = view.clientWidth;
+  const height = view.clientHeight;
+  const x3dElement = document.createElement('x3d');
+  x3dElement.id = 'scene';
+  for (const [name, value] of Object.entries({
+    width: '100%',
+    height: '100%',
+    showStat: 'false',
+    showLog: 'false',
+    showProgress: 'false',
+  }))
+    x3dElement.setAttribute(name, value);
+  x3dElement.innerHTML = datasetSceneMarkup(dataset, base.href, {
+    variable,
+    width,
+    height,
+    background: [0.07, 0.08, 0.09],
+    camera: state.camera,
+  });
+  view.appendChild(x3dElement);
+  if (document.readyState === 'complete') globalThis.x3dom.reload();
+  const { style, volume } = await whenReady(x3dElement);
+
+  const frameUrls = entry.frames.map((frame) => new URL(frame, base).href);
+  volume.setFrames(frameUrls);
+  const frames = new Frames(frameUrls, (loaded, total, failure) => {
+    if (failure) banner(failure);
+    byId('frames-progress').textContent =
+      loaded < total ? `frames ${loaded}/${total}` : `${total} frames loaded`;
+  });
+  frames.prefetch();
+
+  // transfer function, opacity, light
+  const current = { ...state, variable };
+  let shareTimer = null;
+  const share = () => {
+    clearTimeout(shareTimer);
+    shareTimer = setTimeout(() => {
+      const query = stateToQuery(current);
+      history.replaceState(null, '', query ? `?${query}` : location.pathname);
+    }, 150);
+  };
+  const legend = () =>
+    drawLegend(
+      byId('legend'),
+      byId('legend-ticks'),
+      editor.table,
+      editor.window,
+      entry.range,
+      entry.units,
+    );
+  const editor = new TransferEditor(byId('tf'), {
+    points: state.points ?? defaultPoints(),
+    window: state.window,
+    range: entry.range,
+    units: entry.units,
+    onChange: () => {
+      style.setTransferFunction(editor.table);
+      current.points = editor.points;
+      current.window = editor.window;
+      legend();
+      share();
+    },
+  });
+  style.setTransferFunction(editor.table);
+  legend();
+
+  const sliders = [
+    ['opacity', 0, 1, 0.005, (value) => style.setOpacityFactor(value)],
+    ['light', 0, 3, 0.05, (value) => style.setLightFactor(value)],
+  ];
+  for (const [name, min, max, step, apply] of sliders) {
+    const output = byId(`${name}-value`);
+    const set = (value) => {
+      apply(value);
+      current[name] = value;
+      output.textContent = value.toFixed(name === 'opacity' ? 3 : 2);
+    };
+    $(byId(`${name}-slider`)).slider({
+      min,
+      max,
+      step,
+      value: state[name],
+      slide: (_, ui) => (set(ui.value), share()),
+      change: (event, ui) => event.originalEvent && (set(ui.value), share()),
+    });
+    set(state[name]);
+  }
+
+  // presets
+  byId('preset-file').addEventListener('change', async (event) => {
+    const file = event.target.files[0];
+    if (!file) return;
+    try {
+      const preset = parsePreset(JSON.parse(await file.text()), file.name);
+      editor.load(preset.points, preset.window);
+      status(`loaded the preset ${file.name}`);
+    } catch (error) {
+      banner(`${file.name}: ${error.message.replace(`${file.name}: `, '')}`);
+    }
+    event.target.value = '';
+  });
+  byId('preset-save').addEventListener('click', () => {
+    const blob = new Blob([JSON.stringify(presetJson(editor.points, editor.window), null, 1)], {
+      type: 'application/json',
+    });
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(blob);
+    link.download = `${variable}-transfer-function.json`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  });
+
+  // time
+  const showHistogram = (index) =>
+    frames.histogram(index).then(
+      (counts) => editor.setHistogram(counts),
+      () => editor.setHistogram(null),
+    );
+  let histogramFrame = -1;
+  const time = new TimeControls(byId('time'), {
+    times: dataset.times ?? entry.frames.map((_, n) => n),
+    startTime: dataset.startTime ?? null,
+    position: state.time,
+    onChange: (position) => {
+      const index = Math.floor(position);
+      volume.setFrame(index, position - index);
+      current.time = position;
+      if (index !== histogramFrame) showHistogram((histogramFrame = index));
+      if (!time.playing) share();
+    },
+  });
+  {
+    const index = Math.floor(time.position);
+    volume.setFrame(index, time.position - index);
+    showHistogram((histogramFrame = index));
+  }
+
+  // layers
+  const layers = { temperature: byId('volume'), buildings: byId('buildings') };
+  byId('layer-buildings').disabled = !layers.buildings;
+  for (const [name, element] of Object.entries(layers)) {
+    const box = byId(`layer-${name}`);
+    box.checked = Boolean(element) && !state.hidden.includes(name);
+    if (element) element.setAttribute('render', String(box.checked));
+    box.addEventListener('change', () => {
+      element?.setAttribute('render', String(box.checked));
+      current.hidden = Object.keys(layers).filter((layer) => !byId(`layer-${layer}`).checked);
+      share();
+    });
+  }
+
+  // camera
+  const size = gridSize(dataset);
+  const overview = overviewViewpoint([0, 0, 0], size, width / height);
+  const corners = [geographicToWorld([0, 0, 0]), geographicToWorld(size)];
+  const navigation = new Navigation(x3dElement, {
+    home: {
+      eye: overview.position,
+      target: overview.centre,
+      up: [0, 1, 0],
+    },
+    box: {
+      min: [0, 1, 2].map((a) => Math.min(corners[0][a], corners[1][a])),
+      max: [0, 1, 2].map((a) => Math.max(corners[0][a], corners[1][a])),
+    },
+    onChange: (camera) => {
+      current.camera = camera;
+      share();
+    },
+  });
+  navigation.wireButtons(byId('navigation'));
+  current.camera = state.camera;
+
+  status(
+    `${dataset.grid.dimensions.join(' × ')} voxels of ${dataset.grid.spacing.join(' × ')} m, ${entry.frames.length} frames`,
+  );
+  window.canyonViewer = { editor, time, navigation, style, volume, frames, state: current };
+}
+
+main().catch((error) => {
+  banner(error.message);
+  status('');
+});

@@ -1,0 +1,16 @@
+// The exact RGBA bytes of an image file in the browser: no premultiplied alpha and no colour
+// management, which would change the codes of an atlas or the entries of a transfer function.
+
+/** { width, height, data (RGBA bytes) } of a PNG (a Blob); rejects when it is not an image. */
+export async function imagePixels(blob) {
+  const bitmap = await createImageBitmap(blob, {
+    premultiplyAlpha: 'none',
+    colorSpaceConversion: 'none',
+  });
+  const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+  const context = canvas.getContext('2d', { willReadFrequently: true });
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+  return { width: canvas.width, height: canvas.height, data };
+}

@@ -1,0 +1,46 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  DEFAULT_STATE,
+  decodePoints,
+  encodePoints,
+  queryToState,
+  stateToQuery,
+} from '../../src/app/urlState.js';
+
+const points = Array.from({ length: 18 }, (_, n) => [n * 10, 255 - n, 7, n * 15]);
+
+test('a state survives the address: dataset, time, function, window, camera, layers', () => {
+  const state = {
+    ...DEFAULT_STATE,
+    dataset: 'https://example.org/runs/madrid/',
+    variable: 'temperature',
+    time: 3.5,
+    points,
+    window: [64, 128],
+    opacity: 0.25,
+    light: 1.4,
+    camera: { eye: [1, 2, 3.25], target: [4, 5, 6], up: [0, 1, 0] },
+    hidden: ['buildings'],
+  };
+  const { state: back, problems } = queryToState(`?${stateToQuery(state)}`);
+  assert.deepEqual(problems, []);
+  assert.deepEqual(back, state);
+});
+
+test('defaults stay out of the address', () => {
+  assert.equal(stateToQuery(DEFAULT_STATE), '');
+  assert.deepEqual(queryToState('').state, { ...DEFAULT_STATE, hidden: [] });
+});
+
+test('points round-trip as hex; a damaged link opens with defaults and says what was wrong', () => {
+  assert.deepEqual(decodePoints(encodePoints(points)), points);
+  const { state, problems } = queryToState('?tf=zz&window=9,3&opacity=-1&camera=1,2&t=x');
+  assert.equal(state.points, null);
+  assert.deepEqual(state.window, DEFAULT_STATE.window);
+  assert.equal(state.opacity, DEFAULT_STATE.opacity);
+  assert.equal(state.camera, null);
+  assert.equal(problems.length, 5);
+  assert.match(problems.join('\n'), /tf= must be 18 colours of 8 hex digits/);
+  assert.match(problems.join('\n'), /window=9,3 is not "low,high" codes/);
+});
