@@ -42,6 +42,10 @@ export function defineVolumeData(x3dom) {
       },
       /** Shows frame `index`, blended by `blend` (0..1) toward the next one; no shader recompile. */
       setFrame(index, blend = 0) {
+        if (!Number.isInteger(index) || index < 0)
+          throw new RangeError(`a frame is a whole number ≥ 0, not ${index}`);
+        if (!(blend >= 0 && blend <= 1))
+          throw new RangeError(`the blend weight is a number from 0 to 1, not ${blend}`);
         this._frame = index;
         this._blend = Math.min(1, Math.max(0, blend));
         this.fieldChanged('frame');

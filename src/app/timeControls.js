@@ -64,7 +64,8 @@ export class TimeControls {
     const tick = (now) => {
       if (!this.playing) return;
       // speed: frames (simulation outputs) per second of playback
-      clock += ((now - last) / 1000) * Number(this.speed.value);
+      // (a frame's timestamp may precede the moment play was pressed: never run backwards)
+      clock += (Math.max(0, now - last) / 1000) * Number(this.speed.value);
       last = now;
       const end = this.times.length - 1;
       if (clock >= end) {
