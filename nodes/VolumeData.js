@@ -58,16 +58,6 @@ export function defineVolumeData(x3dom) {
       },
       /** The volume as plain data for the renderer. */
       describeVolume() {
-        const unsupported = [...(this._xmlNode?.children ?? [])].find((child) =>
-          /^streamlineflowstyle$/i.test(child.localName),
-        );
-        if (unsupported) {
-          return {
-            render: false,
-            unsupported:
-              'StreamLineFlowStyle (wind streamlines) is not available yet; this VolumeData is not drawn',
-          };
-        }
         const voxels = this._cf.voxels.node;
         const given = voxels?.describeAtlas?.() ?? {
           url: voxels?._vf.url?.[0] ? voxels._nameSpace.getURL(voxels._vf.url[0]) : null,

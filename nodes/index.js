@@ -4,6 +4,7 @@
 import { defineImageTextureAtlas } from './ImageTextureAtlas.js';
 import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
 import { defineVolumeData } from './VolumeData.js';
+import { defineStreamLineFlowStyle } from './StreamLineFlowStyle.js';
 
 export { VOLUMES } from './VolumeData.js';
 
@@ -13,6 +14,11 @@ export function registerCanyonNodes(x3dom) {
     'OpacityMapVolumeStyle',
     'VolumeRendering',
     defineOpacityMapVolumeStyle(x3dom),
+  );
+  x3dom.registerNodeType(
+    'StreamLineFlowStyle',
+    'VolumeRendering',
+    defineStreamLineFlowStyle(x3dom),
   );
   x3dom.registerNodeType('VolumeData', 'VolumeRendering', defineVolumeData(x3dom));
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // npm run convert -- --out DIR --var NAME=SOURCE … : simulation output to a Canyon dataset folder.
 import { parseArgs } from 'node:util';
+import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { pathToFileURL } from 'node:url';
 import { convertDataset } from './lib/convertDataset.js';
 import { InputError } from './lib/InputError.js';
@@ -47,6 +48,17 @@ buildings-only dataset when --out holds none)
   --height-unit m|ft     unit of that field (default m; ft for names ending in _ft)
   --storey-height M      metres per storey for a storeys field (default 3)
   --crs EPSG:CODE        also the CRS of buildings that name none
+Streamlines (one X3D line set per frame of the wind, coloured by speed, into streamlines/;
+with the volume, or alone for the wind already in --out)
+  --streamlines          write them
+  --seeding KIND         plane (default: a horizontal plane, see --seed-height), grid or random
+  --seed-count N         about how many seeds (default 400)
+  --seed-height M        height of the seeding plane in metres (default 2, pedestrian level)
+  --separation V         least distance between lines in voxels (default 6; Jobard–Lefer)
+  --step V               integration step in voxels (default 0.5, RK4)
+  --max-length V         longest line each way in voxels (default 600)
+  --direction D          forward, backward or both (default both)
+
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
   --help                 this text
@@ -73,6 +85,14 @@ const OPTIONS = {
   'height-field': { type: 'string' },
   'height-unit': { type: 'string' },
   'storey-height': { type: 'string' },
+  streamlines: { type: 'boolean', default: false },
+  seeding: { type: 'string' },
+  'seed-count': { type: 'string' },
+  'seed-height': { type: 'string' },
+  separation: { type: 'string' },
+  step: { type: 'string' },
+  'max-length': { type: 'string' },
+  direction: { type: 'string' },
   threads: { type: 'string' },
   quiet: { type: 'boolean', default: false },
   help: { type: 'boolean', default: false },
@@ -132,6 +152,7 @@ export function parseConvertArguments(argv) {
       values['storey-height'] === undefined
         ? undefined
         : number('storey-height', values['storey-height'], (v) => v > 0),
+    streamlines: values.streamlines ? streamlineFlags(values) : null,
     threads:
       values.threads === undefined
         ? undefined
@@ -214,4 +235,29 @@ export async function main(argv) {
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   process.exitCode = await main(process.argv.slice(2));
+}
+
+/** The --streamlines options, checked (an InputError names the flag). */
+function streamlineFlags(values) {
+  const flags = {
+    seeding: 'seeding',
+    'seed-count': 'count',
+    'seed-height': 'height',
+    separation: 'separation',
+    step: 'step',
+    'max-length': 'maxLength',
+    direction: 'direction',
+  };
+  const given = {};
+  for (const [flag, name] of Object.entries(flags)) {
+    if (values[flag] === undefined) continue;
+    given[name] = ['seeding', 'direction'].includes(name) ? values[flag] : Number(values[flag]);
+  }
+  try {
+    return streamlineOptions(given);
+  } catch (error) {
+    const name = /^streamlines: (\w+)/.exec(error.message)?.[1];
+    const flag = Object.entries(flags).find(([, option]) => option === name)?.[0] ?? 'streamlines';
+    throw new InputError(`--${flag}: ${error.message.replace(/^streamlines: /, '')}`);
+  }
 }

@@ -14,7 +14,11 @@ export const DEFAULT_STATE = Object.freeze({
   light: 1,
   camera: null,
   hidden: [],
+  // the wind's seeding: kind (plane, grid, random), height (m), count, separation (voxels)
+  seeding: null,
 });
+
+const SEEDINGS = ['plane', 'grid', 'random'];
 
 const round = (value, digits) => Number(value.toFixed(digits));
 
@@ -53,6 +57,10 @@ export function stateToQuery(state) {
         .join(','),
     );
   if (state.hidden?.length) query.set('hide', state.hidden.join(','));
+  if (state.seeding) {
+    const { kind, height, count, separation } = state.seeding;
+    query.set('seeds', [kind, height, count, separation].join(','));
+  }
   return query.toString();
 }
 
@@ -111,5 +119,15 @@ export function queryToState(search) {
     else problems.push(`camera= needs 9 numbers (eye, target, up); using the overview`);
   }
   if (query.get('hide')) state.hidden = query.get('hide').split(',').filter(Boolean);
+  if (query.has('seeds')) {
+    const [kind, ...numbers] = query.get('seeds').split(',');
+    const [height, count, separation] = numbers.map(Number);
+    if (SEEDINGS.includes(kind) && height >= 0 && count >= 1 && separation > 0)
+      state.seeding = { kind, height, count, separation };
+    else
+      problems.push(
+        `seeds=${query.get('seeds')} is not "kind,height,count,separation" (kind plane, grid or random); using the default seeding`,
+      );
+  }
   return { state, problems };
 }

@@ -9,6 +9,7 @@ import { TimeControls } from './timeControls.js';
 import { Navigation } from './navigation.js';
 import { Frames } from './frames.js';
 import { drawLegend } from './legend.js';
+import { viridis } from '../shared/colorMap.js';
 import { queryToState, stateToQuery } from './urlState.js';
 import { datasetSceneMarkup, gridSize } from '../shared/sceneMarkup.js';
 import { overviewViewpoint, geographicToWorld } from '../shared/viewpoint.js';
@@ -62,7 +63,14 @@ function whenReady(x3dElement) {
     const poll = () => {
       const style = byId('style')?._x3domNode;
       const volume = byId('volume')?._x3domNode;
-      if (style && volume && x3dElement.runtime?.canvas?.doc?._viewarea) resolve({ style, volume });
+      const wind = byId('wind');
+      if (
+        style &&
+        volume &&
+        (!wind || wind._x3domNode) &&
+        x3dElement.runtime?.canvas?.doc?._viewarea
+      )
+        resolve({ style, volume });
       else requestAnimationFrame(poll);
     };
     poll();
@@ -110,6 +118,7 @@ async function main() {
     height,
     background: [0.07, 0.08, 0.09],
     camera: state.camera,
+    wind: { render: String(!state.hidden.includes('wind')) },
   });
   view.appendChild(x3dElement);
   if (document.readyState === 'complete') globalThis.x3dom.reload();
@@ -219,6 +228,7 @@ async function main() {
     onChange: (position) => {
       const index = Math.floor(position);
       volume.setFrame(index, position - index);
+      byId('wind')?._x3domNode?.setFrame(index, 0);
       current.time = position;
       if (index !== histogramFrame) showHistogram((histogramFrame = index));
       if (!time.playing) share();
@@ -227,12 +237,75 @@ async function main() {
   {
     const index = Math.floor(time.position);
     volume.setFrame(index, time.position - index);
+    byId('wind')?._x3domNode?.setFrame(index, 0);
     showHistogram((histogramFrame = index));
   }
 
+  // wind streamlines: integrated in a worker for the frame shown
+  const wind = byId('wind');
+  const windEntry = Object.values(dataset.variables).find((v) => v.kind === 'vector');
+  byId('wind-controls').hidden = !wind;
+  if (wind) {
+    const windNode = wind._x3domNode;
+    windNode.setFrames(windEntry.frames.map((frame) => new URL(frame, base).href));
+    windNode.setFrame(Math.floor(time.position), 0);
+    const windStyle = byId('windStyle');
+    const controls = [
+      ['wind-seeding', 'seeding', 'kind'],
+      ['wind-height', 'height', 'height'],
+      ['wind-count', 'count', 'count'],
+      ['wind-separation', 'separation', 'separation'],
+    ];
+    for (const [id, field, key] of controls) {
+      const input = byId(id);
+      if (state.seeding) input.value = String(state.seeding[key]);
+      windStyle.setAttribute(field, input.value);
+      input.addEventListener('change', () => {
+        windStyle.setAttribute(field, input.value);
+        byId('wind-status').textContent = 'integrating…';
+        current.seeding = Object.fromEntries(
+          controls.map(([other, , name]) => [
+            name,
+            name === 'kind' ? byId(other).value : Number(byId(other).value),
+          ]),
+        );
+        share();
+      });
+    }
+    byId('wind-height').disabled = byId('wind-seeding').value !== 'plane';
+    byId('wind-seeding').addEventListener('change', () => {
+      byId('wind-height').disabled = byId('wind-seeding').value !== 'plane';
+    });
+    // the line count, time and speed legend once a frame's lines are in
+    let shown = null;
+    const watch = () => {
+      const lines = windNode.streamlines;
+      if (lines && lines !== shown) {
+        shown = lines;
+        byId('wind-status').textContent =
+          `${lines.lines} lines, integrated in ${lines.seconds.toFixed(2)} s`;
+        const table = new Uint8Array(1024);
+        for (let code = 1; code < 256; code++)
+          table.set([...viridis((code - 1) / 254), 255], 4 * code);
+        byId('wind-legend-box').hidden = false;
+        drawLegend(
+          byId('wind-legend'),
+          byId('wind-legend-ticks'),
+          table,
+          [1, 255],
+          lines.range,
+          windEntry.units ?? '',
+        );
+      }
+      requestAnimationFrame(watch);
+    };
+    watch();
+  }
+
   // layers
-  const layers = { temperature: byId('volume'), buildings: byId('buildings') };
+  const layers = { temperature: byId('volume'), buildings: byId('buildings'), wind };
   byId('layer-buildings').disabled = !layers.buildings;
+  byId('layer-wind').disabled = !wind;
   for (const [name, element] of Object.entries(layers)) {
     const box = byId(`layer-${name}`);
     box.checked = Boolean(element) && !state.hidden.includes(name);

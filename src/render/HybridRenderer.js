@@ -6,6 +6,7 @@ import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
 import { forgetX3domGl } from './contextRestore.js';
+import { StreamlineLayer } from './streamlineLayer.js';
 import { VOLUMES } from '../../nodes/index.js';
 import { codeToTableEntry } from '../shared/transferFunctions.js';
 
@@ -90,6 +91,7 @@ export class HybridRenderer {
     );
     this.redirect = false;
     this.frames = 0;
+    this.streamlines = new StreamlineLayer((message) => showError(x3dElem, message));
     this.lost = false;
     this.restored = 0;
     this.textures = this.webgl2
@@ -110,9 +112,21 @@ export class HybridRenderer {
     const renderScene = context.renderScene.bind(context);
     context.renderScene = (viewarea, vrFrameData) => {
       if (this.lost || gl.isContextLost()) return;
-      const volumes = [...VOLUMES].filter(
+      const shown = [...VOLUMES].filter(
         (volume) => volume._nameSpace?.doc === viewarea._doc && isRendered(volume),
       );
+      // wind volumes (StreamLineFlowStyle) are drawn as line geometry in x3dom's own pass; the
+      // others are ray-cast over it
+      const lines = new Set();
+      const volumes = [];
+      for (const volume of shown) {
+        const description = volume.describeVolume();
+        if (description.style.kind === 'streamlines') {
+          lines.add(volume);
+          this.streamlines.update(volume, description);
+        } else volumes.push(volume);
+      }
+      this.streamlines.retain(lines);
       if (volumes.length === 0 || vrFrameData) {
         renderScene(viewarea, vrFrameData);
         return;
@@ -246,10 +260,6 @@ export class HybridRenderer {
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     for (const { volume, model } of drawn) {
       const description = volume.describeVolume();
-      if (description.unsupported) {
-        showError(this.x3dElem, description.unsupported);
-        continue;
-      }
       try {
         const modelToClip = projection.mult(view).mult(model);
         this.drawVolume(description, modelToClip.inverse(), volume, modelToClip);

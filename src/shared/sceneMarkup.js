@@ -25,7 +25,9 @@ export function gridSize(dataset) {
  * @param {string} base the folder's URL, ending in '/'
  * @param {object} options variable (default: the first scalar), frame, width and height (for the
  *   camera's aspect), buildings (draw them), sampleDistance (voxels), background (RGB 0..1),
- *   camera ({ eye, target, up } in the world; default the oblique overview)
+ *   camera ({ eye, target, up } in the world; default the oblique overview), wind (add the
+ *   dataset's wind as a VolumeData with a StreamLineFlowStyle, id `wind`, `windStyle`; its
+ *   attributes as an object, e.g. { render: 'false' })
  */
 export function datasetSceneMarkup(dataset, base, options = {}) {
   const {
@@ -39,6 +41,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     sampleDistance = 0.5,
     background = [0, 0, 0],
     camera = null,
+    wind = null,
   } = options;
   const entry = dataset.variables[variable];
   if (!entry)
@@ -72,5 +75,18 @@ ${buildingsInline}
 <volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}">
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
 <opacitymapvolumestyle id="style"></opacitymapvolumestyle>
-</volumedata></transform></transform></scene>`;
+</volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></scene>`;
+}
+
+function windMarkup(dataset, wind, url, size, atlas) {
+  const name = Object.keys(dataset.variables).find((n) => dataset.variables[n].kind === 'vector');
+  if (!wind || !name) return '';
+  const attributes = Object.entries(wind)
+    .map(([key, value]) => ` ${key}="${attribute(value)}"`)
+    .join('');
+  return `
+<volumedata id="wind" dimensions="${size.join(' ')}"${attributes}>
+<imagetextureatlas containerField="voxels" url="${url(dataset.variables[name].frames[0])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
+<streamlineflowstyle id="windStyle"></streamlineflowstyle>
+</volumedata>`;
 }

@@ -22,6 +22,7 @@ test('a state survives the address: dataset, time, function, window, camera, lay
     light: 1.4,
     camera: { eye: [1, 2, 3.25], target: [4, 5, 6], up: [0, 1, 0] },
     hidden: ['buildings'],
+    seeding: { kind: 'grid', height: 1.5, count: 300, separation: 10 },
   };
   const { state: back, problems } = queryToState(`?${stateToQuery(state)}`);
   assert.deepEqual(problems, []);
@@ -35,12 +36,15 @@ test('defaults stay out of the address', () => {
 
 test('points round-trip as hex; a damaged link opens with defaults and says what was wrong', () => {
   assert.deepEqual(decodePoints(encodePoints(points)), points);
-  const { state, problems } = queryToState('?tf=zz&window=9,3&opacity=-1&camera=1,2&t=x');
+  const { state, problems } = queryToState(
+    '?tf=zz&window=9,3&opacity=-1&camera=1,2&t=x&seeds=spiral,1,1,1',
+  );
   assert.equal(state.points, null);
   assert.deepEqual(state.window, DEFAULT_STATE.window);
   assert.equal(state.opacity, DEFAULT_STATE.opacity);
   assert.equal(state.camera, null);
-  assert.equal(problems.length, 5);
+  assert.equal(state.seeding, null);
+  assert.equal(problems.length, 6);
   assert.match(problems.join('\n'), /tf= must be 18 colours of 8 hex digits/);
   assert.match(problems.join('\n'), /window=9,3 is not "low,high" codes/);
 });

@@ -28,11 +28,26 @@ async function openViewer(browser, url) {
       document.getElementById('frames-progress').textContent.includes('loaded'),
     { timeout: 90000 },
   );
+  await linesReady(page);
   return { page, errors };
+}
+
+/** Waits until the wind's streamlines (when shown) are those of the current frame. */
+async function linesReady(page) {
+  await page.waitForFunction(
+    () => {
+      const wind = document.getElementById('wind');
+      if (!wind || wind.getAttribute('render') === 'false') return true;
+      const node = wind._x3domNode;
+      return node.streamlines?.url === node.describeVolume().url;
+    },
+    { timeout: 60000 },
+  );
 }
 
 /** The 3D view as a PNG, after the frames that show the latest change. */
 async function view(page, name) {
+  await linesReady(page);
   await page.evaluate(async () => {
     const drawn = window.canyonViewer.volume._canyonDrawn;
     window.canyonViewer.volume._nameSpace.doc.needRender = true;
@@ -117,10 +132,13 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
       assert.ok(after > before + 40, `opacity of point 12: ${before} → ${after}`);
     });
 
-    await t.test('opacity 0 leaves only the buildings', async () => {
+    await t.test('opacity 0 leaves only the geometry: buildings and streamlines', async () => {
       const track = await (await page.$('#opacity-slider')).boundingBox();
       await drag(page, '#opacity-slider .ui-slider-handle', -track.width, 0);
       assert.equal(await page.evaluate(() => window.canyonViewer.state.opacity), 0);
+      // (the streamlines off: they graze walls, and the two paths' depth buffers settle such
+      // grazing differently)
+      await page.click('#layer-wind');
       const clear = await view(page, 'opacity-0');
       await page.click('#layer-temperature');
       const buildingsOnly = await view(page, 'temperature-off');
@@ -130,6 +148,7 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
       );
       assert.ok(difference(first, clear) > 0.05, 'and not the same as with the volume');
       await page.click('#layer-temperature');
+      await page.click('#layer-wind');
       await drag(page, '#opacity-slider .ui-slider-handle', track.width * 0.3, 0);
     });
 
@@ -165,6 +184,37 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
         `played on, looping: ${played.position}`,
       );
     });
+
+    await t.test(
+      'the wind layer: streamlines for the frame shown, reseeded from the controls',
+      async () => {
+        const lines = () =>
+          page.evaluate(() => document.getElementById('wind')._x3domNode.streamlines);
+        const before = await lines();
+        assert.ok(before.lines > 20, `${before.lines} lines`);
+        assert.match(before.url, /wind\/\d{3}\.png$/);
+        assert.match(
+          await page.evaluate(() => document.getElementById('wind-status').textContent),
+          /\d+ lines/,
+        );
+        const withLines = await view(page, 'wind-on');
+        await page.click('#layer-wind');
+        const withoutLines = await view(page, 'wind-off');
+        assert.ok(meanChange(withLines, withoutLines) > 1, 'the lines show, and go with the layer');
+        await page.waitForFunction(() => location.search.includes('hide=wind'));
+        await page.click('#layer-wind');
+        // fewer seeds, wider apart: fewer lines
+        await page.$eval('#wind-separation', (input) => {
+          input.value = '16';
+          input.dispatchEvent(new Event('change'));
+        });
+        await page.waitForFunction(
+          (count) => document.getElementById('wind')._x3domNode.streamlines?.lines < count,
+          { timeout: 60000 },
+          before.lines,
+        );
+      },
+    );
 
     await t.test('buttons zoom, pan, look from the top and reset', async () => {
       const camera = () => page.evaluate(() => window.canyonViewer.navigation.camera());

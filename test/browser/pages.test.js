@@ -96,7 +96,11 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
       const { page, errors } = await open(browser, `${vite.origin}/figure2/index.html`, {
         width: 600,
         height: 620,
-        ready: volumeDrawn('volume'),
+        // the temperature drawn, and the wind's streamlines in (both VolumeData have id "volume")
+        ready: () =>
+          [...document.querySelectorAll('volumedata')].every(
+            (element) => element._x3domNode?._canyonDrawn > 0 || element._x3domNode?.streamlines,
+          ),
       });
       const message = await page.evaluate(
         () => document.querySelector('.canyon-errors')?.textContent ?? '',
@@ -110,7 +114,7 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
       const png = await shot(page, 'figure2', { x: 8, y: 66, width: 500, height: 500 });
       await page.close();
       assert.deepEqual(errors, []);
-      assert.match(message, /StreamLineFlowStyle \(wind streamlines\) is not available yet/);
+      assert.equal(message, '', 'no error: both volumes of the figure draw');
       assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.15, 'the volume and the buildings show');
       assertGolden('figure2', png, version);
     });

@@ -4,6 +4,10 @@
 // the atlas PNGs. Everything goes into a temporary folder that replaces the output folder only
 // when all of it is written.
 import fs from 'node:fs';
+import { readPng } from './pngFile.js';
+import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
+import { computeStreamlines } from '../../src/shared/flow/streamlines.js';
+import { lineSetX3d } from '../../src/shared/flow/streamlineGeometry.js';
 import os from 'node:os';
 import path from 'node:path';
 import { InputError } from './InputError.js';
@@ -13,6 +17,8 @@ import { atlasLayout } from '../../src/shared/atlasLayout.js';
 import { OutputFolder } from './OutputFolder.js';
 import { readDatasetJson } from './datasetReader.js';
 import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
+
+const STREAMLINES_FOLDER = 'streamlines';
 
 const WORKER = new URL('./convertWorker.js', import.meta.url);
 
@@ -33,9 +39,9 @@ const WORKER = new URL('./convertWorker.js', import.meta.url);
  */
 export async function convertDataset(options, hooks = {}) {
   const log = hooks.log ?? (() => {});
-  if (options.variables.length === 0 && !options.buildings) {
+  if (options.variables.length === 0 && !options.buildings && !options.streamlines) {
     throw new InputError(
-      'nothing to convert: give at least one --var NAME=SOURCE, or --buildings FILE',
+      'nothing to convert: give at least one --var NAME=SOURCE, --buildings FILE or --streamlines',
     );
   }
   const previous = existingDataset(options.out);
@@ -86,6 +92,7 @@ export async function convertDataset(options, hooks = {}) {
       // where the buildings are, in the grid frame, for framing the camera
       dataset.buildingsExtent = summary.extent;
     }
+    if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
     fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
     output.commit();
     return dataset;
@@ -93,6 +100,53 @@ export async function convertDataset(options, hooks = {}) {
     output.discard();
     throw error;
   }
+}
+
+/**
+ * One X3D line set per frame of the dataset's wind (streamlines/NNN.x3d, in the grid frame:
+ * metres east, north, up from the origin, as buildings.x3d), listed in dataset.json. The lines
+ * come from the decoded atlas, as the page decodes it, so both draw the same lines.
+ */
+function writeStreamlines(dataset, output, given, log) {
+  const name = Object.keys(dataset.variables ?? {}).find(
+    (variable) => dataset.variables[variable].kind === 'vector',
+  );
+  if (!name)
+    throw new InputError(
+      '--streamlines: the dataset has no wind vector; give its components with --wind U,V[,W]',
+    );
+  const wind = dataset.variables[name];
+  const { spacing, dimensions } = dataset.grid;
+  fs.mkdirSync(output.path(STREAMLINES_FOLDER), { recursive: true });
+  let range = given.speedRange ?? null;
+  dataset.streamlines = wind.frames.map((frame, t) => {
+    const image = readPng(output.path(frame));
+    const field = vectorFieldFromAtlas(image.rgba, dataset.atlas, wind.range, spacing, dimensions);
+    let result;
+    try {
+      result = computeStreamlines(field, { ...given, speedRange: range ?? undefined }, frame);
+    } catch (error) {
+      throw new InputError(`--streamlines: ${error.message}`);
+    }
+    // one colour scale for every frame: the first frame's
+    range ??= result.range;
+    const file = `${STREAMLINES_FOLDER}/${String(t).padStart(3, '0')}.x3d`;
+    const toFrame = (point) => point.map((value, axis) => value * spacing[axis]);
+    fs.writeFileSync(
+      output.path(file),
+      lineSetX3d(result.lines, toFrame, range, {
+        frame: 'metres east, north, up from the grid origin',
+        variable: name,
+        units: wind.units ?? '',
+        time: dataset.times?.[t] ?? t,
+      }),
+    );
+    log(
+      `streamlines: ${file}: ${result.lines.length} lines from ${result.seeds} seeds in ${result.seconds.toFixed(2)} s`,
+    );
+    return file;
+  });
+  dataset.streamlineSpeedRange = range;
 }
 
 /** The dataset.json already in a folder, or null. */
@@ -260,6 +314,14 @@ async function convertVolume(options, output, hooks) {
               kind: encoding.kind,
               range: encoding.range,
               layout,
+              // what a page given only the image needs to read it (Figure 2's wind atlas)
+              variable: {
+                name: encoding.name,
+                kind: encoding.kind,
+                units: variables[encoding.name].units ?? null,
+                range: encoding.range,
+                spacing: grid.spacing,
+              },
               rawFiles: encoding.components.map((name) => rawFile(name, t)),
               pngFile: output.path(variables[encoding.name].frames[t]),
             });

@@ -38,7 +38,7 @@ function readRaw(file, slot) {
   }
 }
 
-function encode({ rawFiles, kind, range, layout, pngFile }) {
+function encode({ rawFiles, kind, range, layout, pngFile, variable }) {
   const channels = kind === 'vector' ? 3 : 1;
   const fields = rawFiles.map(readRaw);
   const codes = scratch(`codes${channels}`, Uint8Array, fields[0].length * channels);
@@ -56,6 +56,7 @@ function encode({ rawFiles, kind, range, layout, pngFile }) {
   // the layout travels in the PNG too, for markup that names only the image (Figure 2)
   const bytes = writePng(pngFile, image, layout.width, layout.height, channels, {
     'canyon:atlas': JSON.stringify(layout),
+    'canyon:variable': JSON.stringify(variable),
   });
   return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
 }
