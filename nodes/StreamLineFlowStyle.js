@@ -48,6 +48,9 @@ export function defineStreamLineFlowStyle(x3dom) {
             ...(v.speedRange.y > v.speedRange.x
               ? { speedRange: [v.speedRange.x, v.speedRange.y] }
               : {}),
+            ...(v.seeding === 'list'
+              ? { points: Array.from(v.points, (p) => [p.x, p.y, p.z]) }
+              : {}),
           },
           lineWidth: v.lineWidth,
         };

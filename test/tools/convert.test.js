@@ -339,3 +339,72 @@ test('Ctrl-C leaves nothing partial and the existing dataset untouched', async (
     [],
   );
 });
+
+test('--streamlines writes one X3D line set per frame, in the grid frame, listed in dataset.json', () => {
+  const run = writeRun('streamlines');
+  const out = path.join(folder, 'streamlines-dataset');
+  const variables = ['u', 'v', 'w'].flatMap((c) => ['--var', `${c}=${run}/${c}_*.txt`]);
+  const { code, stdout, stderr } = convert(
+    '--out',
+    out,
+    ...variables,
+    '--wind',
+    'u,v,w',
+    '--streamlines',
+    '--seeding',
+    'grid',
+    '--seed-count',
+    '40',
+    '--separation',
+    '2',
+  );
+  assert.equal(code, 0, stderr);
+  assert.match(stdout, /streamlines: streamlines\/000\.x3d: \d+ lines from \d+ seeds/);
+  const dataset = readDatasetJson(out);
+  assert.deepEqual(dataset.streamlines, ['streamlines/000.x3d', 'streamlines/001.x3d']);
+  const x3d = fs.readFileSync(path.join(out, dataset.streamlines[0]), 'utf8');
+  assert.match(x3d, /<IndexedLineSet colorPerVertex='true' coordIndex='0 1 /);
+  const points = /<Coordinate point='([^']*)'/
+    .exec(x3d)[1]
+    .split(', ')
+    .map((p) => p.split(' ').map(Number));
+  // metres from the grid origin: inside the 48 × 40 × 16 m box, never in the building block
+  const size = grid.dimensions.map((n, a) => n * grid.spacing[a]);
+  for (const point of points) {
+    assert.ok(
+      point.every((v, a) => v >= -1e-6 && v <= size[a] + 1e-6),
+      `outside: ${point}`,
+    );
+    const [i, j, k] = point.map((v, a) => v / grid.spacing[a]);
+    assert.ok(!(i > 3.5 && i < 5.5 && j > 4.5 && j < 6.5 && k < 1.5), `in the building: ${point}`);
+  }
+  const colours = /<Color color='([^']*)'/.exec(x3d)[1].split(', ');
+  assert.equal(colours.length, points.length, 'a colour per vertex');
+});
+
+test('--streamlines without a wind vector, or with bad options, says what to give', () => {
+  const run = writeRun('streamlines-bad', { frames: 1 });
+  const scalar = convert(
+    '--out',
+    path.join(folder, 'no-wind'),
+    '--var',
+    `temperature=${run}/T_*.txt`,
+    '--streamlines',
+  );
+  assert.equal(scalar.code, 1);
+  assert.match(
+    scalar.stderr,
+    /--streamlines: the dataset has no wind vector; give its components with --wind U,V\[,W\]/,
+  );
+  assertNothingWritten(path.join(folder, 'no-wind'));
+  const bad = convert(
+    '--out',
+    path.join(folder, 'x'),
+    '--var',
+    `u=${run}/u_*.txt`,
+    '--streamlines',
+    '--separation=-3',
+  );
+  assert.equal(bad.code, 1);
+  assert.match(bad.stderr, /--separation: separation is -3; give a number > 0/);
+});

@@ -154,3 +154,31 @@ test('a wind atlas decodes to the field it encodes, missing voxels invalid', () 
   assert.ok(Math.abs(decoded.components[1][0] - 1) < 0.02);
   assert.ok(Math.abs(decoded.components[2][0]) < 0.02, 'zero stays (close to) zero');
 });
+
+test('bad input says why: a zero field, seeds that all fall in buildings', async () => {
+  const { computeStreamlines } = await import('../../../src/shared/flow/streamlines.js');
+  const still = field([10, 10, 4], () => [0, 0, 0]);
+  assert.throws(
+    () => computeStreamlines(still, {}, 'wind/000.png'),
+    /wind\/000\.png is zero everywhere/,
+  );
+  // buildings everywhere below 3 voxels (12 m); seeds on the 2 m plane
+  const low = field([10, 10, 8], () => [1, 0, 0], {
+    spacing: [4, 4, 4],
+    solid: (i, j, k) => k < 3,
+  });
+  assert.throws(
+    () => computeStreamlines(low, { seeding: 'plane', height: 2, count: 20 }, 'wind'),
+    /wind: all \d+ seeds fall in buildings or outside the grid \(seeding plane at 2 m\); seed higher or elsewhere/,
+  );
+  const lines = computeStreamlines(
+    low,
+    { seeding: 'plane', height: 20, count: 20, separation: 2 },
+    'wind',
+  );
+  assert.ok(lines.lines.length > 0, 'seeding higher works');
+  assert.throws(
+    () => computeStreamlines(low, { seeding: 'spiral' }),
+    /seeding "spiral"; give one of grid, random, plane, list/,
+  );
+});
