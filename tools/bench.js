@@ -1,14 +1,20 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
-// default, one JSON line per part with --json. Parts: convert, buildings, render
+// default, one JSON line per part with --json. Parts: convert, buildings, render, streamlines
 // (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1 --frames).
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
 import { buildingsBench } from './bench/buildingsBench.js';
 import { renderBench } from './bench/renderBench.js';
+import { streamlinesBench } from './bench/streamlinesBench.js';
 
-const PARTS = { convert: convertBench, buildings: buildingsBench, render: renderBench };
+const PARTS = {
+  convert: convertBench,
+  buildings: buildingsBench,
+  render: renderBench,
+  streamlines: streamlinesBench,
+};
 
 const RENDER_OPTIONS = ['dataset', 'size', 'sd', 'window', 'opacity', 'buildings', 'frames'];
 const { values, positionals } = parseArgs({

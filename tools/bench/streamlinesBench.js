@@ -1,0 +1,87 @@
+// Streamline benchmark on the sample district's wind: streamlines per second of the integrator
+// (Node, the same module the page's worker runs, on each of the 12 frames), and in headless
+// Chromium the time from a frame change in the viewer to its new lines being drawn.
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { launchBrowser } from '../lib/chromium.js';
+import { readPng } from '../lib/pngFile.js';
+import { makeSample, SAMPLE_DATASET } from '../sample.js';
+import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
+import { computeStreamlines } from '../../src/shared/flow/streamlines.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+
+const median = (values) => [...values].sort((a, b) => a - b)[values.length >> 1];
+
+export async function streamlinesBench() {
+  const folder = path.join(root, SAMPLE_DATASET);
+  if (!fs.existsSync(path.join(folder, 'dataset.json'))) await makeSample({ quiet: true });
+  const dataset = JSON.parse(fs.readFileSync(path.join(folder, 'dataset.json'), 'utf8'));
+  const wind = dataset.variables.wind;
+  // the page's defaults (StreamLineFlowStyle): 150 lines, 8 voxels apart, seeded at 2 m
+  const options = { count: 150, maxLines: 150, separation: 8, maxLength: 300 };
+  const perSecond = [];
+  const points = [];
+  for (const frame of wind.frames) {
+    const image = readPng(path.join(folder, frame));
+    const field = vectorFieldFromAtlas(image.rgba, dataset.atlas, wind.range, dataset.grid.spacing);
+    const result = computeStreamlines(field, options, frame);
+    perSecond.push(result.lines.length / result.seconds);
+    points.push(result.lines.reduce((sum, line) => sum + line.points.length, 0) / result.seconds);
+  }
+  const page = await frameChangeTimes();
+  return {
+    part: 'streamlines',
+    integrator: {
+      streamlinesPerSecond: Number(median(perSecond).toFixed(1)),
+      pointsPerSecond: Math.round(median(points)),
+      frames: wind.frames.length,
+    },
+    viewer: page,
+  };
+}
+
+/** Seconds from setFrame on the viewer's wind to its new lines drawn, for frames 1..5. */
+async function frameChangeTimes() {
+  const vite = await createServer({
+    root,
+    logLevel: 'silent',
+    server: { port: 0, host: '127.0.0.1', hmr: false },
+  });
+  await vite.listen();
+  const browser = await launchBrowser();
+  try {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1200, height: 800 });
+    await page.goto(`http://127.0.0.1:${vite.httpServer.address().port}/`);
+    const ready = () =>
+      page.waitForFunction(
+        () => {
+          const node = globalThis.document.getElementById('wind')?._x3domNode;
+          return node?.streamlines && node.streamlines.url === node.describeVolume().url;
+        },
+        { timeout: 120000 },
+      );
+    await ready();
+    const times = [];
+    for (let frame = 1; frame <= 5; frame++) {
+      const started = Date.now();
+      await page.evaluate(
+        (index) => globalThis.document.getElementById('wind')._x3domNode.setFrame(index, 0),
+        frame,
+      );
+      await ready();
+      times.push((Date.now() - started) / 1000);
+    }
+    return {
+      frameChangeToLinesMedianSeconds: median(times),
+      frameChangeToLinesMaxSeconds: Math.max(...times),
+      frameChanges: times.length,
+    };
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+}
