@@ -9,6 +9,7 @@ import { pathToFileURL } from 'node:url';
 import { generateDistrict } from './sample/district.js';
 import { writePolygonShapefile } from './lib/shapefileWriter.js';
 import { WorkerPool } from './lib/workerPool.js';
+import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { convertDataset } from './lib/convertDataset.js';
 import { progressBar } from './lib/progressBar.js';
 import { writeFigure2Files } from './sample/figure2.js';
@@ -123,6 +124,8 @@ export async function makeSample({
       origin: ORIGIN,
       dt: SECONDS_PER_FRAME,
       buildings: path.join(work, 'buildings.shp'),
+      // the offline line sets too (streamlines/NNN.x3d), as pages that inline lines use them
+      streamlines: streamlineOptions({ count: 150, maxLines: 150, separation: 8, maxLength: 300 }),
     },
     {
       progress: convertBar.update,

@@ -156,6 +156,7 @@ export class HybridRenderer {
       this.programs.clear();
       this.targets = null;
       this.box = null;
+      this.emptyArray = null;
       this.textures = new VolumeTextures(gl, this.textures.onChange);
       this.restored++;
       const canvas = x3dom.canvases.find((candidate) => candidate.gl === context);
@@ -275,7 +276,12 @@ export class HybridRenderer {
     this.bindTexture(0, this.targets.sceneColour, present.uniforms.u_scene);
     this.bindTexture(1, this.targets.volumeColour, present.uniforms.u_volumes);
     gl.uniform2f(present.uniforms.u_viewportSize, width, height);
+    // a vertex array of our own with nothing enabled, so that no attribute array x3dom left
+    // enabled in the default one is checked against this draw
+    this.emptyArray ??= gl.createVertexArray();
+    gl.bindVertexArray(this.emptyArray);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
     // hand the GL state back to x3dom as it expects it
     gl.useProgram(null);
     gl.depthMask(true);

@@ -24,13 +24,22 @@ export class VolumeTextures {
     this.transferFunctions = new Map();
   }
 
+  /**
+   * Unpacking as the data is laid out, whatever another library sharing the context set: with
+   * UNPACK_FLIP_Y_WEBGL or premultiplication on, WebGL2 refuses a 3D texture from an array.
+   */
+  unpackPlain(alignment) {
+    const gl = this.gl;
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, alignment);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+  }
+
   texture(width, height, format, internal, data, filter = this.gl.LINEAR) {
     const gl = this.gl;
     const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    this.unpackPlain(1);
     gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, format, gl.UNSIGNED_BYTE, data);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
@@ -116,7 +125,7 @@ export class VolumeTextures {
     }
     const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_3D, texture);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    this.unpackPlain(1);
     gl.texImage3D(
       gl.TEXTURE_3D,
       0,
@@ -201,7 +210,7 @@ export class VolumeTextures {
     const values = resampledTable(table, factor);
     const texture = entry.classified?.texture ?? gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+    this.unpackPlain(4);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, entries * factor, 1, 0, gl.RGBA, gl.FLOAT, values);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
