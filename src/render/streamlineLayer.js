@@ -119,16 +119,21 @@ export class StreamlineLayer {
     });
   }
 
-  /** Puts the mesh into the scene beside the VolumeData (replacing the lines shown before). */
-  show(state, { mesh }) {
+  /** Puts the meshes into the scene beside the VolumeData (replacing the lines shown before). */
+  show(state, { meshes }) {
     const element = state.volume._xmlNode;
     const join = (array) => Array.from(array, round).join(' ');
-    const shape = document.createElement('shape');
-    shape.className = 'canyon-streamlines';
-    shape.innerHTML = `<appearance><material diffuseColor="1 1 1" specularColor="0.2 0.2 0.2"></material></appearance><indexedtriangleset solid="false" normalPerVertex="true" colorPerVertex="true" index="${mesh.indices.join(' ')}"><coordinate point="${join(mesh.positions)}"></coordinate><normal vector="${join(mesh.normals)}"></normal><color color="${join(mesh.colours)}"></color></indexedtriangleset>`;
-    if (state.shape?.isConnected) state.shape.replaceWith(shape);
-    else element.after(shape);
-    state.shape = shape;
+    const group = document.createElement('group');
+    group.className = 'canyon-streamlines';
+    group.innerHTML = meshes
+      .map(
+        (mesh) =>
+          `<shape><appearance><material diffuseColor="1 1 1" specularColor="0.2 0.2 0.2"></material></appearance><indexedtriangleset solid="false" normalPerVertex="true" colorPerVertex="true" index="${mesh.indices.join(' ')}"><coordinate point="${join(mesh.positions)}"></coordinate><normal vector="${join(mesh.normals)}"></normal><color color="${join(mesh.colours)}"></color></indexedtriangleset></shape>`,
+      )
+      .join('');
+    if (state.shape?.isConnected) state.shape.replaceWith(group);
+    else element.after(group);
+    state.shape = group;
   }
 
   /** Removes the lines of volumes no longer drawn. */

@@ -23,20 +23,25 @@ self.onmessage = ({ data }) => {
       speeds: line.speeds.filter((_, n) => n % stride === 0 || n === line.speeds.length - 1),
     }));
     const voxelSize = Math.min(...boxSize.map((extent, axis) => extent / size[axis]));
-    const mesh = tubeMesh(lines, toLocal, result.range, {
+    const meshes = tubeMesh(lines, toLocal, result.range, {
       radius: (lineWidth * voxelSize) / 2,
       sides: 5,
     });
     self.postMessage(
       {
         id,
-        mesh,
+        meshes,
         lines: result.lines.length,
         range: result.range,
         integrationSeconds: result.seconds,
         seconds: (performance.now() - started) / 1000,
       },
-      [mesh.positions.buffer, mesh.normals.buffer, mesh.colours.buffer, mesh.indices.buffer],
+      meshes.flatMap((mesh) => [
+        mesh.positions.buffer,
+        mesh.normals.buffer,
+        mesh.colours.buffer,
+        mesh.indices.buffer,
+      ]),
     );
   } catch (error) {
     self.postMessage({ id, error: error.message });

@@ -1,7 +1,8 @@
 // Streamline integration: classical RK4 in voxel space along the unit direction of the
 // trilinear wind (so the step is a length in voxels, whatever the speed), forward, backward or
 // both ways. A line stops at a missing (building) voxel, at the edge of the grid, where the wind
-// stagnates, at its maximum length, or when `stop(point)` says so (evenly spaced placement).
+// stagnates (too slow, or turning back within a step), at its maximum length, or when
+// `stop(point)` says so (evenly spaced placement).
 
 export const STOP = Object.freeze({
   EDGE: 'edge',
@@ -53,8 +54,14 @@ export function traceOneWay(field, seed, options) {
         point[axis] +
         (step / 6) * (k1[axis] + 2 * b.vector[axis] + 2 * c.vector[axis] + d.vector[axis]),
     );
+    const previous = here.vector;
     here = direction(field, next, sign, stagnation);
     if (here.stop) return { points, speeds, stop: here.stop };
+    // the flow turning back on itself within a step: a stagnation point the line would otherwise
+    // rattle about
+    const turn =
+      previous[0] * here.vector[0] + previous[1] * here.vector[1] + previous[2] * here.vector[2];
+    if (turn < -0.5) return { points, speeds, stop: STOP.STAGNANT };
     if (stop?.(next)) return { points, speeds, stop: STOP.NEAR };
     point = next;
     points.push(point);

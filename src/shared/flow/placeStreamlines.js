@@ -1,7 +1,7 @@
 // Evenly spaced streamlines in the spirit of Jobard and Lefer (1997), in 3D: a line is only
 // started at a seed at least `separation` voxels from every line already placed, and it stops
 // where it comes closer than `separation × testRatio` to another; each line placed offers new
-// seeds at `separation` beside it (across the flow and above), tried before the remaining given
+// seeds at `separation` beside it (across the flow, and above unless asked not to), tried before the remaining given
 // seeds, so that the lines fill the space evenly instead of bunching where the seeds happen to be.
 import { traceStreamline } from './integrate.js';
 
@@ -47,7 +47,8 @@ export class PointGrid {
  * @param {VectorField} field
  * @param {number[][]} seeds candidate seeds (voxel coordinates), tried in order
  * @param {object} options separation (voxels, default 6), testRatio (0.5), minPoints (4),
- *   maxLines (400), neighbours (offer seeds beside placed lines, default true), and the trace
+ *   maxLines (400), neighbours (offer seeds beside placed lines, default true), above (offer
+ *   them above the lines too, filling the volume; false keeps a seeding plane's layer), and the trace
  *   options (step, maxLength, direction, stagnation)
  * @returns {{ lines, tried, inBuildings, outside }} lines as traceStreamline returns them
  */
@@ -58,6 +59,7 @@ export function placeStreamlines(field, seeds, options = {}) {
     minPoints = 4,
     maxLines = 400,
     neighbours = true,
+    above = true,
     ...trace
   } = options;
   const step = trace.step ?? 0.5;
@@ -109,7 +111,7 @@ export function placeStreamlines(field, seeds, options = {}) {
           a[1] + side * separation * across[1],
           a[2],
         ]);
-      beside.push([a[0], a[1], a[2] + separation]);
+      if (above) beside.push([a[0], a[1], a[2] + separation]);
     }
   }
   return { lines, tried, inBuildings, outside };

@@ -62,15 +62,45 @@ ${meta}
 `;
 }
 
+/** The most vertices one mesh may index: x3dom draws with 16-bit indices. */
+export const MAX_MESH_VERTICES = 65535;
+
 /**
- * Tubes around the lines: { positions, normals, colours (Float32Array, 3 per vertex), indices
- * (Uint32Array, triangles) }. radius in the frame's units; sides around each tube.
+ * Tubes around the lines, as meshes of at most MAX_MESH_VERTICES vertices each (x3dom indexes
+ * with 16 bits): [{ positions, normals, colours (Float32Array, 3 per vertex), indices
+ * (Uint32Array, triangles) }]. radius in the frame's units; sides around each tube.
  */
 export function tubeMesh(lines, toFrame, range, { radius = 1, sides = 6 } = {}) {
+  // lines longer than one mesh holds are cut (sharing the cut point) into pieces that fit
+  const longest = Math.floor(MAX_MESH_VERTICES / sides);
+  const pieces = [];
+  for (const line of lines) {
+    if (line.points.length < 2) continue;
+    for (let start = 0; start < line.points.length - 1; start += longest - 1)
+      pieces.push({
+        points: line.points.slice(start, start + longest),
+        speeds: line.speeds.slice(start, start + longest),
+      });
+  }
+  const meshes = [];
+  for (let first = 0; first < pieces.length;) {
+    let vertices = 0;
+    let last = first;
+    while (
+      last < pieces.length &&
+      vertices + pieces[last].points.length * sides <= MAX_MESH_VERTICES
+    )
+      vertices += pieces[last++].points.length * sides;
+    meshes.push(tubes(pieces.slice(first, last), toFrame, range, radius, sides));
+    first = last;
+  }
+  return meshes;
+}
+
+function tubes(lines, toFrame, range, radius, sides) {
   let vertices = 0;
   let triangles = 0;
   for (const line of lines) {
-    if (line.points.length < 2) continue;
     vertices += line.points.length * sides;
     triangles += (line.points.length - 1) * sides * 2;
   }
@@ -82,14 +112,17 @@ export function tubeMesh(lines, toFrame, range, { radius = 1, sides = 6 } = {}) 
   let t = 0;
   for (const line of lines) {
     const count = line.points.length;
-    if (count < 2) continue;
     const points = line.points.map(toFrame);
     const first = v;
     let previousNormal = null;
+    let previousTangent = [1, 0, 0];
     for (let n = 0; n < count; n++) {
       const a = points[Math.max(0, n - 1)];
       const b = points[Math.min(count - 1, n + 1)];
-      const tangent = normalise([b[0] - a[0], b[1] - a[1], b[2] - a[2]]);
+      let tangent = normalise([b[0] - a[0], b[1] - a[1], b[2] - a[2]]);
+      // (a line folding back on itself has no tangent there: keep the last one)
+      if (!Number.isFinite(tangent[0])) tangent = previousTangent;
+      previousTangent = tangent;
       // a frame carried along the line (parallel transport), so the tube does not twist
       let normal = previousNormal ?? perpendicular(tangent);
       normal = normalise(subtract(normal, scale(tangent, dot(normal, tangent))));

@@ -15,7 +15,8 @@ export function computeStreamlines(field, given = {}, source = 'the wind') {
   if (field.maxSpeed === 0)
     throw new Error(`${source} is zero everywhere (or missing): there are no streamlines to draw`);
   const seeds = seedsFor(options, field.dimensions, field.spacing);
-  const placed = placeStreamlines(field, seeds, options);
+  // seeds on a plane keep their layer (pedestrian level stays pedestrian level); others fill space
+  const placed = placeStreamlines(field, seeds, { ...options, above: options.seeding !== 'plane' });
   if (placed.lines.length === 0) {
     if (placed.inBuildings + placed.outside === placed.tried)
       throw new Error(

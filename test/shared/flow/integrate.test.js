@@ -182,3 +182,40 @@ test('bad input says why: a zero field, seeds that all fall in buildings', async
     /seeding "spiral"; give one of grid, random, plane, list/,
   );
 });
+
+test('tubes come in meshes x3dom can index with 16 bits, long lines cut to fit', async () => {
+  const { tubeMesh, MAX_MESH_VERTICES } =
+    await import('../../../src/shared/flow/streamlineGeometry.js');
+  const line = (length, y) => ({
+    points: Array.from({ length }, (_, n) => [n, y, 0]),
+    speeds: Array.from({ length }, () => 1),
+  });
+  const lines = [line(20000, 0), line(5000, 5), line(3000, 10)];
+  const meshes = tubeMesh(lines, (p) => p, [0, 2], { radius: 0.5, sides: 5 });
+  assert.ok(meshes.length >= 2);
+  let vertices = 0;
+  for (const mesh of meshes) {
+    const count = mesh.positions.length / 3;
+    vertices += count;
+    assert.ok(count <= MAX_MESH_VERTICES, `${count} vertices in one mesh`);
+    assert.ok(
+      mesh.indices.every((index) => index < count),
+      'indices within the mesh',
+    );
+    assert.equal(mesh.normals.length, mesh.positions.length);
+  }
+  // every point in a ring of 5, the cut points of the long line twice
+  assert.ok(vertices >= 28000 * 5 && vertices < 28010 * 5);
+  const radius = Math.hypot(meshes[0].positions[1], meshes[0].positions[2]);
+  assert.ok(Math.abs(radius - 0.5) < 1e-6, 'the tube has its radius');
+});
+
+test('a line into a stagnation point stops there instead of rattling about it', () => {
+  // the flow converges on the plane x = 10 from both sides
+  const converging = field([20, 6, 6], (x) => [10 - x, 0, 0]);
+  const line = traceStreamline(converging, [2, 3, 3], { direction: 'forward', maxLength: 100 });
+  assert.equal(line.stops[1], STOP.STAGNANT);
+  const x = line.points.at(-1)[0];
+  assert.ok(Math.abs(x - 10) <= 0.5, `stops within a step of x = 10: ${x}`);
+  assert.ok(line.points.length < 30, 'not 200 points back and forth');
+});
