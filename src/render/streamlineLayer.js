@@ -9,17 +9,25 @@ import { readPngText } from '../shared/pngText.js';
 
 const round = (value) => Math.round(value * 1000) / 1000;
 
+// lines kept per frame and options, so that playing back over frames already seen is immediate
+const CACHED = 8;
+
+const keyOf = (description, url = description.url) =>
+  JSON.stringify([url, description.style, description.boxSize]);
+
 export class StreamlineLayer {
   constructor(onError) {
     this.onError = onError;
     this.worker = null;
     this.states = new Map();
     this.requests = 0;
+    this.cache = new Map();
+    this.busy = false;
   }
 
   /** Keeps the lines of a streamline VolumeData current; cheap when nothing changed. */
   update(volume, description) {
-    const key = JSON.stringify([description.url, description.style, description.boxSize]);
+    const key = keyOf(description);
     let state = this.states.get(volume);
     if (state?.key === key) return;
     if (!state) {
@@ -30,8 +38,10 @@ export class StreamlineLayer {
     state.requested = performance.now();
     const id = ++this.requests;
     state.id = id;
-    this.compute(description, id)
+    const cached = this.cache.get(key);
+    (cached ? Promise.resolve(cached) : this.compute(description, id))
       .then((result) => {
+        this.remember(key, result);
         if (state.id !== id) return; // a newer frame was asked for meanwhile
         this.show(state, result);
         volume._nameSpace.doc.needRender = true;
@@ -50,13 +60,34 @@ export class StreamlineLayer {
             volume._nameSpace.doc.needRender = true;
           }),
         );
+        this.prefetch(description);
       })
       .catch((error) => {
         if (state.id === id && error.message !== 'superseded') this.onError(error.message);
       });
   }
 
-  /** Lines for a description; `id` pairs the worker's answer with this request. */
+  remember(key, result) {
+    this.cache.delete(key);
+    this.cache.set(key, result);
+    while (this.cache.size > CACHED) this.cache.delete(this.cache.keys().next().value);
+  }
+
+  /** The next frame's lines while the worker is idle, so that playback finds them ready. */
+  prefetch(description) {
+    const url = description.nextUrl;
+    if (!url || url === description.url || this.busy) return;
+    const key = keyOf(description, url);
+    if (this.cache.has(key)) return;
+    this.compute({ ...description, url }, null)
+      .then((result) => this.remember(key, result))
+      .catch(() => {}); // a frame that fails says so when it is shown
+  }
+
+  /**
+   * Lines for a description; `id` pairs the worker's answer with this request (null for a
+   * prefetch, which gives way to any request for the frame shown).
+   */
   async compute(description, id) {
     if (!description.url) throw new Error('a StreamLineFlowStyle VolumeData has no voxels');
     const response = await fetch(description.url);
@@ -85,8 +116,9 @@ export class StreamlineLayer {
       tileWidth: image.width / atlas.slicesOverX,
       tileHeight: image.height / atlas.slicesOverY,
     };
-    if (id !== this.requests) throw new Error('superseded'); // a newer request came meanwhile
-    // a request still integrating is for a frame no longer wanted: drop it, start afresh
+    if (id !== null && id !== this.requests) throw new Error('superseded'); // a newer one came
+    if (id === null && this.busy) throw new Error('superseded');
+    // a request still integrating is for a frame no longer wanted (or a prefetch): drop it
     if (this.busy) {
       this.worker.terminate();
       this.worker = null;

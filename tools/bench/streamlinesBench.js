@@ -1,6 +1,7 @@
 // Streamline benchmark on the sample district's wind: streamlines per second of the integrator
 // (Node, the same module the page's worker runs, on each of the 12 frames), and in headless
-// Chromium the time from a frame change in the viewer to its new lines being drawn.
+// Chromium the time from a frame change in the viewer to its new lines being drawn: playing on
+// (the next frame, prefetched while the last one showed) and jumping (integrated on demand).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -43,7 +44,7 @@ export async function streamlinesBench() {
   };
 }
 
-/** Seconds from setFrame on the viewer's wind to its new lines drawn, for frames 1..5. */
+/** Seconds from setFrame on the viewer's wind to its new lines drawn. */
 async function frameChangeTimes() {
   const vite = await createServer({
     root,
@@ -65,20 +66,27 @@ async function frameChangeTimes() {
         { timeout: 120000 },
       );
     await ready();
-    const times = [];
-    for (let frame = 1; frame <= 5; frame++) {
+    // playing on: each next frame after 3 s on the one before (time to prefetch it), then a
+    // jump to a frame not seen (integrated when asked for)
+    const change = async (index) => {
       const started = Date.now();
       await page.evaluate(
-        (index) => globalThis.document.getElementById('wind')._x3domNode.setFrame(index, 0),
-        frame,
+        (frame) => globalThis.document.getElementById('wind')._x3domNode.setFrame(frame, 0),
+        index,
       );
       await ready();
-      times.push((Date.now() - started) / 1000);
+      return (Date.now() - started) / 1000;
+    };
+    const next = [];
+    for (let frame = 1; frame <= 4; frame++) {
+      await new Promise((resolve) => setTimeout(resolve, 3000));
+      next.push(await change(frame));
     }
+    const jump = await change(9);
     return {
-      frameChangeToLinesMedianSeconds: median(times),
-      frameChangeToLinesMaxSeconds: Math.max(...times),
-      frameChanges: times.length,
+      nextFrameToLinesMedianSeconds: median(next),
+      nextFrameToLinesMaxSeconds: Math.max(...next),
+      jumpToLinesSeconds: jump,
     };
   } finally {
     await browser.close();
