@@ -1,6 +1,6 @@
-// Canyon for any page: load x3dom.js, then this; <VolumeData>, <ImageTextureAtlas> and
-// <OpacityMapVolumeStyle> markup then renders as hybrid volumes (npm run build bundles both
-// into dist/canyon.js).
+// Canyon for any page: load x3dom.js, then this; <VolumeData>, <ImageTextureAtlas>,
+// <OpacityMapVolumeStyle> and <StreamLineFlowStyle> markup then renders as hybrid volumes and
+// wind streamlines (npm run build bundles both into dist/canyon.js).
 import { registerCanyonNodes } from '../nodes/index.js';
 import { installHybridRenderer } from './render/HybridRenderer.js';
 import { repairPaperMarkup } from './compat/paperMarkup.js';

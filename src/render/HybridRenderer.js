@@ -1,7 +1,8 @@
 // The hybrid renderer: x3dom draws the opaque scene (buildings, lines) as usual, but into a
 // framebuffer of ours with a depth texture (so it works on WebGL2, where x3dom's own depth maps
 // silently return colour); then each VolumeData is ray-cast over it, each ray ending at the scene
-// depth; then both are put on the canvas. Nodes describe what to draw; this file owns the GL.
+// depth; then both are put on the canvas. Wind volumes (StreamLineFlowStyle) become line geometry
+// in x3dom's own pass (streamlineLayer.js). Nodes describe what to draw; this file owns the GL.
 import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
