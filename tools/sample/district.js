@@ -3,18 +3,7 @@
 // buildings, mid-rise blocks and a few towers, and the voxel mask they occupy.
 
 import { insideRing } from '../lib/buildings/buildingGeometry.js';
-
-/** A small seeded generator (mulberry32), so the sample is the same on every machine. */
-export function seededRandom(seed) {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { seededRandom } from '../../src/shared/seededRandom.js';
 
 const rectangle = (x0, y0, x1, y1) => [
   [x0, y0],

@@ -3,7 +3,7 @@
 // buildings, rising over them (w ~ u · grad h) and carrying frozen turbulence. Potential
 // temperature: a hot surface layer, a weakly stable profile aloft, an urban heat island drifting
 // downwind, warm air at sunlit south walls and in sheltered canyons. Missing (NaN) in buildings.
-import { seededRandom } from './district.js';
+import { seededRandom } from '../../src/shared/seededRandom.js';
 
 const KARMAN = 0.4;
 const FRICTION_VELOCITY = 0.45; // m/s

@@ -1,18 +1,7 @@
 // Where streamlines start, in voxel coordinates: a regular grid, seeded random points, a
 // horizontal plane at a height (pedestrian level, 1.5–2 m, say), or an explicit list. Seeds in
 // missing (building) voxels are dropped by placeStreamlines, never integrated.
-
-/** A deterministic generator of numbers in [0, 1) (mulberry32), so seeded layouts repeat. */
-export function random(seed) {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { seededRandom } from '../seededRandom.js';
 
 /** About `count` seeds on a regular grid filling the volume (cells as even as the box allows). */
 export function gridSeeds(dimensions, count) {
@@ -33,7 +22,7 @@ export function gridSeeds(dimensions, count) {
 
 /** `count` uniformly random seeds from a seeded generator. */
 export function randomSeeds(dimensions, count, seed = 1) {
-  const next = random(seed);
+  const next = seededRandom(seed);
   return Array.from({ length: count }, () => dimensions.map((n) => next() * n));
 }
 
