@@ -1,6 +1,7 @@
 // The frames of a variable in the page: all fetched in the background (two at a time) so that
 // playback never waits, with progress, and decoded on demand for the histogram. The renderer
-// reads the same URLs, which the browser then has in its cache.
+// reads the same URLs, which the browser then has in its cache; this keeps only whether each
+// arrived (and the small histograms), not the images, so memory does not grow with the frames.
 import { codeHistogram } from './histogram.js';
 import { imagePixels } from '../render/imagePixels.js';
 
@@ -9,7 +10,7 @@ export class Frames {
   constructor(urls, onProgress) {
     this.urls = urls;
     this.onProgress = onProgress;
-    this.blobs = new Map();
+    this.arrivals = new Map();
     this.histograms = new Map();
     this.loaded = 0;
     this.failed = [];
@@ -21,20 +22,17 @@ export class Frames {
     const worker = async () => {
       while (next < this.urls.length) {
         const url = this.urls[next++];
-        await this.blob(url).catch(() => {});
+        await this.arrival(url).catch(() => {});
       }
     };
     await Promise.all(Array.from({ length: concurrency }, worker));
   }
 
-  blob(url) {
-    if (!this.blobs.has(url)) {
-      const loading = fetch(url).then(async (response) => {
-        if (!response.ok)
-          throw new Error(`the frame ${url} cannot be loaded (HTTP ${response.status})`);
-        return response.blob();
-      });
-      this.blobs.set(url, loading);
+  /** Resolves when a frame has come (into the browser's cache); rejects when it cannot. */
+  arrival(url) {
+    if (!this.arrivals.has(url)) {
+      const loading = this.fetchBlob(url).then(() => true);
+      this.arrivals.set(url, loading);
       loading.then(
         () => {
           this.loaded++;
@@ -46,7 +44,14 @@ export class Frames {
         },
       );
     }
-    return this.blobs.get(url);
+    return this.arrivals.get(url);
+  }
+
+  async fetchBlob(url) {
+    const response = await fetch(url);
+    if (!response.ok)
+      throw new Error(`the frame ${url} cannot be loaded (HTTP ${response.status})`);
+    return response.blob();
   }
 
   /** The code histogram of frame `index` (missing voxels left out). */
@@ -55,7 +60,7 @@ export class Frames {
     if (!this.histograms.has(url)) {
       this.histograms.set(
         url,
-        this.blob(url).then(async (blob) => codeHistogram((await imagePixels(blob)).data)),
+        this.fetchBlob(url).then(async (blob) => codeHistogram((await imagePixels(blob)).data)),
       );
     }
     return this.histograms.get(url);

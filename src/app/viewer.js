@@ -276,30 +276,24 @@ async function main() {
     byId('wind-seeding').addEventListener('change', () => {
       byId('wind-height').disabled = byId('wind-seeding').value !== 'plane';
     });
-    // the line count, time and speed legend once a frame's lines are in
-    let shown = null;
-    const watch = () => {
-      const lines = windNode.streamlines;
-      if (lines && lines !== shown) {
-        shown = lines;
-        byId('wind-status').textContent =
-          `${lines.lines} lines, integrated in ${lines.seconds.toFixed(2)} s`;
-        const table = new Uint8Array(1024);
-        for (let code = 1; code < 256; code++)
-          table.set([...viridis((code - 1) / 254), 255], 4 * code);
-        byId('wind-legend-box').hidden = false;
-        drawLegend(
-          byId('wind-legend'),
-          byId('wind-legend-ticks'),
-          table,
-          [1, 255],
-          lines.range,
-          windEntry.units ?? '',
-        );
-      }
-      requestAnimationFrame(watch);
+    // the line count, time and speed legend each time a frame's lines are in
+    const table = new Uint8Array(1024);
+    for (let code = 1; code < 256; code++) table.set([...viridis((code - 1) / 254), 255], 4 * code);
+    const showLines = (lines) => {
+      byId('wind-status').textContent =
+        `${lines.lines} lines, integrated in ${lines.seconds.toFixed(2)} s`;
+      byId('wind-legend-box').hidden = false;
+      drawLegend(
+        byId('wind-legend'),
+        byId('wind-legend-ticks'),
+        table,
+        [1, 255],
+        lines.range,
+        windEntry.units ?? '',
+      );
     };
-    watch();
+    wind.addEventListener('streamlines', ({ detail }) => showLines(detail));
+    if (windNode.streamlines) showLines(windNode.streamlines);
   }
 
   // layers

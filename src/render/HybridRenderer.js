@@ -125,7 +125,7 @@ export class HybridRenderer {
         if (description.style.kind === 'streamlines') {
           lines.add(volume);
           this.streamlines.update(volume, description);
-        } else volumes.push(volume);
+        } else volumes.push({ volume, description });
       }
       this.streamlines.retain(lines);
       if (volumes.length === 0 || vrFrameData) {
@@ -241,10 +241,10 @@ export class HybridRenderer {
     const projection = viewarea.getProjectionMatrix();
     // back to front, by the depth of each box centre
     const drawn = volumes
-      .map((volume) => {
+      .map(({ volume, description }) => {
         const model = volume.getCurrentTransform();
         const centre = view.mult(model).multMatrixPnt(new this.x3dom.fields.SFVec3f(0, 0, 0));
-        return { volume, model, depth: centre.z };
+        return { volume, description, model, depth: centre.z };
       })
       .sort((a, b) => a.depth - b.depth);
 
@@ -260,8 +260,7 @@ export class HybridRenderer {
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-    for (const { volume, model } of drawn) {
-      const description = volume.describeVolume();
+    for (const { volume, description, model } of drawn) {
       try {
         const modelToClip = projection.mult(view).mult(model);
         this.drawVolume(description, modelToClip.inverse(), volume, modelToClip);

@@ -58,6 +58,10 @@ export class StreamlineLayer {
               url: description.url,
             };
             volume._nameSpace.doc.needRender = true;
+            // for pages that show the count or a legend: a "streamlines" event on the element
+            volume._xmlNode?.dispatchEvent(
+              new CustomEvent('streamlines', { detail: volume.streamlines }),
+            );
           }),
         );
         this.prefetch(description);
