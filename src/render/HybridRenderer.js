@@ -435,6 +435,8 @@ export class HybridRenderer {
     gl.cullFace(gl.FRONT);
     gl.frontFace(gl.CCW);
     gl.drawArrays(gl.TRIANGLES, 0, 36);
+    // x3dom enables culling for solid shapes but never sets the face it culls: leave it the default
+    gl.cullFace(gl.BACK);
     gl.disable(gl.CULL_FACE);
     gl.bindVertexArray(null);
     volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;

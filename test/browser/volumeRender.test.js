@@ -102,10 +102,21 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
     });
 
     await t.test('an opaque slab in the middle shows through the front half only', async () => {
-      const { centre, edge } = await centrePixel(browser, vite.origin, {
-        atlas: constant,
-        box: '1',
-      });
+      // x3dom culls solid shapes without ever choosing the face: Canyon's passes must leave
+      // the default (back faces) or solid buildings vanish from the next frame on
+      let culled = null;
+      const { centre, edge } = await centrePixel(
+        browser,
+        vite.origin,
+        { atlas: constant, box: '1' },
+        async (page) => {
+          culled = await page.evaluate(() => {
+            const gl = document.getElementById('scene').runtime.canvas.gl.ctx3d;
+            return gl.getParameter(gl.CULL_FACE_MODE) === gl.BACK ? 'back' : 'front';
+          });
+        },
+      );
+      assert.equal(culled, 'back');
       const front = 1 - (1 - ALPHA) ** 4;
       near(centre, [255 * front, 255 * (1 - front), 0], 'the slab behind 4 voxels');
       near(edge, [255 * (1 - (1 - ALPHA) ** 8), 0, 0], 'beside the slab, the whole ray');

@@ -1,5 +1,5 @@
 // Reads back the buildings.x3d the converter writes: per Shape its surface kind, the building
-// ids, heights and first triangles of its metadata, and its mesh.
+// ids, heights and first triangles of its metadata, whether it is solid, and its mesh.
 import fs from 'node:fs';
 
 const numbers = (text) => (text.trim() === '' ? [] : text.trim().split(/\s+/).map(Number));
@@ -13,6 +13,7 @@ export function readBuildingsX3d(file) {
       const attribute = (pattern) => unescape(pattern.exec(body)?.[1] ?? '');
       return {
         semantic,
+        solid: attribute(/<IndexedTriangleSet solid='(\w+)'/) === 'true',
         ids: [...attribute(/<MetadataString name='id' value='([^']*)'/).matchAll(/"([^"]*)"/g)].map(
           (m) => m[1],
         ),

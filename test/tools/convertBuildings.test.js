@@ -11,6 +11,7 @@ import { readBuildingsX3d, shapeTriangles } from '../helpers/x3dBuildings.js';
 import { readDatasetJson } from '../../tools/lib/datasetReader.js';
 import { writePolygonShapefile } from '../../tools/lib/shapefileWriter.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { insideRing } from '../../tools/lib/buildings/buildingGeometry.js';
 
 const folder = temporaryFolder();
 const convert = (...args) => runTool('tools/convert.js', args);
@@ -319,6 +320,69 @@ ${surface('GroundSurface', [
   const { ids, shapes } = readBuildingsX3d(path.join(out, 'buildings.x3d'));
   assert.deepEqual([...ids], ['b3']);
   assert.deepEqual(shapes.map((shape) => shape.semantic).sort(), ['ground', 'roof', 'wall']);
+  // a file's faces may be wound either way: drawn from both sides
+  assert.ok(shapes.every((shape) => !shape.solid));
+});
+
+/** Whether every triangle of the shapes faces out of the solid `inside(point)` describes. */
+function facesOutward(shapes, inside) {
+  for (const triangle of shapes.flatMap(shapeTriangles)) {
+    const [a, b, c] = triangle;
+    const u = [0, 1, 2].map((axis) => b[axis] - a[axis]);
+    const v = [0, 1, 2].map((axis) => c[axis] - a[axis]);
+    const normal = [
+      u[1] * v[2] - u[2] * v[1],
+      u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0],
+    ];
+    const length = Math.hypot(...normal);
+    const centre = [0, 1, 2].map((axis) => (a[axis] + b[axis] + c[axis]) / 3);
+    const offset = (sign) =>
+      centre.map((value, axis) => value + (sign * 0.01 * normal[axis]) / length);
+    if (inside(offset(1)) || !inside(offset(-1))) return false;
+  }
+  return true;
+}
+
+test('generated buildings are solid, every face outward: footprints with courtyards, mask blocks', () => {
+  const out = fresh('outward');
+  const base = path.join(folder, 'outward-footprints');
+  // an L with a courtyard, its outline given clockwise (the shapefile convention), and a square
+  const outline = [
+    [0, 0],
+    [0, 30],
+    [10, 30],
+    [10, 10],
+    [30, 10],
+    [30, 0],
+  ];
+  const courtyard = [
+    [3, 3],
+    [7, 3],
+    [7, 7],
+    [3, 7],
+  ];
+  writePolygonShapefile(
+    base,
+    [{ rings: [outline, courtyard], properties: { id: 'L', height: 9 } }],
+    [
+      { name: 'id', type: 'C', length: 4 },
+      { name: 'height', type: 'N', length: 5 },
+    ],
+  );
+  convertOk('--out', out, '--buildings', `${base}.shp`);
+  const footprints = readBuildingsX3d(path.join(out, 'buildings.x3d')).shapes;
+  assert.ok(footprints.length > 0 && footprints.every((shape) => shape.solid));
+  const inL = ([x, y, z]) =>
+    z > 0 && z < 9 && insideRing(outline, x, y) && !insideRing(courtyard, x, y);
+  assert.ok(facesOutward(footprints, inL), 'extruded footprint');
+
+  const masked = fresh('outward-mask');
+  convertOk('--out', masked, '--var', `temperature=${smallVolume()}`, '--buildings', 'mask');
+  const blocks = readBuildingsX3d(path.join(masked, 'buildings.x3d')).shapes;
+  assert.ok(blocks.every((shape) => shape.solid));
+  const inTower = ([x, y, z]) => x > 8 && x < 20 && y > 8 && y < 20 && z > 0 && z < 12;
+  assert.ok(facesOutward(blocks, inTower), 'mask block');
 });
 
 test('hostile or empty XML fails safely, naming the file and line', async (t) => {

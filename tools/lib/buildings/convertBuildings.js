@@ -149,7 +149,10 @@ export async function convertBuildings(options, target, hooks = {}) {
         continue;
       }
       const height = building.height ?? heightOf(triangles);
-      if (writer.add({ id: building.id, height }, triangles)) {
+      // extruded footprints and blocks Canyon made face outward by construction; a file's
+      // surfaces are oriented as a whole (surfaceTriangles) but may hold single faces wound inward
+      const outward = Boolean(building.footprint || building.oriented);
+      if (writer.add({ id: building.id, height }, triangles, { outward })) {
         summary.buildings++;
         summary.parts += building.parts ?? 0;
       }

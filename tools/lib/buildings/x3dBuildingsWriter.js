@@ -1,7 +1,11 @@
 // Streams buildings into a compact X3D file: per surface kind (roof, wall, ground) one Shape with
 // an IndexedTriangleSet, welded vertices and per-vertex normals, started anew every 65 000
 // vertices (so memory stays bounded and every mesh fits 16-bit indices). Each Shape carries the
-// ids, heights and first triangle of its buildings as metadata, for picking.
+// ids, heights and first triangle of its buildings as metadata, for picking. Geometry known to
+// face outward (made by Canyon: extruded footprints, mask blocks) is written solid, so renderers
+// cull its back faces (half the triangles drawn; x3dom's building pass takes about half the
+// time); surfaces taken from a file, whose orientation is only trusted as a whole, stay
+// two-sided in Shapes of their own.
 import fs from 'node:fs';
 import { triangleNormal } from './buildingGeometry.js';
 import { collectGarbage } from '../collectGarbage.js';
@@ -13,8 +17,12 @@ export const SURFACE_COLOURS = {
   ground: '0.4 0.4 0.4',
 };
 
+const chunkKey = (semantic, outward) => `${semantic}${outward ? '' : '-two-sided'}`;
+
 class MeshChunk {
-  constructor() {
+  constructor(semantic, outward) {
+    this.semantic = semantic;
+    this.outward = outward;
     this.positions = [];
     this.normals = [];
     this.indices = [];
@@ -88,19 +96,23 @@ export class X3dBuildingsWriter {
     fs.writeSync(this.fd, text);
   }
 
-  /** Adds one building: { id, height } and its triangles by surface kind (local coordinates). */
-  add(building, triangles) {
+  /**
+   * Adds one building: { id, height } and its triangles by surface kind (local coordinates);
+   * `outward`: every triangle is known to face out of the building (else drawn two-sided).
+   */
+  add(building, triangles, { outward = false } = {}) {
     let any = false;
     for (const semantic of Object.keys(SURFACE_COLOURS)) {
       const list = triangles[semantic];
       if (!list || list.length === 0) continue;
       any = true;
-      let chunk = this.chunks[semantic];
+      const key = chunkKey(semantic, outward);
+      let chunk = this.chunks[key];
       if (chunk && chunk.vertexCount + 3 * list.length > MAX_VERTICES) {
-        this.flush(semantic);
+        this.flush(key);
         chunk = null;
       }
-      chunk ??= this.chunks[semantic] = new MeshChunk();
+      chunk ??= this.chunks[key] = new MeshChunk(semantic, outward);
       chunk.add(building, list);
       this.triangles += list.length;
       for (const triangle of list) {
@@ -116,9 +128,10 @@ export class X3dBuildingsWriter {
     return any;
   }
 
-  flush(semantic) {
-    const chunk = this.chunks[semantic];
+  flush(key) {
+    const chunk = this.chunks[key];
     if (!chunk || chunk.indices.length === 0) return;
+    const { semantic } = chunk;
     const name = `${semantic}-${this.shapes++}`;
     const ids = chunk.buildings.map((b) => `"${String(b.id).replace(/["\\]/g, '')}"`).join(' ');
     this.write(
@@ -129,19 +142,19 @@ export class X3dBuildingsWriter {
         `<MetadataInteger name='firstTriangle' value='${chunk.buildings.map((b) => b.firstTriangle).join(' ')}' containerField='value'></MetadataInteger>` +
         `</MetadataSet>\n` +
         `<Appearance><Material diffuseColor='${SURFACE_COLOURS[semantic]}'></Material></Appearance>\n` +
-        `<IndexedTriangleSet solid='false' normalPerVertex='true' index='${chunk.indices.join(' ')}'>\n` +
+        `<IndexedTriangleSet solid='${chunk.outward}' normalPerVertex='true' index='${chunk.indices.join(' ')}'>\n` +
         `<Coordinate point='${chunk.positions.map((v) => number(v, 2)).join(' ')}'></Coordinate>\n` +
         `<Normal vector='${chunk.normals.map((v) => number(v, 3)).join(' ')}'></Normal>\n` +
         `</IndexedTriangleSet>\n</Shape>\n`,
     );
-    this.chunks[semantic] = null;
+    this.chunks[key] = null;
     // the chunk's arrays and text are garbage now: free them before the next chunk grows
     collectGarbage();
   }
 
   /** Writes what is left and renames the file into place. */
   finish() {
-    for (const semantic of Object.keys(SURFACE_COLOURS)) this.flush(semantic);
+    for (const key of Object.keys(this.chunks)) this.flush(key);
     this.write(`</Group>\n</Scene>\n</X3D>\n`);
     fs.closeSync(this.fd);
     fs.renameSync(this.partial, this.file);
