@@ -427,8 +427,16 @@ export class HybridRenderer {
     );
     gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
     gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
+    // positions in the table's entries, as texture coordinates
     const toEntry = codeToTableEntry(...description.style.window, table.entries, table.factor);
-    gl.uniform4f(uniforms.u_toEntry, toEntry.scale, toEntry.offset, toEntry.min, toEntry.max);
+    const width = table.entries * table.factor;
+    gl.uniform4f(
+      uniforms.u_toEntry,
+      toEntry.scale / width,
+      toEntry.offset / width,
+      toEntry.min / width,
+      toEntry.max / width,
+    );
     // the box's back faces: each covered pixel once, camera inside or out
     gl.bindVertexArray(this.boxArray(program));
     gl.enable(gl.CULL_FACE);
