@@ -4,6 +4,7 @@
 // seed paper's Figure 2), or, when none are given, the layout the converter wrote into the PNG.
 // The node parses and checks its fields and hands the renderer a plain description; it owns no
 // GL code. Script API: setFrames(urls), setFrame(index, blend), setSampleDistance(voxels).
+// `missing` says how missing voxels are treated: "mask" (the default) or "occluded".
 export const VOLUMES = new Set();
 
 export function defineVolumeData(x3dom) {
@@ -20,6 +21,10 @@ export function defineVolumeData(x3dom) {
       this.addField_SFInt32(context, 'slicesOverX', 0);
       this.addField_SFInt32(context, 'slicesOverY', 0);
       this.addField_SFBool(context, 'render', true);
+      // "mask": missing voxels (code 0) contribute nothing and never bleed; "occluded": the
+      // scene's opaque geometry hides them (buildings made from the mask), so they are filled
+      // from the air beside them and no mask is applied per sample (faster)
+      this.addField_SFString(context, 'missing', 'mask');
       this._frames = null;
       this._frame = 0;
       this._blend = 0;
@@ -91,6 +96,7 @@ export function defineVolumeData(x3dom) {
           blend: this._blend,
           sampleDistance: this._vf.sampleDistance,
           allowViewpointInside: this._vf.allowViewpointInside,
+          missing: this._vf.missing,
           style,
         };
       },

@@ -4,7 +4,9 @@
 // a table classified and opacity-corrected for that step, compositing front to back with
 // premultiplied alpha and stopping early once nearly opaque. Missing voxels are a mask.
 // Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
-// into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values).
+// into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values);
+// MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
+// missing voxels the opaque scene hides, filled beside the air so nothing bleeds).
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -35,7 +37,14 @@ out vec4 fragColor;
 
 // position: texture coordinates of the volume (0..1 over the box)
 vec2 sampleFrame(vec3 position, vec3 voxels) {
-#ifdef TEXTURE_3D
+#if defined(TEXTURE_3D) && !defined(MASK_MISSING)
+  // codes only, the missing voxels beside valid ones filled: valid everywhere a ray goes
+  float code = textureLod(u_volume, position, 0.0).r;
+#ifdef FRAME_BLEND
+  code = mix(code, textureLod(u_volumeNext, position, 0.0).r, u_frameBlend);
+#endif
+  vec2 value = vec2(code, 1.0);
+#elif defined(TEXTURE_3D)
   vec2 value = textureLod(u_volume, position, 0.0).rg;
 #ifdef FRAME_BLEND
   value = mix(value, textureLod(u_volumeNext, position, 0.0).rg, u_frameBlend);

@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
 // default, one JSON line per part with --json. Parts: convert, buildings, render, streamlines
-// (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1 --frames).
+// (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1 --frames
+// --rounds).
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
@@ -16,7 +17,16 @@ const PARTS = {
   streamlines: streamlinesBench,
 };
 
-const RENDER_OPTIONS = ['dataset', 'size', 'sd', 'window', 'opacity', 'buildings', 'frames'];
+const RENDER_OPTIONS = [
+  'dataset',
+  'size',
+  'sd',
+  'window',
+  'opacity',
+  'buildings',
+  'frames',
+  'rounds',
+];
 const { values, positionals } = parseArgs({
   allowPositionals: true,
   options: {

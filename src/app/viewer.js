@@ -300,16 +300,25 @@ async function main() {
   const layers = { temperature: byId('volume'), buildings: byId('buildings'), wind };
   byId('layer-buildings').disabled = !layers.buildings;
   byId('layer-wind').disabled = !wind;
+  // buildings made from the mask hide the missing voxels: while they show, the ray caster may
+  // skip its per-sample mask
+  const maskOcclusion = () =>
+    layers.temperature?.setAttribute(
+      'missing',
+      dataset.buildingsCoverMissing && byId('layer-buildings').checked ? 'occluded' : 'mask',
+    );
   for (const [name, element] of Object.entries(layers)) {
     const box = byId(`layer-${name}`);
     box.checked = Boolean(element) && !state.hidden.includes(name);
     if (element) element.setAttribute('render', String(box.checked));
     box.addEventListener('change', () => {
       element?.setAttribute('render', String(box.checked));
+      maskOcclusion();
       current.hidden = Object.keys(layers).filter((layer) => !byId(`layer-${layer}`).checked);
       share();
     });
   }
+  maskOcclusion();
 
   // camera
   const size = gridSize(dataset);

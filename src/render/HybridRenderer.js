@@ -384,19 +384,27 @@ export class HybridRenderer {
     const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
     const maxSteps = STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
     const blend = next !== atlas;
-    const volumeTexture = this.useTexture3D ? this.textures.volume(atlas, layout) : null;
-    const nextVolume = volumeTexture && blend ? this.textures.volume(next, layout) : volumeTexture;
-    const texture3D = Boolean(volumeTexture && nextVolume);
+    const volumes = this.useTexture3D ? this.textures.volume(atlas, layout) : null;
+    const nextVolumes = volumes && blend ? this.textures.volume(next, layout) : volumes;
+    const texture3D = Boolean(volumes && nextVolumes);
+    if (description.missing !== 'mask' && description.missing !== 'occluded')
+      showError(
+        this.x3dElem,
+        `a VolumeData's missing="${description.missing}" is neither "mask" nor "occluded"; its missing voxels are masked`,
+      );
+    // missing voxels hidden by the opaque scene need no mask (the 2D atlas path always masks)
+    const mask = !(texture3D && description.missing === 'occluded');
+    const kind = mask ? 'mask' : 'occluded';
     const { program, uniforms } = this.program(
       'volumeFragment',
-      { MAX_STEPS: maxSteps, FRAME_BLEND: blend, TEXTURE_3D: texture3D },
+      { MAX_STEPS: maxSteps, FRAME_BLEND: blend, TEXTURE_3D: texture3D, MASK_MISSING: mask },
       'boxVertex',
     );
     gl.useProgram(program);
     if (texture3D) {
       for (const [unit, texture, location] of [
-        [4, volumeTexture, uniforms.u_volume],
-        [5, nextVolume, uniforms.u_volumeNext],
+        [4, volumes[kind], uniforms.u_volume],
+        [5, nextVolumes[kind], uniforms.u_volumeNext],
       ]) {
         gl.activeTexture(gl.TEXTURE0 + unit);
         gl.bindTexture(gl.TEXTURE_3D, texture);

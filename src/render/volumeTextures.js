@@ -1,10 +1,11 @@
 // GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
-// missing voxels never bleed through filtering; on WebGL2 also copied into a 3D texture, one
-// fetch a sample), transfer functions (from an image or a table, classified for the current
+// missing voxels never bleed through filtering; on WebGL2 also copied into 3D textures, one
+// fetch a sample, with and without the validity), transfer functions (from an image or a table, classified for the current
 // opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that playing frames does not
 // reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
 import { imagePixels } from './imagePixels.js';
+import { fillMissing } from '../shared/missingFill.js';
 import {
   classifiedTable,
   rampTable,
@@ -98,8 +99,12 @@ export class VolumeTextures {
   }
 
   /**
-   * The atlas as a 3D texture (RG8, trilinear, clamped: the bottom and top slices never blend
-   * with anything beyond them), made once the layout is known; null for fractional tiles.
+   * The atlas as 3D textures, made once the layout is known (null for fractional tiles), both
+   * trilinear and clamped (the bottom and top slices never blend with anything beyond them):
+   * `mask`, RG8 code and validity, for validity-weighted samples that never bleed; and
+   * `occluded`, R8 codes with the missing voxels beside valid ones filled from them
+   * (fillMissing), for volumes whose missing voxels the opaque scene hides: one channel, about a
+   * sixth faster a frame on SwiftShader.
    */
   volume(entry, layout) {
     if (entry.volume !== undefined) return entry.volume;
@@ -123,35 +128,43 @@ export class VolumeTextures {
         );
       }
     }
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_3D, texture);
-    this.unpackPlain(1);
-    gl.texImage3D(
-      gl.TEXTURE_3D,
-      0,
-      gl.RG8,
-      tileWidth,
-      tileHeight,
-      depth,
-      0,
-      gl.RG,
-      gl.UNSIGNED_BYTE,
-      voxels,
-    );
-    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    for (const wrap of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R])
-      gl.texParameteri(gl.TEXTURE_3D, wrap, gl.CLAMP_TO_EDGE);
-    entry.volume = texture;
+    const codes = new Uint8Array(voxels.length / 2);
+    for (let n = 0; n < codes.length; n++) codes[n] = voxels[2 * n + 1] === 0 ? 0 : voxels[2 * n];
+    const texture3D = (internal, format, data) => {
+      const texture = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_3D, texture);
+      this.unpackPlain(1);
+      gl.texImage3D(
+        gl.TEXTURE_3D,
+        0,
+        internal,
+        tileWidth,
+        tileHeight,
+        depth,
+        0,
+        format,
+        gl.UNSIGNED_BYTE,
+        data,
+      );
+      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+      for (const wrap of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R])
+        gl.texParameteri(gl.TEXTURE_3D, wrap, gl.CLAMP_TO_EDGE);
+      return texture;
+    };
+    entry.volume = {
+      mask: texture3D(gl.RG8, gl.RG, voxels),
+      occluded: texture3D(gl.R8, gl.RED, fillMissing(codes, [tileWidth, tileHeight, depth])),
+    };
     entry.coded = null;
-    return texture;
+    return entry.volume;
   }
 
   evict() {
     while (this.atlases.size > MAX_FRAMES) {
       const [url, entry] = this.atlases.entries().next().value;
       if (entry.texture) this.gl.deleteTexture(entry.texture);
-      if (entry.volume) this.gl.deleteTexture(entry.volume);
+      for (const texture of Object.values(entry.volume ?? {})) this.gl.deleteTexture(texture);
       this.atlases.delete(url);
     }
   }

@@ -72,7 +72,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <transform rotation="${GEOGRAPHIC_ROTATION.join(' ')}">
 ${buildingsInline}
 <transform translation="${size.map((s) => s / 2).join(' ')}">
-<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}">
+<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}" missing="${buildingsInline && dataset.buildingsCoverMissing ? 'occluded' : 'mask'}">
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
 <opacitymapvolumestyle id="style"></opacitymapvolumestyle>
 </volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></scene>`;

@@ -132,6 +132,24 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       },
     );
 
+    await t.test(
+      'missing voxels hidden by geometry (missing="occluded"): the same colour, nothing bleeds',
+      async () => {
+        // the lower half missing, the slab's top on it: a building standing in the mask
+        const lowerMissing = atlas('lower-missing', (i, j, k) => (k < 4 ? 0 : 180));
+        const front = 1 - (1 - ALPHA) ** 4;
+        for (const missing of ['mask', 'occluded']) {
+          const { centre } = await centrePixel(browser, vite.origin, {
+            atlas: lowerMissing,
+            box: '1',
+            missing,
+          });
+          // a missing voxel read as 0 beside the slab would be blue (codes < 150)
+          near(centre, [255 * front, 255 * (1 - front), 0], `missing="${missing}"`);
+        }
+      },
+    );
+
     await t.test('two volumes, one behind the other, composite in depth order', async () => {
       const { centre } = await centrePixel(browser, vite.origin, { atlas: constant, second: '1' });
       near(centre, [255 * (1 - (1 - ALPHA) ** 16), 0, 0], 'both paths of 8 voxels');

@@ -376,6 +376,7 @@ test('generated buildings are solid, every face outward: footprints with courtya
   const inL = ([x, y, z]) =>
     z > 0 && z < 9 && insideRing(outline, x, y) && !insideRing(courtyard, x, y);
   assert.ok(facesOutward(footprints, inL), 'extruded footprint');
+  assert.equal(readDatasetJson(out).buildingsCoverMissing, undefined, 'no volume to hide');
 
   const masked = fresh('outward-mask');
   convertOk('--out', masked, '--var', `temperature=${smallVolume()}`, '--buildings', 'mask');
@@ -546,13 +547,15 @@ test('an unknown CityJSON version is refused', () => {
 });
 
 /** A small georeferenced volume: 20 × 20 × 5 cells of 4 m at (440000, 4474000), a 3-voxel tower at (2..4, 2..4). */
-function smallVolume() {
+/** A 20 × 20 × 5 volume with a 3 × 3 × 3 tower of missing voxels; `floating` adds one aloft. */
+function smallVolume({ floating = false } = {}) {
   const run = path.join(folder, `volume-${counter++}`);
   fs.mkdirSync(run);
   const values = new Float32Array(20 * 20 * 5).map((_, n) => {
     const i = n % 20;
     const j = Math.floor(n / 20) % 20;
     const k = Math.floor(n / 400);
+    if (floating && i === 10 && j === 10 && k === 4) return NaN;
     return i >= 2 && i < 5 && j >= 2 && j < 5 && k < 3 ? NaN : 300 + k;
   });
   writeEulagDump(path.join(run, 'T_0.txt'), values, {
@@ -684,6 +687,20 @@ test('--buildings mask extrudes the missing columns into merged blocks', () => {
     2 + 4 * 2,
     'one roof rectangle and four walls for a 3 × 3 × 3 voxel tower',
   );
+  assert.equal(dataset.buildingsCoverMissing, true, 'the blocks hide every missing voxel');
+
+  // a missing voxel aloft is no building: the blocks no longer hide every missing voxel
+  const aloft = fresh('mask-aloft');
+  const { stderr } = convertOk(
+    '--out',
+    aloft,
+    '--var',
+    `temperature=${smallVolume({ floating: true })}`,
+    '--buildings',
+    'mask',
+  );
+  assert.match(stderr, /skipped 1 missing voxels not standing on the ground/);
+  assert.equal(readDatasetJson(aloft).buildingsCoverMissing, undefined);
 });
 
 const madrid = sharedData('madrid-aqm/greyscale');

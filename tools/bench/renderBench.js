@@ -1,7 +1,8 @@
 // Render benchmark: milliseconds per frame of Canyon's hybrid ray caster in headless Chromium on
 // SwiftShader, with the standard bench view and transfer function of ../shared/bench/peers, and
 // the vtk.js peer on the same dataset in the same run (when ../shared/bench/peers is there) so the
-// two can be compared as a ratio. Screenshots of both go to .bench/render/.
+// two can be compared as a ratio: the two are measured in turn over several rounds (--rounds,
+// 3 by default), as the load of a shared machine drifts. Screenshots of both go to .bench/render/.
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
@@ -102,53 +103,85 @@ function measurePeer(work, options) {
   return JSON.parse(output.trim().split('\n').at(-1));
 }
 
-export async function renderBench({ work = '.bench', ...options } = {}) {
-  const folder = path.join(work, 'render');
-  fs.mkdirSync(folder, { recursive: true });
-  if (options.dataset) {
-    const canyon = await measureCanyon({ ...options, screenshot: path.join(folder, 'canyon.png') });
+/** The median of a list of numbers. */
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const middle = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+};
+
+/**
+ * Canyon and the peer measured in turn, `rounds` times, so that both see the same load on a
+ * shared machine: per renderer the median over rounds of each round's median and p95, and the
+ * ratio of the medians with each round's own ratio.
+ */
+async function alternate(options, rounds, screenshots) {
+  const canyonRounds = [];
+  const peerRounds = [];
+  let canyon = null;
+  for (let round = 0; round < rounds; round++) {
+    const first = round === 0;
+    canyon = await measureCanyon({ ...options, screenshot: first ? screenshots.canyon : null });
+    canyonRounds.push(canyon.msPerFrame);
     const peer =
       options.peer === false
         ? null
-        : measurePeer(folder, { ...options, screenshot: path.resolve(folder, 'vtk.png') });
-    return {
-      part: 'render',
-      ...canyon,
-      ...(peer
-        ? {
-            peer: { renderer: peer.peer, msPerFrame: peer.msPerFrame },
-            ratioToPeer: +(canyon.msPerFrame.median / peer.msPerFrame.median).toFixed(3),
-          }
-        : {}),
-    };
+        : measurePeer(screenshots.folder, {
+            ...options,
+            screenshot: first ? screenshots.peer : null,
+          });
+    if (peer) peerRounds.push({ ...peer.msPerFrame, renderer: peer.peer });
   }
-  const result = { part: 'render' };
+  const summary = (list) => ({
+    median: +median(list.map((entry) => entry.median)).toFixed(1),
+    p95: +median(list.map((entry) => entry.p95)).toFixed(1),
+    n: list.reduce((sum, entry) => sum + entry.n, 0),
+    rounds: list.map((entry) => +entry.median.toFixed(1)),
+  });
+  const result = { ...canyon, msPerFrame: summary(canyonRounds) };
+  if (peerRounds.length > 0) {
+    result.peer = { renderer: peerRounds[0].renderer, msPerFrame: summary(peerRounds) };
+    result.ratioToPeer = +(result.msPerFrame.median / result.peer.msPerFrame.median).toFixed(3);
+    result.ratioPerRound = canyonRounds.map(
+      (entry, n) => +(entry.median / peerRounds[n].median).toFixed(3),
+    );
+  }
+  return result;
+}
+
+export async function renderBench({ work = '.bench', rounds = 3, ...options } = {}) {
+  const folder = path.join(work, 'render');
+  fs.mkdirSync(folder, { recursive: true });
+  const count = Math.max(1, Number(rounds));
+  if (options.dataset) {
+    const measured = await alternate(options, count, {
+      folder,
+      canyon: path.join(folder, 'canyon.png'),
+      peer: path.resolve(folder, 'vtk.png'),
+    });
+    return { part: 'render', ...measured };
+  }
+  const result = { part: 'render', rounds: count };
   const cases = [['sample', SAMPLE_DATASET, '1:255']];
   const madrid = await madridDataset(path.join(folder, 'madrid'));
   if (madrid) cases.push(['madrid', madrid, '150:180']);
   for (const [name, dataset, window] of cases) {
     for (const buildings of ['1', '0']) {
       const label = `${name}${buildings === '1' ? 'WithBuildings' : 'VolumeOnly'}`;
-      const canyon = await measureCanyon({
-        dataset,
-        window,
-        buildings,
-        screenshot: path.join(folder, `${label}-canyon.png`),
+      const measured = await alternate({ dataset, window, buildings }, count, {
+        folder,
+        canyon: path.join(folder, `${label}-canyon.png`),
+        peer: path.resolve(folder, `${label}-vtk.png`),
       });
       const entry = {
-        canyonMedianMs: +canyon.msPerFrame.median.toFixed(1),
-        canyonP95Ms: +canyon.msPerFrame.p95.toFixed(1),
+        canyonMedianMs: measured.msPerFrame.median,
+        canyonP95Ms: measured.msPerFrame.p95,
       };
-      const peer = measurePeer(folder, {
-        dataset,
-        window,
-        buildings,
-        screenshot: path.resolve(folder, `${label}-vtk.png`),
-      });
-      if (peer)
+      if (measured.peer)
         Object.assign(entry, {
-          vtkMedianMs: +peer.msPerFrame.median.toFixed(1),
-          ratio: +(canyon.msPerFrame.median / peer.msPerFrame.median).toFixed(3),
+          vtkMedianMs: measured.peer.msPerFrame.median,
+          ratio: measured.ratioToPeer,
+          ratioPerRound: measured.ratioPerRound.join(' '),
         });
       result[label] = entry;
     }

@@ -58,6 +58,7 @@ export async function convertDataset(options, hooks = {}) {
         );
         dataset.buildings = previous.buildings;
         if (previous.buildingsExtent) dataset.buildingsExtent = previous.buildingsExtent;
+        // (not buildingsCoverMissing: the new volume's missing voxels may lie elsewhere)
         log(`buildings: kept ${previous.buildings} of the existing dataset (same grid)`);
       }
     } else if (previous) {
@@ -91,6 +92,10 @@ export async function convertDataset(options, hooks = {}) {
       dataset.buildings = BUILDINGS_FILE;
       // where the buildings are, in the grid frame, for framing the camera
       dataset.buildingsExtent = summary.extent;
+      // buildings made from the mask hide every missing voxel: pages showing them may let the
+      // ray caster skip its per-sample mask (VolumeData missing="occluded")
+      if (summary.coversMissing) dataset.buildingsCoverMissing = true;
+      else delete dataset.buildingsCoverMissing;
     }
     if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
     fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);

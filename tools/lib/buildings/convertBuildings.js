@@ -186,7 +186,8 @@ export async function convertBuildings(options, target, hooks = {}) {
     warn(
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
     );
-  return { grid, summary: { ...summary, seconds, crs: sourceCrs } };
+  const coversMissing = Boolean(source.coversMissing);
+  return { grid, summary: { ...summary, seconds, crs: sourceCrs, coversMissing } };
 }
 
 function firstPoint(building) {

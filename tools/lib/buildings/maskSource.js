@@ -196,6 +196,8 @@ export async function openMaskBuildings(folder) {
     extent: null,
     skipped,
     choice: `blocks from the missing voxels of ${name} (frame 0) standing on the ground`,
+    // every missing voxel lies inside a block: the blocks hide them all
+    coversMissing: floating === 0,
     async *buildings() {
       yield* blocksFromHeights(heights, nx, ny, dataset.grid.spacing);
     },
