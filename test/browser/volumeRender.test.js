@@ -276,6 +276,25 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       },
     );
 
+    await t.test('an unknown missing= value is reported, and the volume is masked', async () => {
+      const page = await browser.newPage();
+      await page.setViewport({ width: 64, height: 64 });
+      const parameters = new URLSearchParams({
+        table: JSON.stringify(TABLE),
+        atlas: constant,
+        missing: 'hidden',
+      });
+      await page.goto(`${vite.origin}/test/browser/pages/analytic.html?${parameters}`);
+      await page.waitForFunction('window.drawn === true', { timeout: 60000 });
+      const { banner, drawn } = await page.evaluate(() => ({
+        banner: document.querySelector('.canyon-errors')?.textContent ?? '',
+        drawn: document.getElementById('volume')._x3domNode._canyonDrawn ?? 0,
+      }));
+      await page.close();
+      assert.match(banner, /missing="hidden" is neither "mask" nor "occluded"/);
+      assert.ok(drawn > 0, 'the volume is still drawn');
+    });
+
     await t.test(
       'an atlas that fails to load is reported, and the rest of the scene still renders',
       async () => {
