@@ -392,8 +392,11 @@ export class HybridRenderer {
         this.x3dElem,
         `a VolumeData's missing="${description.missing}" is neither "mask" nor "occluded"; its missing voxels are masked`,
       );
-    // missing voxels hidden by the opaque scene need no mask (the 2D atlas path always masks)
-    const mask = !(texture3D && description.missing === 'occluded');
+    // missing voxels hidden by the opaque scene need no mask, nor frames without any (the 2D
+    // atlas path always masks)
+    const unmasked =
+      description.missing === 'occluded' || (volumes?.complete && nextVolumes?.complete);
+    const mask = !(texture3D && unmasked);
     const kind = mask ? 'mask' : 'occluded';
     const { program, uniforms } = this.program(
       'volumeFragment',

@@ -155,6 +155,8 @@ export class VolumeTextures {
     entry.volume = {
       mask: texture3D(gl.RG8, gl.RG, voxels),
       occluded: texture3D(gl.R8, gl.RED, fillMissing(codes, [tileWidth, tileHeight, depth])),
+      // no missing voxel at all: the code texture is exact without any mask
+      complete: !codes.includes(0),
     };
     entry.coded = null;
     return entry.volume;
@@ -164,7 +166,10 @@ export class VolumeTextures {
     while (this.atlases.size > MAX_FRAMES) {
       const [url, entry] = this.atlases.entries().next().value;
       if (entry.texture) this.gl.deleteTexture(entry.texture);
-      for (const texture of Object.values(entry.volume ?? {})) this.gl.deleteTexture(texture);
+      if (entry.volume) {
+        this.gl.deleteTexture(entry.volume.mask);
+        this.gl.deleteTexture(entry.volume.occluded);
+      }
       this.atlases.delete(url);
     }
   }

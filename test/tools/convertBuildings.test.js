@@ -606,6 +606,8 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
   // the footprint at 8..20 m from the origin, in the grid frame, no Transform needed
   assert.deepEqual(after.buildingsExtent, [8, 8, 0, 20, 20, 12]);
   assert.deepEqual([...readBuildingsX3d(path.join(out, 'buildings.x3d')).ids], ['inside']);
+  // the footprint's cells are exactly the volume's missing tower: the building hides them all
+  assert.equal(after.buildingsCoverMissing, true);
   // re-converting the volume on the same grid keeps the buildings
   convertOk(
     '--out',
@@ -620,6 +622,25 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
   );
   assert.equal(readDatasetJson(out).buildings, 'buildings.x3d');
   assert.deepEqual(readDatasetJson(out).buildingsExtent, [8, 8, 0, 20, 20, 12]);
+  assert.equal(readDatasetJson(out).buildingsCoverMissing, undefined, 'not carried over');
+
+  // a missing voxel outside every building: the buildings no longer hide them all
+  const aloft = fresh('joined-aloft');
+  convertOk(
+    '--out',
+    aloft,
+    '--var',
+    `temperature=${smallVolume({ floating: true })}`,
+    '--crs',
+    'EPSG:25830',
+    '--origin',
+    '440000,4474000,0',
+    '--buildings',
+    `${base}.shp`,
+    '--quiet',
+  );
+  assert.equal(readDatasetJson(aloft).buildings, 'buildings.x3d');
+  assert.equal(readDatasetJson(aloft).buildingsCoverMissing, undefined);
 });
 
 test('buildings without a CRS cannot join a georeferenced dataset unless --crs says theirs', () => {

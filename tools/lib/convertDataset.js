@@ -15,7 +15,7 @@ import { WorkerPool } from './workerPool.js';
 import { resolveSource } from './sources.js';
 import { atlasLayout } from '../../src/shared/atlasLayout.js';
 import { OutputFolder } from './OutputFolder.js';
-import { readDatasetJson } from './datasetReader.js';
+import { readDatasetJson, readFrameCodes } from './datasetReader.js';
 import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
 
 const STREAMLINES_FOLDER = 'streamlines';
@@ -92,9 +92,11 @@ export async function convertDataset(options, hooks = {}) {
       dataset.buildings = BUILDINGS_FILE;
       // where the buildings are, in the grid frame, for framing the camera
       dataset.buildingsExtent = summary.extent;
-      // buildings made from the mask hide every missing voxel: pages showing them may let the
-      // ray caster skip its per-sample mask (VolumeData missing="occluded")
-      if (summary.coversMissing) dataset.buildingsCoverMissing = true;
+      // buildings that hide every missing voxel (blocks made from the mask, or footprints whose
+      // cells hold all of them): pages showing them may let the ray caster skip its per-sample
+      // mask (VolumeData missing="occluded")
+      if (summary.coversMissing || hidesMissing(output.path(), dataset, summary.hidden))
+        dataset.buildingsCoverMissing = true;
       else delete dataset.buildingsCoverMissing;
     }
     if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
@@ -499,4 +501,15 @@ function frameTimes(sources, count, dt) {
   }
   const step = dt ?? 30;
   return Array.from({ length: count }, (_, t) => t * step);
+}
+
+/** Whether every missing voxel of the first scalar's first frame is one of the `hidden` cells. */
+function hidesMissing(folder, dataset, hidden) {
+  const name = Object.keys(dataset.variables ?? {}).find(
+    (variable) => dataset.variables[variable].kind === 'scalar',
+  );
+  if (!hidden || !name) return false;
+  const codes = readFrameCodes(folder, dataset, name, 0);
+  for (let n = 0; n < codes.length; n++) if (codes[n] === 0 && !hidden[n]) return false;
+  return true;
 }

@@ -2,7 +2,7 @@
 // from the grid's south-west corner), with courtyard blocks (a hole), L-shaped and two-part
 // buildings, mid-rise blocks and a few towers, and the voxel mask they occupy.
 
-import { insideRing } from '../lib/buildings/buildingGeometry.js';
+import { footprintColumns } from '../lib/buildings/footprintColumns.js';
 import { seededRandom } from '../../src/shared/seededRandom.js';
 
 const rectangle = (x0, y0, x1, y1) => [
@@ -102,26 +102,14 @@ function gaussian(random) {
  */
 export function rasterizeDistrict(buildings, grid) {
   const [nx, ny, nz] = grid.dimensions;
-  const [dx, dy, dz] = grid.spacing;
+  const dz = grid.spacing[2];
   const mask = new Uint8Array(nx * ny * nz);
   const roof = new Float32Array(nx * ny);
   for (const building of buildings) {
     for (const polygon of building.parts) {
-      const xs = polygon[0].map((point) => point[0]);
-      const ys = polygon[0].map((point) => point[1]);
-      const i0 = Math.max(0, Math.floor(Math.min(...xs) / dx));
-      const i1 = Math.min(nx - 1, Math.ceil(Math.max(...xs) / dx));
-      const j0 = Math.max(0, Math.floor(Math.min(...ys) / dy));
-      const j1 = Math.min(ny - 1, Math.ceil(Math.max(...ys) / dy));
-      for (let j = j0; j <= j1; j++) {
-        for (let i = i0; i <= i1; i++) {
-          const x = (i + 0.5) * dx;
-          const y = (j + 0.5) * dy;
-          let inside = false;
-          for (const ring of polygon) if (insideRing(ring, x, y)) inside = !inside;
-          if (inside) roof[i + nx * j] = Math.max(roof[i + nx * j], building.height);
-        }
-      }
+      footprintColumns(polygon, grid, (i, j) => {
+        roof[i + nx * j] = Math.max(roof[i + nx * j], building.height);
+      });
     }
   }
   for (let j = 0; j < ny; j++) {

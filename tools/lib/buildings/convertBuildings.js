@@ -12,6 +12,7 @@ import { openShapefileBuildings } from './shapefileSource.js';
 import { openCityGmlBuildings } from './cityGmlSource.js';
 import { openCityJsonBuildings } from './cityJsonSource.js';
 import { openMaskBuildings } from './maskSource.js';
+import { footprintColumns } from './footprintColumns.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
 
@@ -117,6 +118,8 @@ export async function convertBuildings(options, target, hooks = {}) {
   };
 
   const extent = grid?.dimensions ? grid.dimensions.map((n, a) => n * grid.spacing[a]) : null;
+  // the grid's cells inside extruded footprints (centre inside, between base and roof)
+  const hidden = grid?.dimensions ? new Uint8Array(grid.dimensions.reduce((a, b) => a * b)) : null;
   try {
     for await (const building of source.buildings()) {
       if (!writer) setUp(building);
@@ -127,6 +130,10 @@ export async function convertBuildings(options, target, hooks = {}) {
           rings.map((ring) => ring.map((point) => transform([point[0], point[1], base]))),
         );
         const z0 = polygons[0][0][0][2];
+        if (hidden) {
+          for (const rings of polygons)
+            markFootprint(hidden, rings, z0, z0 + building.height, grid);
+        }
         triangles = { roof: [], wall: [], ground: [] };
         for (const rings of polygons) {
           const part = extrudeFootprint(rings, z0, z0 + building.height);
@@ -187,7 +194,7 @@ export async function convertBuildings(options, target, hooks = {}) {
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
     );
   const coversMissing = Boolean(source.coversMissing);
-  return { grid, summary: { ...summary, seconds, crs: sourceCrs, coversMissing } };
+  return { grid, summary: { ...summary, seconds, crs: sourceCrs, coversMissing, hidden } };
 }
 
 function firstPoint(building) {
@@ -227,4 +234,16 @@ function describeSkipped(skipped) {
   return entries.length
     ? ` (skipped: ${entries.map(([reason, count]) => `${count} ${reason}`).join(', ')})`
     : '';
+}
+
+/** Marks the cells of `grid` inside a footprint [outer, ...holes] between base and top (metres). */
+function markFootprint(cells, rings, base, top, grid) {
+  const [nx, ny, nz] = grid.dimensions;
+  const dz = grid.spacing[2];
+  footprintColumns(rings, grid, (i, j) => {
+    for (let k = 0; k < nz; k++) {
+      const z = (k + 0.5) * dz;
+      if (z >= base && z < top) cells[i + nx * (j + ny * k)] = 1;
+    }
+  });
 }
