@@ -2,7 +2,7 @@
 // SwiftShader, with the standard bench view and transfer function of ../shared/bench/peers, and
 // the vtk.js peer on the same dataset in the same run (when ../shared/bench/peers is there) so the
 // two can be compared as a ratio: the two are measured in turn over several rounds (--rounds,
-// 3 by default), as the load of a shared machine drifts. Screenshots of both go to .bench/render/.
+// 5 by default), as the load of a shared machine drifts. Screenshots of both go to .bench/render/.
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
@@ -149,7 +149,7 @@ async function alternate(options, rounds, screenshots) {
   return result;
 }
 
-export async function renderBench({ work = '.bench', rounds = 3, ...options } = {}) {
+export async function renderBench({ work = '.bench', rounds = 5, ...options } = {}) {
   const folder = path.join(work, 'render');
   fs.mkdirSync(folder, { recursive: true });
   const count = Math.max(1, Number(rounds));
