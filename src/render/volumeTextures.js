@@ -1,8 +1,8 @@
 // GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
-// missing voxels never bleed through filtering; on WebGL2 also copied into 3D textures, one
-// fetch a sample, with and without the validity), transfer functions (from an image or a table, classified for the current
-// opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that playing frames does not
-// reload them, and loaded in the background.
+// missing voxels never bleed through filtering; on WebGL2 also copied into 3D textures, one fetch
+// a sample, with and without the validity), transfer functions (from an image or a table,
+// classified for the current opacity, light and step, resampled for nearest-entry reads), kept in
+// a small cache so that playing frames does not reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
 import { imagePixels } from './imagePixels.js';
 import { fillMissing } from '../shared/missingFill.js';

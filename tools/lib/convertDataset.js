@@ -95,7 +95,7 @@ export async function convertDataset(options, hooks = {}) {
       // buildings that hide every missing voxel (blocks made from the mask, or footprints whose
       // cells hold all of them): pages showing them may let the ray caster skip its per-sample
       // mask (VolumeData missing="occluded")
-      if (summary.coversMissing || hidesMissing(output.path(), dataset, summary.hidden))
+      if (hidesMissing(output.path(), dataset, summary.hidden))
         dataset.buildingsCoverMissing = true;
       else delete dataset.buildingsCoverMissing;
     }
@@ -503,13 +503,18 @@ function frameTimes(sources, count, dt) {
   return Array.from({ length: count }, (_, t) => t * step);
 }
 
-/** Whether every missing voxel of the first scalar's first frame is one of the `hidden` cells. */
+/**
+ * Whether every missing voxel of each scalar variable's first frame is one of the `hidden`
+ * cells (buildings stand still; the frames of one simulation share their missing voxels).
+ */
 function hidesMissing(folder, dataset, hidden) {
-  const name = Object.keys(dataset.variables ?? {}).find(
+  const scalars = Object.keys(dataset.variables ?? {}).filter(
     (variable) => dataset.variables[variable].kind === 'scalar',
   );
-  if (!hidden || !name) return false;
-  const codes = readFrameCodes(folder, dataset, name, 0);
-  for (let n = 0; n < codes.length; n++) if (codes[n] === 0 && !hidden[n]) return false;
+  if (!hidden || scalars.length === 0) return false;
+  for (const name of scalars) {
+    const codes = readFrameCodes(folder, dataset, name, 0);
+    for (let n = 0; n < codes.length; n++) if (codes[n] === 0 && !hidden[n]) return false;
+  }
   return true;
 }

@@ -118,7 +118,9 @@ export async function convertBuildings(options, target, hooks = {}) {
   };
 
   const extent = grid?.dimensions ? grid.dimensions.map((n, a) => n * grid.spacing[a]) : null;
-  // the grid's cells inside extruded footprints (centre inside, between base and roof)
+  // the grid's cells inside the buildings: extruded footprints (centre inside, between base and
+  // roof) and the cells of sources that know them; they tell whether the buildings hide every
+  // missing voxel
   const hidden = grid?.dimensions ? new Uint8Array(grid.dimensions.reduce((a, b) => a * b)) : null;
   try {
     for await (const building of source.buildings()) {
@@ -193,8 +195,9 @@ export async function convertBuildings(options, target, hooks = {}) {
     warn(
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
     );
-  const coversMissing = Boolean(source.coversMissing);
-  return { grid, summary: { ...summary, seconds, crs: sourceCrs, coversMissing, hidden } };
+  // sources of their own cells (mask blocks) mark them too
+  if (hidden) source.markHidden?.(hidden);
+  return { grid, summary: { ...summary, seconds, crs: sourceCrs, hidden } };
 }
 
 function firstPoint(building) {

@@ -196,8 +196,11 @@ export async function openMaskBuildings(folder) {
     extent: null,
     skipped,
     choice: `blocks from the missing voxels of ${name} (frame 0) standing on the ground`,
-    // every missing voxel lies inside a block: the blocks hide them all
-    coversMissing: floating === 0,
+    /** Marks the cells the blocks fill (voxel order i + nx·(j + ny·k)) in `cells`. */
+    markHidden(cells) {
+      for (let column = 0; column < nx * ny; column++)
+        for (let k = 0; k < heights[column]; k++) cells[column + nx * ny * k] = 1;
+    },
     async *buildings() {
       yield* blocksFromHeights(heights, nx, ny, dataset.grid.spacing);
     },
