@@ -66,3 +66,18 @@ test('two-component vectors put the code of zero in blue', () => {
   const { codes } = encodeVectorField([Float32Array.of(6), Float32Array.of(-6)], [-12, 12]);
   assert.equal(decodeValue(codes[2], [-12, 12]), 0);
 });
+
+test('non-finite values are missing: code 0, counted, never a range end', async () => {
+  const { finiteSummary } = await import('../../src/shared/valueEncoding.js');
+  assert.equal(encodeValue(Infinity, range), 0);
+  assert.equal(encodeValue(-Infinity, range), 0);
+  const scalar = encodeScalarField(Float32Array.of(300, Infinity, -Infinity, NaN), range);
+  assert.deepEqual([...scalar.codes], [encodeValue(300, range), 0, 0, 0]);
+  assert.equal(scalar.missing, 3);
+  assert.equal(scalar.above + scalar.below, 0);
+  const vector = encodeVectorField([Float32Array.of(1, Infinity), Float32Array.of(1, 1)], [-2, 2]);
+  assert.deepEqual([...vector.codes.subarray(3)], [0, 0, 0]);
+  const values = Float32Array.of(1, Math.fround(1e39), 2, NaN, -Infinity);
+  assert.deepEqual(finiteSummary(values), { min: 1, max: 2, missing: 3, nonFinite: 2 });
+  assert.ok(Number.isNaN(values[1]) && Number.isNaN(values[4]));
+});

@@ -1,11 +1,16 @@
 // Worker thread of the converter. "read": parse one frame of one variable and spill its values
-// (float32, voxel order) to a raw file. "encode": turn the raw files of one frame into codes,
+// (float32, voxel order) to a raw file; non-finite values become missing there, whatever the
+// format, and are counted in a warning. "encode": turn the raw files of one frame into codes,
 // pack the atlas and write its PNG. Buffers are kept from task to task, so a worker's memory
 // stays flat however many frames it converts.
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
 import { readFrame } from './sources.js';
-import { encodeScalarField, encodeVectorField } from '../../src/shared/valueEncoding.js';
+import {
+  encodeScalarField,
+  encodeVectorField,
+  finiteSummary,
+} from '../../src/shared/valueEncoding.js';
 import { packAtlas } from '../../src/shared/atlasLayout.js';
 import { writePng } from './pngFile.js';
 import { collectGarbage } from './collectGarbage.js';
@@ -23,8 +28,23 @@ function scratch(key, Type, length) {
 
 async function read({ frame, options, rawFile }) {
   const { values, ...summary } = await readFrame(frame, options);
+  // the range is taken from the values as spilled: a double beyond ±3.4e38 is Infinity there
+  const counts = finiteSummary(values);
   fs.writeFileSync(rawFile, values);
-  return summary;
+  const warnings =
+    counts.nonFinite > 0
+      ? [
+          `warning: ${options.name}: ${frameLabel(frame)}: ${counts.nonFinite} value(s) not finite ` +
+            '(Inf, or beyond the float32 range ±3.4e38) are taken as missing; write -1e34 for missing values',
+        ]
+      : [];
+  return { result: { ...summary, ...counts }, warnings };
+}
+
+function frameLabel(frame) {
+  if (frame.kind === 'eulag') return frame.file;
+  if (frame.kind === 'slices') return frame.files[0];
+  return `${frame.description.file}:${frame.description.variable} time step ${frame.t}`;
 }
 
 function readRaw(file, slot) {
@@ -63,10 +83,11 @@ function encode({ rawFiles, kind, range, layout, pngFile, variable }) {
 
 parentPort.on('message', async (task) => {
   try {
-    const result = task.type === 'read' ? await read(task) : encode(task);
+    const { result, warnings } =
+      task.type === 'read' ? await read(task) : { result: encode(task), warnings: [] };
     // a frame's PNG buffers would otherwise linger: collecting keeps the worker's peak flat
     if (task.type === 'encode') collectGarbage();
-    parentPort.postMessage({ result });
+    parentPort.postMessage({ result, warnings });
   } catch (error) {
     parentPort.postMessage({
       error: { message: error.message, name: error.name, stack: error.stack },

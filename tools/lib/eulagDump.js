@@ -141,6 +141,11 @@ function parsePoints(file, missingValue, workspace) {
               value = NaN;
               q += 3;
               c = buffer[q];
+            } else if (matchesWord(buffer, q, 'inf')) {
+              // Fortran writes Inf or Infinity; the value becomes missing later (counted)
+              q += matchesWord(buffer, q, 'infinity') ? 8 : 3;
+              value = sign * Infinity;
+              c = buffer[q];
             } else {
               count = -1;
               break;
@@ -433,6 +438,13 @@ class PointStore {
     this.iz[n] = iz;
     this.value[n] = value;
   }
+}
+
+/** Whether the bytes at `at` spell `word` (lower case), in any case. */
+function matchesWord(buffer, at, word) {
+  for (let n = 0; n < word.length; n++)
+    if ((buffer[at + n] | 32) !== word.charCodeAt(n)) return false;
+  return true;
 }
 
 function grow(array, capacity) {

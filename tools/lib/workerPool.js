@@ -1,10 +1,12 @@
 // A fixed pool of worker threads running one script; tasks are queued and each resolves with the
-// worker's reply. The first failure rejects its task; `close` ends every worker.
+// worker's reply. The first failure rejects its task; `close` ends every worker. A reply may
+// carry warning lines, which go to `warn` as they come (stderr unless the owner passes its own).
 import { Worker } from 'node:worker_threads';
 import os from 'node:os';
 
 export class WorkerPool {
-  constructor(script, size = os.availableParallelism()) {
+  constructor(script, size = os.availableParallelism(), { warn = warnOnStderr } = {}) {
+    this.warn = warn;
     this.queue = [];
     this.idle = [];
     this.workers = [];
@@ -40,6 +42,7 @@ export class WorkerPool {
     const job = worker.job;
     worker.job = null;
     this.idle.push(worker);
+    for (const line of reply.warnings ?? []) this.warn(line);
     if (job) {
       if (reply.error) job.reject(Object.assign(new Error(reply.error.message), reply.error));
       else job.resolve(reply.result);
@@ -50,4 +53,9 @@ export class WorkerPool {
   async close() {
     await Promise.all(this.workers.map((worker) => worker.terminate()));
   }
+}
+
+function warnOnStderr(line) {
+  // a terminal may show a progress bar on the current line: clear it first
+  process.stderr.write(`${process.stderr.isTTY ? '\r\x1b[K' : ''}${line}\n`);
 }
