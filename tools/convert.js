@@ -189,13 +189,15 @@ function crs(text) {
 }
 
 export async function main(argv) {
-  const onSignal = () => {
-    OutputFolder.discardAllSync();
-    process.stderr.write('\ninterrupted: nothing was written\n');
-    process.exit(130);
-  };
-  process.once('SIGINT', onSignal);
-  process.once('SIGTERM', onSignal);
+  // a partial folder never outlives an interrupted run; the dataset already there stays intact
+  const signals = { SIGINT: 130, SIGTERM: 143, SIGHUP: 129 };
+  for (const [signal, code] of Object.entries(signals)) {
+    process.once(signal, () => {
+      OutputFolder.discardAllSync();
+      process.stderr.write(`\ninterrupted: nothing was written (${signal})\n`);
+      process.exit(code);
+    });
+  }
   try {
     const options = parseConvertArguments(argv);
     if (options.help) {

@@ -16,6 +16,12 @@ import { resolveSource } from './sources.js';
 import { atlasLayout } from '../../src/shared/atlasLayout.js';
 import { OutputFolder } from './OutputFolder.js';
 import { readDatasetJson, readFrameCodes } from './datasetReader.js';
+import {
+  DATASET_FILE,
+  datasetFiles,
+  datasetJsonText,
+  newDataset,
+} from '../../src/shared/dataset/contract.js';
 import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
 
 const STREAMLINES_FOLDER = 'streamlines';
@@ -45,7 +51,10 @@ export async function convertDataset(options, hooks = {}) {
     );
   }
   const previous = existingDataset(options.out);
-  const output = new OutputFolder(options.out);
+  const output = new OutputFolder(options.out, {
+    inputs: inputPaths(options),
+    warn: hooks.warn ?? log,
+  });
   try {
     let dataset;
     if (options.variables.length > 0) {
@@ -62,22 +71,18 @@ export async function convertDataset(options, hooks = {}) {
         log(`buildings: kept ${previous.buildings} of the existing dataset (same grid)`);
       }
     } else if (previous) {
-      fs.cpSync(path.resolve(options.out), output.path(), { recursive: true });
+      // only Canyon's files: the user's own move across when the folder is committed
+      for (const file of datasetFiles(previous)) {
+        fs.mkdirSync(path.dirname(output.path(file)), { recursive: true });
+        fs.copyFileSync(path.join(options.out, file), output.path(file));
+      }
       dataset = previous;
       if (options.name) dataset.name = options.name;
     } else {
-      dataset = {
-        format: 'canyon-dataset',
-        version: 1,
-        name: options.name ?? path.basename(path.resolve(options.out)),
-        grid: null,
-        times: [],
-        variables: {},
-      };
+      dataset = newDataset(options.name ?? path.basename(path.resolve(options.out)));
     }
     if (options.buildings) {
-      const writeJson = () =>
-        fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
+      const writeJson = () => fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
       writeJson(); // the mask reads the volume from the folder being written
       const { grid, summary } = await convertBuildings(
         options,
@@ -100,13 +105,46 @@ export async function convertDataset(options, hooks = {}) {
       else delete dataset.buildingsCoverMissing;
     }
     if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
-    fs.writeFileSync(output.path('dataset.json'), `${JSON.stringify(dataset, null, 2)}\n`);
+    fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
     output.commit();
     return dataset;
   } catch (error) {
     output.discard();
-    throw error;
+    throw writeError(error, options.out);
   }
+}
+
+/**
+ * The paths a conversion reads (the fixed part of each glob, each NetCDF file, the buildings
+ * file), which the output folder must not hold.
+ */
+function inputPaths(options) {
+  const paths = options.variables.map(({ source }) => {
+    const fixed = source.split(/[*?[{]/)[0];
+    return fixed === source ? source.replace(/:[^:/\\]*$/, '') : path.dirname(`${fixed}x`);
+  });
+  if (options.buildings && options.buildings !== 'mask') paths.push(options.buildings);
+  return paths;
+}
+
+/** A full disk or a folder that cannot be written, said plainly; other errors as they are. */
+function writeError(error, out) {
+  if (error.name === 'DatasetError')
+    return new InputError(
+      `the converted dataset would not be valid: ${error.message}; check the input`,
+    );
+  const code = /\b(ENOSPC|EDQUOT|EACCES|EPERM|EROFS)\b/.exec(`${error.code} ${error.message}`)?.[1];
+  if (!code || error.name === 'InputError') return error;
+  const why =
+    {
+      ENOSPC: 'the disk is full',
+      EDQUOT: 'the disk quota is used up',
+      EROFS: 'the file system is read-only',
+    }[code] ?? 'permission denied';
+  return new InputError(
+    `--out ${out}: cannot write the dataset (${why}: ${error.message}); nothing was changed in ` +
+      `${out}. Free space or choose another --out`,
+  );
 }
 
 /**
@@ -419,8 +457,13 @@ function checkNames(variables, wind, ranges, units) {
 /** One grid for the whole dataset: every frame of every variable must have the same. */
 function reconcileGrids(sources, summaries, options, log) {
   const first = summaries[0][0].grid;
+  // in full: grids that differ only by their origin (a staggered one) must not read the same
   const describe = (grid) =>
-    `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}`;
+    `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}` +
+    `${grid.origin ? ` origin ${grid.origin.join(',')}` : ''}`;
+  // what the sources noted about their grids (a dropped ghost level, an unapplied rotation), once
+  const notes = new Set(sources.flatMap((source) => source.netcdf?.notes ?? []));
+  for (const note of notes) log(note);
   sources.forEach((source, s) => {
     summaries[s].forEach((summary, t) => {
       const reference = s === 0 ? summaries[0][0].grid : first;

@@ -5,9 +5,11 @@ import path from 'node:path';
 import { InputError } from './InputError.js';
 import { readPng } from './pngFile.js';
 import { unpackAtlas } from '../../src/shared/atlasLayout.js';
+import { DATASET_FILE, validateDataset } from '../../src/shared/dataset/contract.js';
 
+/** A folder's dataset.json, parsed and checked against the contract (throws InputError). */
 export function readDatasetJson(folder) {
-  const file = path.join(folder, 'dataset.json');
+  const file = path.join(folder, DATASET_FILE);
   let text;
   try {
     text = fs.readFileSync(file, 'utf8');
@@ -20,9 +22,12 @@ export function readDatasetJson(folder) {
   } catch (error) {
     throw new InputError(`${file}: not valid JSON (${error.message})`);
   }
-  if (dataset.format !== 'canyon-dataset')
-    throw new InputError(`${file}: "format" is not "canyon-dataset"`);
-  return dataset;
+  try {
+    return validateDataset(dataset, file);
+  } catch (error) {
+    if (error.name !== 'DatasetError') throw error;
+    throw new InputError(`${error.message}; convert the dataset again, or mend that key`);
+  }
 }
 
 /** Codes of frame t of a variable, in voxel order (3 interleaved channels for vectors). */

@@ -1,0 +1,345 @@
+// The dataset contract in code: what a dataset folder's dataset.json may hold, checked key by key.
+// The converter validates what it writes, and the viewer, the slice view and the tools validate
+// what they read before using any of it, so a damaged or hostile file ends in one message that
+// names the key, never in a TypeError or in markup built from its strings. README.md beside this
+// file documents every key; keep the two together.
+
+export const DATASET_FORMAT = 'canyon-dataset';
+export const DATASET_VERSION = 1;
+export const DATASET_FILE = 'dataset.json';
+
+/** The largest number of cells along one axis and in all: beyond these no GPU holds a frame. */
+export const MAX_DIMENSION = 16384;
+export const MAX_VOXELS = 2 ** 31;
+
+export class DatasetError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'DatasetError';
+  }
+}
+
+/** A new, empty dataset description (no grid, no frames) named `name`. */
+export function newDataset(name) {
+  return {
+    format: DATASET_FORMAT,
+    version: DATASET_VERSION,
+    name,
+    grid: null,
+    times: [],
+    variables: {},
+  };
+}
+
+/** dataset.json's text for a dataset, validated first (throws DatasetError). */
+export function datasetJsonText(dataset, source = DATASET_FILE) {
+  validateDataset(dataset, source);
+  return `${JSON.stringify(dataset, null, 2)}\n`;
+}
+
+/**
+ * Checks a parsed dataset.json against the contract.
+ * @param {unknown} dataset
+ * @param {string} source where it came from, for the messages (a path or a URL)
+ * @returns {object} the same dataset
+ * @throws {DatasetError} naming the first key that is wrong, what it holds and what it must be
+ */
+export function validateDataset(dataset, source = DATASET_FILE) {
+  const check = checker(source);
+  check.that(isObject(dataset), '', 'a JSON object', dataset);
+  check.that(dataset.format === DATASET_FORMAT, 'format', `"${DATASET_FORMAT}"`, dataset.format);
+  check.that(
+    dataset.version === DATASET_VERSION,
+    'version',
+    `${DATASET_VERSION} (this Canyon reads version ${DATASET_VERSION}; a newer converter wrote it?)`,
+    dataset.version,
+  );
+  check.optional(dataset, 'name', (value, key) => check.string(value, key));
+  const variables = dataset.variables ?? {};
+  check.that(isObject(variables), 'variables', 'an object of variables', variables);
+  const names = Object.keys(variables);
+  const hasGrid = dataset.grid !== null && dataset.grid !== undefined;
+  if (names.length > 0) {
+    check.that(hasGrid, 'grid', 'a grid (the dataset has variables)', dataset.grid);
+    validateGrid(check, dataset.grid);
+    validateAtlas(check, dataset.atlas, dataset.grid);
+  } else if (hasGrid) validateFrame(check, dataset.grid);
+  const times = dataset.times ?? [];
+  validateTimes(check, times);
+  check.optional(dataset, 'startTime', (value, key) =>
+    check.that(
+      typeof value === 'string' && Number.isFinite(Date.parse(value)),
+      key,
+      'an ISO 8601 date',
+      value,
+    ),
+  );
+  for (const name of names) validateVariable(check, name, variables[name], times.length);
+  validateBuildings(check, dataset);
+  validateStreamlines(check, dataset, times.length);
+  check.optional(dataset, 'sources', (value, key) => {
+    check.that(isObject(value), key, 'an object of texts', value);
+    for (const [name, text] of Object.entries(value)) check.string(text, `${key}.${name}`);
+  });
+  return dataset;
+}
+
+/** The files a dataset names (relative paths): what Canyon wrote into its folder. */
+export function datasetFiles(dataset) {
+  const files = [DATASET_FILE];
+  for (const variable of Object.values(dataset.variables ?? {})) files.push(...variable.frames);
+  if (dataset.buildings) files.push(dataset.buildings);
+  files.push(...(dataset.streamlines ?? []));
+  return files;
+}
+
+/** The grid of a dataset without variables (buildings alone): its origin and CRS, maybe cells. */
+function validateFrame(check, grid) {
+  check.that(isObject(grid), 'grid', 'an object', grid);
+  if (grid.dimensions !== null && grid.dimensions !== undefined) return validateGrid(check, grid);
+  check.vector(grid.origin, 'grid.origin', 3, Number.isFinite, 'finite numbers');
+  check.optional(grid, 'crs', (value, key) => check.string(value, `grid.${key}`), true);
+}
+
+function validateGrid(check, grid) {
+  check.that(isObject(grid), 'grid', 'an object', grid);
+  const { dimensions, spacing, origin } = grid;
+  check.vector(
+    dimensions,
+    'grid.dimensions',
+    3,
+    (n) => Number.isInteger(n) && n >= 1,
+    'whole numbers ≥ 1',
+  );
+  dimensions.forEach((n, axis) =>
+    check.that(
+      n <= MAX_DIMENSION,
+      `grid.dimensions[${axis}]`,
+      `at most ${MAX_DIMENSION} cells (no GPU texture is larger; crop or subsample the grid)`,
+      n,
+    ),
+  );
+  check.that(
+    dimensions[0] * dimensions[1] * dimensions[2] <= MAX_VOXELS,
+    'grid.dimensions',
+    `at most ${MAX_VOXELS} cells in all`,
+    dimensions,
+  );
+  check.vector(
+    spacing,
+    'grid.spacing',
+    3,
+    (v) => Number.isFinite(v) && v > 0,
+    'finite numbers > 0',
+  );
+  check.vector(origin, 'grid.origin', 3, Number.isFinite, 'finite numbers');
+  check.optional(grid, 'crs', (value, key) => check.string(value, `grid.${key}`), true);
+  check.optional(grid, 'levels', (value) => validateLevels(check, value, dimensions[2]), true);
+}
+
+/**
+ * Level coordinates, one per layer, strictly monotonic: either a list of level centres in metres
+ * (increasing upwards) or { values, units } as the file gave them (pressure falls upwards).
+ */
+function validateLevels(check, levels, layers) {
+  const inMetres = Array.isArray(levels);
+  const key = inMetres ? 'grid.levels' : 'grid.levels.values';
+  const values = inMetres ? levels : levels?.values;
+  check.vector(values, key, layers, Number.isFinite, 'finite numbers, one per layer');
+  const sign = inMetres || values.length < 2 ? 1 : Math.sign(values[1] - values[0]);
+  for (let k = 1; k < values.length; k++)
+    check.that(
+      sign !== 0 && (values[k] - values[k - 1]) * sign > 0,
+      `${key}[${k}]`,
+      inMetres
+        ? `more than ${values[k - 1]} (levels increase upwards)`
+        : 'strictly monotonic levels',
+      values[k],
+    );
+  if (!inMetres)
+    check.optional(levels, 'units', (value) => check.string(value, 'grid.levels.units'), true);
+}
+
+function validateAtlas(check, atlas, grid) {
+  check.that(isObject(atlas), 'atlas', 'an object (the variables need it)', atlas);
+  const whole = (value, key) =>
+    check.that(Number.isInteger(value) && value >= 1, `atlas.${key}`, 'a whole number ≥ 1', value);
+  for (const key of [
+    'numberOfSlices',
+    'slicesOverX',
+    'slicesOverY',
+    'tileWidth',
+    'tileHeight',
+    'width',
+    'height',
+  ])
+    whole(atlas[key], key);
+  const [nx, ny, nz] = grid.dimensions;
+  const expect = (key, value, why) =>
+    check.that(atlas[key] === value, `atlas.${key}`, `${value} (${why})`, atlas[key]);
+  expect('numberOfSlices', nz, 'grid.dimensions[2]');
+  expect('tileWidth', nx, 'grid.dimensions[0]');
+  expect('tileHeight', ny, 'grid.dimensions[1]');
+  expect('width', atlas.slicesOverX * nx, 'slicesOverX × tileWidth');
+  expect('height', atlas.slicesOverY * ny, 'slicesOverY × tileHeight');
+  check.that(
+    atlas.slicesOverX * atlas.slicesOverY >= nz,
+    'atlas.slicesOverY',
+    `enough rows of tiles for ${nz} slices`,
+    atlas.slicesOverY,
+  );
+}
+
+function validateTimes(check, times) {
+  check.that(Array.isArray(times), 'times', 'a list of seconds', times);
+  times.forEach((value, t) => {
+    check.that(Number.isFinite(value), `times[${t}]`, 'a finite number of seconds', value);
+    if (t > 0)
+      check.that(
+        value > times[t - 1],
+        `times[${t}]`,
+        `more than times[${t - 1}] = ${times[t - 1]} (times increase)`,
+        value,
+      );
+  });
+}
+
+const ENCODINGS = { scalar: 'uint8', vector: 'rgb8' };
+
+function validateVariable(check, name, variable, frameCount) {
+  const key = `variables.${name}`;
+  check.that(/^[A-Za-z_][\w-]*$/.test(name), key, 'a name of letters, digits, _ and -', name);
+  check.that(isObject(variable), key, 'an object', variable);
+  check.that(variable.kind in ENCODINGS, `${key}.kind`, '"scalar" or "vector"', variable.kind);
+  check.that(
+    variable.encoding === ENCODINGS[variable.kind],
+    `${key}.encoding`,
+    `"${ENCODINGS[variable.kind]}" for a ${variable.kind}`,
+    variable.encoding,
+  );
+  check.vector(variable.range, `${key}.range`, 2, Number.isFinite, 'two finite numbers');
+  check.that(
+    variable.range[0] <= variable.range[1],
+    `${key}.range`,
+    '[low, high] with low ≤ high',
+    variable.range,
+  );
+  check.optional(variable, 'units', (value, units) => check.string(value, `${key}.${units}`), true);
+  check.optional(
+    variable,
+    'longName',
+    (value, field) => check.string(value, `${key}.${field}`),
+    true,
+  );
+  if (variable.kind === 'vector') {
+    check.that(
+      Array.isArray(variable.components) &&
+        variable.components.length >= 2 &&
+        variable.components.length <= 3 &&
+        variable.components.every((c) => typeof c === 'string'),
+      `${key}.components`,
+      'two or three names',
+      variable.components,
+    );
+  }
+  check.that(
+    Array.isArray(variable.frames),
+    `${key}.frames`,
+    'a list of PNG paths',
+    variable.frames,
+  );
+  check.that(
+    variable.frames.length === frameCount,
+    `${key}.frames`,
+    `${frameCount} frame(s), one per entry of times`,
+    `${variable.frames.length} frame(s)`,
+  );
+  variable.frames.forEach((frame, t) => check.path(frame, `${key}.frames[${t}]`));
+}
+
+function validateBuildings(check, dataset) {
+  check.optional(dataset, 'buildings', (value, key) => check.path(value, key));
+  check.optional(dataset, 'buildingsExtent', (value, key) =>
+    check.vector(value, key, 6, Number.isFinite, 'six finite numbers (min x, y, z, max x, y, z)'),
+  );
+  check.optional(dataset, 'buildingsCoverMissing', (value, key) =>
+    check.that(typeof value === 'boolean', key, 'true or false', value),
+  );
+}
+
+function validateStreamlines(check, dataset, frameCount) {
+  check.optional(dataset, 'streamlines', (value, key) => {
+    check.that(
+      Array.isArray(value) && value.length === frameCount,
+      key,
+      `a list of ${frameCount} X3D file(s), one per frame`,
+      value,
+    );
+    value.forEach((file, t) => check.path(file, `${key}[${t}]`));
+  });
+  check.optional(dataset, 'streamlineSpeedRange', (value, key) =>
+    check.vector(value, key, 2, Number.isFinite, 'two finite numbers'),
+  );
+}
+
+/**
+ * A relative path inside the dataset folder: '/'-separated names, none empty, '.' or '..', no
+ * scheme, no leading '/', no backslash, no control character, no '?' or '#' (which would end a
+ * URL's path).
+ */
+export function isDatasetPath(value) {
+  if (typeof value !== 'string' || value.length === 0 || value.length > 1024) return false;
+  // eslint-disable-next-line no-control-regex
+  if (/[\u0000-\u001f\u007f\\?#%:]/.test(value)) return false;
+  return value.split('/').every((part) => part !== '' && part !== '.' && part !== '..');
+}
+
+function checker(source) {
+  const fail = (key, expected, found) => {
+    throw new DatasetError(
+      `${source}: ${key ? `"${key}"` : 'the file'} must be ${expected}; found ${describe(found)}`,
+    );
+  };
+  const check = {
+    that(condition, key, expected, found) {
+      if (!condition) fail(key, expected, found);
+    },
+    string(value, key) {
+      check.that(typeof value === 'string' && value.length <= 10000, key, 'a text', value);
+    },
+    vector(value, key, length, valid, what) {
+      check.that(
+        Array.isArray(value) && value.length === length && value.every(valid),
+        key,
+        `${length} ${what}`,
+        value,
+      );
+    },
+    path(value, key) {
+      check.that(isDatasetPath(value), key, 'a relative path inside the dataset folder', value);
+    },
+    /** Runs `validate` on `object[key]` when it is there (and not null, when `nullable`). */
+    optional(object, key, validate, nullable = false) {
+      const value = object[key];
+      if (value === undefined || (nullable && value === null)) return;
+      validate(value, key);
+    },
+  };
+  return check;
+}
+
+function isObject(value) {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** A short, printable account of a value: never raw markup or control bytes. */
+function describe(value) {
+  let text;
+  try {
+    text = value === undefined ? 'nothing' : JSON.stringify(value);
+  } catch {
+    text = String(value);
+  }
+  text ??= String(value);
+  return text.length > 80 ? `${text.slice(0, 77)}…` : text;
+}
