@@ -1,5 +1,6 @@
 // The time axis of a NetCDF variable, in seconds after its first step: from a CF coordinate
-// ("minutes since 2005-08-28 00:00:00"), from WRF's XTIME, or from WRF's Times strings.
+// ("minutes since 2005-08-28 00:00:00", or "seconds" with PALM's origin_time), from WRF's XTIME,
+// or from WRF's Times strings.
 
 const UNIT_SECONDS = [
   [/^(s|sec|secs|second|seconds)$/i, 1],
@@ -8,22 +9,42 @@ const UNIT_SECONDS = [
   [/^(d|day|days)$/i, 86400],
 ];
 
-/** Parses "UNIT since DATE" into seconds per unit and the epoch in milliseconds (NaN if none). */
+/**
+ * Parses "UNIT since DATE", or a bare UNIT ("seconds", "s": older PALM, DALES), into seconds per
+ * unit and the epoch in milliseconds (NaN when there is none).
+ */
 export function parseTimeUnits(units) {
-  const match = /^\s*(\w+)\s+since\s+(.+?)\s*$/i.exec(String(units ?? ''));
+  const match = /^\s*(\w+)(?:\s+since\s+(.+?))?\s*$/i.exec(String(units ?? ''));
   if (!match) return null;
   const unit = UNIT_SECONDS.find(([pattern]) => pattern.test(match[1]));
   if (!unit) return null;
-  return { secondsPerUnit: unit[1], epoch: parseDate(match[2]) };
+  return { secondsPerUnit: unit[1], epoch: match[2] === undefined ? NaN : parseDate(match[2]) };
 }
 
-/** CF and WRF dates: "2010-10-26T12:00:00+00:00", "2005-08-28 00:00:00", "2005-08-28_12:00:00". */
+const DATE =
+  /^(\d{1,4})-(\d{1,2})-(\d{1,2})(?:[T_ ]\s*(\d{1,2}):(\d{1,2})(?::(\d{1,2}(?:\.\d*)?))?)?\s*(Z|UTC|GMT|[+-]\d{1,2}(?::?\d{2})?)?$/i;
+
+/**
+ * CF, WRF and PALM dates: "2010-10-26T12:00:00+00:00", "2005-08-28 00:00:00",
+ * "2005-08-28_12:00:00", "2019-03-06 10:00:00 +00", "… UTC", "…Z"; no zone is UTC.
+ * @returns {number} milliseconds since 1970, NaN if the text is no such date
+ */
 export function parseDate(text) {
-  let iso = String(text).trim().replace('_', 'T').replace(' ', 'T');
-  if (/^\d{4}-\d{1,2}-\d{1,2}$/.test(iso)) iso += 'T00:00:00';
-  if (!/(Z|[+-]\d\d:?\d\d)$/.test(iso)) iso += 'Z';
-  iso = iso.replace(/^(\d{4})-(\d)-/, '$1-0$2-').replace(/-(\d)T/, '-0$1T');
-  return Date.parse(iso);
+  const match = DATE.exec(String(text).trim());
+  if (!match) return NaN;
+  const [, year, month, day, hours = 0, minutes = 0, seconds = 0, zone = 'Z'] = match;
+  const date = new Date(0);
+  // setUTCFullYear, because Date.UTC takes years 0–99 for 1900–1999
+  date.setUTCFullYear(Number(year), Number(month) - 1, Number(day));
+  date.setUTCHours(Number(hours), Number(minutes), 0, 0);
+  return date.getTime() + Number(seconds) * 1000 - zoneMinutes(zone) * 60000;
+}
+
+function zoneMinutes(zone) {
+  const offset = /^([+-])(\d{1,2}):?(\d{2})?$/.exec(zone);
+  if (!offset) return 0;
+  const minutes = Number(offset[2]) * 60 + Number(offset[3] ?? 0);
+  return offset[1] === '-' ? -minutes : minutes;
 }
 
 /**
@@ -39,6 +60,9 @@ export function timeAxisSeconds(nc, dimension, frames) {
       continue;
     const units = parseTimeUnits(variable.attributes.units);
     if (!units) continue;
+    // PALM counts its time from the global origin_time, which older runs leave out of the units
+    if (!Number.isFinite(units.epoch) && nc.attributes.origin_time !== undefined)
+      units.epoch = parseDate(nc.attributes.origin_time);
     const values = Array.from(nc.read(name), Number);
     if (values.length !== frames) continue;
     const seconds = values.map((value) => (value - values[0]) * units.secondsPerUnit);

@@ -457,10 +457,11 @@ function checkNames(variables, wind, ranges, units) {
 /** One grid for the whole dataset: every frame of every variable must have the same. */
 function reconcileGrids(sources, summaries, options, log) {
   const first = summaries[0][0].grid;
-  // in full: grids that differ only by their origin (a staggered one) must not read the same
   const describe = (grid) =>
-    `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}` +
-    `${grid.origin ? ` origin ${grid.origin.join(',')}` : ''}`;
+    `${grid.dimensions.join('×')}${grid.spacing ? ` spacing ${grid.spacing.join(',')}` : ''}`;
+  // the origins too: grids that differ only there (a staggered one) must not read the same
+  const origins = (a, b) =>
+    `(origin ${a.origin?.join(',') ?? 'none'} against ${b.origin?.join(',') ?? 'none'})`;
   // what the sources noted about their grids (a dropped ghost level, an unapplied rotation), once
   const notes = new Set(sources.flatMap((source) => source.netcdf?.notes ?? []));
   for (const note of notes) log(note);
@@ -478,7 +479,8 @@ function reconcileGrids(sources, summaries, options, log) {
             ? `its first frame (${frameLabel(sources[0].frames[0])})`
             : `${sources[0].name} (${frameLabel(sources[0].frames[0])})`;
         throw new InputError(
-          `${what}: grid ${describe(summary.grid)} differs from ${against}: ${describe(reference)}; ` +
+          `${what}: grid ${describe(summary.grid)} differs from ${against}: ${describe(reference)} ` +
+            `${origins(summary.grid, reference)}; ` +
             (s === 0
               ? 'all files of one variable must share one grid'
               : 'frames of all variables must match'),

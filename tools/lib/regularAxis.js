@@ -68,3 +68,53 @@ function commonSteps(sorted) {
 export function latticeIndex(axis, value) {
   return Math.round((value - axis.first) / axis.spacing);
 }
+
+/**
+ * The cells of an ordered coordinate variable (a model's level or column centres, as written):
+ * a regular lattice, a regular lattice below whose first centre the model wrote one ghost level
+ * (PALM's zu_3d = 0, 1, 3, 5 …: level 0 lies below the lowest face, underground), or irregular.
+ * @param {ArrayLike<number>} values centres in file order, increasing or decreasing
+ * @param {{ ghost?: boolean }} options whether a ghost level at the low end may be dropped
+ * @returns {{ kind: 'regular' | 'irregular', start: number, count: number, spacing: number | null,
+ *   low: number, ghost: number | null }} start and count: the kept file indices; low: the lowest
+ *   kept centre; ghost: the dropped value, if any
+ */
+export function coordinateLattice(values, options = {}) {
+  const all = Array.from(values, Number);
+  const increasing = all.length < 2 || all[all.length - 1] >= all[0];
+  // in ascending order, so the ghost level is always the first
+  const sorted = increasing ? all : [...all].reverse();
+  const regular = (list) => {
+    if (list.length < 2) return null;
+    const step = list[1] - list[0];
+    if (!(step > 0)) return null;
+    for (let n = 2; n < list.length; n++)
+      if (Math.abs(list[n] - list[n - 1] - step) > RELATIVE_TOLERANCE * step) return null;
+    return step;
+  };
+  const spacing = regular(sorted);
+  if (spacing !== null || sorted.length < 2)
+    return { kind: 'regular', start: 0, count: all.length, spacing, low: sorted[0], ghost: null };
+  const rest = regular(sorted.slice(1));
+  // PALM writes its ghost level at the lowest face, half a cell below the first centre
+  const atLowestFace =
+    rest !== null && Math.abs(sorted[1] - rest / 2 - sorted[0]) <= RELATIVE_TOLERANCE * rest;
+  if (options.ghost && sorted.length >= 4 && atLowestFace) {
+    return {
+      kind: 'regular',
+      start: increasing ? 1 : 0,
+      count: all.length - 1,
+      spacing: rest,
+      low: sorted[1],
+      ghost: sorted[0],
+    };
+  }
+  return {
+    kind: 'irregular',
+    start: 0,
+    count: all.length,
+    spacing: null,
+    low: sorted[0],
+    ghost: null,
+  };
+}
