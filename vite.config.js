@@ -1,6 +1,7 @@
 import fs from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { CONTENT_SECURITY_POLICY } from './src/app/contentSecurityPolicy.js';
 
 const vendor = {
   'vendor/x3dom.js': fileURLToPath(new URL('./node_modules/x3dom/x3dom.js', import.meta.url)),
@@ -47,13 +48,34 @@ function x3domVendor() {
   };
 }
 
+/** Canyon's pages (not the test pages) carry its content security policy, served and built. */
+const PAGES = new Set(['/index.html', '/slices.html', '/hybrid.html']);
+function contentSecurityPolicy() {
+  return {
+    name: 'canyon-content-security-policy',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html, context) {
+        if (!PAGES.has(context.path)) return html;
+        return [
+          {
+            tag: 'meta',
+            attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
+            injectTo: 'head-prepend',
+          },
+        ];
+      },
+    },
+  };
+}
+
 // The viewer is a static site: the pages at the root, datasets under public/ (served and copied
 // as they are), everything else bundled into dist/.
 export default defineConfig({
   root: '.',
   publicDir: 'public',
   base: './',
-  plugins: [x3domVendor()],
+  plugins: [x3domVendor(), contentSecurityPolicy()],
   server: { port: 5173, strictPort: false },
   build: {
     outDir: 'dist',

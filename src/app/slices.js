@@ -4,6 +4,7 @@
 import { atlasPixel } from '../shared/atlasLayout.js';
 import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
 import { viridis } from '../shared/colorMap.js';
+import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -18,24 +19,6 @@ function showError(message) {
   banner.textContent = message;
   banner.hidden = false;
   console.error(message);
-}
-
-async function loadDataset() {
-  const url = new URL('dataset.json', base);
-  let response;
-  try {
-    response = await fetch(url);
-  } catch (error) {
-    throw new Error(`Cannot reach ${url}: ${error.message}`, { cause: error });
-  }
-  if (!response.ok)
-    throw new Error(
-      `No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`,
-    );
-  const dataset = await response.json();
-  if (dataset.format !== 'canyon-dataset')
-    throw new Error(`${url} is not a Canyon dataset (format "${dataset.format}")`);
-  return dataset;
 }
 
 /** The RGBA pixels of a frame's atlas, decoded once and kept. */
@@ -86,7 +69,11 @@ function describe(dataset) {
 }
 
 async function main() {
-  const dataset = await loadDataset();
+  const dataset = await loadDataset(base, {
+    pageOrigin: location.origin,
+    allowed: allowedOrigins(document),
+    confirm: (origin) => confirmInBanner($('banner'), origin),
+  });
   $('dataset-name').textContent = dataset.name;
   document.title = `Canyon: ${dataset.name}`;
   describe(dataset);

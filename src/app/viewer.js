@@ -14,6 +14,7 @@ import { queryToState, stateToQuery } from './urlState.js';
 import { datasetSceneMarkup, gridSize } from '../shared/sceneMarkup.js';
 import { overviewViewpoint, geographicToWorld } from '../shared/viewpoint.js';
 import { defaultPoints, parsePreset, presetJson } from '../shared/transferPoints.js';
+import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -30,31 +31,6 @@ function banner(message, kind = 'error') {
 
 function status(text) {
   byId('status').textContent = text;
-}
-
-async function loadDataset(base) {
-  const url = new URL('dataset.json', base);
-  let response;
-  try {
-    response = await fetch(url);
-  } catch (error) {
-    throw new Error(`Cannot reach ${url} (${error.message}). Check the ?dataset= address.`, {
-      cause: error,
-    });
-  }
-  if (!response.ok)
-    throw new Error(
-      `No dataset at ${url} (HTTP ${response.status}). Check the ?dataset= address, or run "npm run sample".`,
-    );
-  let dataset;
-  try {
-    dataset = await response.json();
-  } catch {
-    throw new Error(`${url} is not JSON: is this a Canyon dataset folder?`);
-  }
-  if (dataset?.format !== 'canyon-dataset')
-    throw new Error(`${url} is not a Canyon dataset (format "${dataset?.format}")`);
-  return dataset;
 }
 
 /** Resolves once x3dom has made the nodes of the scene and its runtime. */
@@ -82,7 +58,11 @@ async function main() {
   for (const problem of problems) banner(problem, 'warning');
   const base = new URL(state.dataset, location.href);
   status(`Loading ${new URL('dataset.json', base)}…`);
-  const dataset = await loadDataset(base);
+  const dataset = await loadDataset(base, {
+    pageOrigin: location.origin,
+    allowed: allowedOrigins(document),
+    confirm: (origin) => confirmInBanner(byId('banner'), origin),
+  });
   const scalars = Object.keys(dataset.variables).filter(
     (name) => dataset.variables[name].kind === 'scalar',
   );

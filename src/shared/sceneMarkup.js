@@ -14,6 +14,23 @@ export function attribute(value) {
     .replace(/>/g, '&gt;');
 }
 
+/** A number as markup text; anything else (a string smuggling markup, NaN) is refused. */
+function number(value) {
+  if (typeof value !== 'number' || !Number.isFinite(value))
+    throw new TypeError(`scene markup: expected a finite number, found ${JSON.stringify(value)}`);
+  return String(value);
+}
+
+/** Numbers as a space-separated markup list. */
+function numbers(values) {
+  return Array.from(values, number).join(' ');
+}
+
+/** The atlas attributes of an <ImageTextureAtlas> for a dataset's layout. */
+function atlasAttributes(atlas) {
+  return `numberOfSlices="${number(atlas.numberOfSlices)}" slicesOverX="${number(atlas.slicesOverX)}" slicesOverY="${number(atlas.slicesOverY)}"`;
+}
+
 /** The box of a dataset's grid in metres (east, north, up). */
 export function gridSize(dataset) {
   return dataset.grid.dimensions.map((count, axis) => count * dataset.grid.spacing[axis]);
@@ -64,16 +81,17 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     buildings && dataset.buildings
       ? `<inline id="buildings" url="${url(dataset.buildings)}"></inline>`
       : '';
+  const missing = buildingsInline && dataset.buildingsCoverMissing === true ? 'occluded' : 'mask';
   return `<scene>
 <environment frustumCulling="false"></environment>
-<background skyColor="${background.join(' ')}"></background>
+<background skyColor="${numbers(background)}"></background>
 <directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
-<viewpoint id="view" position="${view.position.join(' ')}" orientation="${view.orientation.join(' ')}" fieldOfView="${view.fieldOfView}" centerOfRotation="${view.centre.join(' ')}" zNear="${view.distance / 50}" zFar="${view.distance * 3}"></viewpoint>
-<transform rotation="${GEOGRAPHIC_ROTATION.join(' ')}">
+<viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.distance / 50)}" zFar="${number(view.distance * 3)}"></viewpoint>
+<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}">
 ${buildingsInline}
-<transform translation="${size.map((s) => s / 2).join(' ')}">
-<volumedata id="volume" dimensions="${size.join(' ')}" sampleDistance="${sampleDistance}" missing="${buildingsInline && dataset.buildingsCoverMissing ? 'occluded' : 'mask'}">
-<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
+<transform translation="${numbers(size.map((s) => s / 2))}">
+<volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}">
+<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
 <opacitymapvolumestyle id="style"></opacitymapvolumestyle>
 </volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></scene>`;
 }
@@ -82,11 +100,14 @@ function windMarkup(dataset, wind, url, size, atlas) {
   const name = Object.keys(dataset.variables).find((n) => dataset.variables[n].kind === 'vector');
   if (!wind || !name) return '';
   const attributes = Object.entries(wind)
-    .map(([key, value]) => ` ${key}="${attribute(value)}"`)
+    .map(([key, value]) => {
+      if (!/^[A-Za-z][\w-]*$/.test(key)) throw new TypeError(`scene markup: bad attribute ${key}`);
+      return ` ${key}="${attribute(value)}"`;
+    })
     .join('');
   return `
-<volumedata id="wind" dimensions="${size.join(' ')}"${attributes}>
-<imagetextureatlas containerField="voxels" url="${url(dataset.variables[name].frames[0])}" numberOfSlices="${atlas.numberOfSlices}" slicesOverX="${atlas.slicesOverX}" slicesOverY="${atlas.slicesOverY}"></imagetextureatlas>
+<volumedata id="wind" dimensions="${numbers(size)}"${attributes}>
+<imagetextureatlas containerField="voxels" url="${url(dataset.variables[name].frames[0])}" ${atlasAttributes(atlas)}></imagetextureatlas>
 <streamlineflowstyle id="windStyle"></streamlineflowstyle>
 </volumedata>`;
 }

@@ -285,12 +285,12 @@ function validateStreamlines(check, dataset, frameCount) {
 /**
  * A relative path inside the dataset folder: '/'-separated names, none empty, '.' or '..', no
  * scheme, no leading '/', no backslash, no control character, no '?' or '#' (which would end a
- * URL's path).
+ * URL's path), no '%' (an escaped '..'), and none of the quotes and brackets of markup.
  */
 export function isDatasetPath(value) {
   if (typeof value !== 'string' || value.length === 0 || value.length > 1024) return false;
   // eslint-disable-next-line no-control-regex
-  if (/[\u0000-\u001f\u007f\\?#%:]/.test(value)) return false;
+  if (/[\u0000-\u001f\u007f\\?#%:"'`<>]/.test(value)) return false;
   return value.split('/').every((part) => part !== '' && part !== '.' && part !== '..');
 }
 
