@@ -5,10 +5,16 @@
 import fs from 'node:fs';
 import { InputError } from './InputError.js';
 import { latticeIndex, regularAxis } from './regularAxis.js';
+import { looksBinary, printable } from './printable.js';
 
 const CHUNK_BYTES = 4 << 20;
 const MISSING_THRESHOLD = -1e30;
 const MAX_AXIS_VALUES = 65535;
+// a lattice with more cells than this many times the points read is not a dump's grid: refused
+// from the counts, before its arrays are allocated (a 14 KB file claiming 1000³ cells)
+const MAX_CELLS_PER_POINT = 8;
+const SPARE_CELLS = 4096;
+const UTF8_BOM = [0xef, 0xbb, 0xbf];
 
 const SPACE = 32;
 const TAB = 9;
@@ -85,7 +91,11 @@ function parsePoints(file, missingValue, workspace) {
       if (end === 0) break;
       // a last line without a newline: terminate it so that no stale byte is read as a digit
       if (last) buffer[end] = LF;
-      let p = 0;
+      const first = offset === read;
+      // a NetCDF, HDF5 or other binary file named as a dump: said so from its first bytes
+      if (first && looksBinary(buffer.subarray(0, Math.min(end, 4096)))) throw binaryFile(file);
+      // a UTF-8 byte order mark (editors on Windows write one) is skipped
+      let p = first && UTF8_BOM.every((byte, n) => buffer[n] === byte) ? 3 : 0;
       // parse complete lines; at the end of the file, the last line may have no newline
       for (;;) {
         let lineEnd = buffer.indexOf(LF, p);
@@ -223,11 +233,7 @@ function parsePoints(file, missingValue, workspace) {
           }
           store.push(cacheIndexX, cacheIndexY, cacheIndexZ, value);
         } else if (count !== 0) {
-          const text = buffer.toString('latin1', p, Math.min(lineEnd, p + 80)).trimEnd();
-          throw new InputError(
-            `${file}:${line}: expected 4 numbers "x y z value", found "${text}"; ` +
-              'fix or remove the line (comments start with # or !)',
-          );
+          throw malformedLine(file, line, buffer.subarray(p, Math.min(lineEnd, p + 81)));
         }
         line++;
         p = lineEnd + 1;
@@ -241,6 +247,7 @@ function parsePoints(file, missingValue, workspace) {
       }
       carried = end - p;
       if (carried >= CHUNK_BYTES) {
+        if (looksBinary(buffer.subarray(p, p + 4096))) throw binaryFile(file);
         throw new InputError(
           `${file}:${line}: line longer than ${CHUNK_BYTES} bytes; is this a text dump?`,
         );
@@ -273,12 +280,15 @@ function assembleGrid(file, { axes, store, bytes }, workspace) {
   const dimensions = lattices.map((lattice) => lattice.count);
   const [nx, ny] = dimensions;
   const cells = dimensions[0] * dimensions[1] * dimensions[2];
+  if (cells > MAX_CELLS_PER_POINT * store.count + SPARE_CELLS)
+    throw absurdLattice(file, axes, lattices, store.count);
   // provisional index (order of first appearance) -> lattice index, per axis
   const remap = axes.map((axis, a) => {
     const table = new Uint32Array(axis.count);
     for (let n = 0; n < axis.count; n++) table[n] = latticeIndex(lattices[a], axis.values[n]);
     return table;
   });
+  checkDistinctOnLattice(file, axes, remap, lattices);
   if (workspace.values?.length !== cells) {
     workspace.values = new Float32Array(cells);
     workspace.filled = new Uint8Array(cells);
@@ -345,6 +355,103 @@ function describeGrid(lattices) {
     origin: lattices.map((lattice, a) => lattice.first - spacing[a] / 2),
     coordinates: 'metres',
   };
+}
+
+/** A malformed line, quoted with its control bytes escaped (binary input is said to be so). */
+function malformedLine(file, line, bytes) {
+  if (looksBinary(bytes)) return binaryFile(file);
+  const text = printable(bytes.toString('latin1').trimEnd());
+  return new InputError(
+    `${file}:${line}: expected 4 numbers "x y z value", found "${text}"; ` +
+      'fix or remove the line (comments start with # or !)',
+  );
+}
+
+function binaryFile(file) {
+  return new InputError(
+    `${file}: binary data, not a text dump of lines "x y z value"; ` +
+      'for a NetCDF or HDF5 file give --var NAME=FILE.nc:VARIABLE (with a .nc or .h5 name)',
+  );
+}
+
+/**
+ * The lattice the coordinates span holds far more cells than the file has points: a stray
+ * point far from the others (named, with its line), or a file that is not a whole grid.
+ */
+function absurdLattice(file, axes, lattices, points) {
+  const cells = lattices.reduce((product, lattice) => product * lattice.count, 1);
+  const shape = `${lattices.map((lattice) => lattice.count).join('×')} lattice (${cells} cells)`;
+  return (
+    strayError(file, axes, `this stray point makes the grid a ${shape} for the ${points} points`) ??
+    new InputError(
+      `${file}: the coordinates span a ${shape} but the file holds ${points} points; ` +
+        'a dump must hold every point of a regular grid (write -1e34 for missing values)',
+    )
+  );
+}
+
+/** An error naming the first stray coordinate of any axis, or null when there is none. */
+function strayError(file, axes, consequence) {
+  for (let a = 0; a < 3; a++) {
+    const stray = strayValue(axes[a]);
+    if (!stray) continue;
+    const name = 'xyz'[a];
+    return new InputError(
+      `${file}:${stray.line}: ${name} = ${stray.value} lies far from the other ${name} ` +
+        `(${stray.low} to ${stray.high}); ${consequence}; fix or remove the line`,
+    );
+  }
+  return null;
+}
+
+/**
+ * At most 3 values of an axis cut off from at least 2 others by a gap over 4 times the others'
+ * extent: the first of them (by line), or null.
+ */
+function strayValue(axis) {
+  const order = Array.from(axis.values.subarray(0, axis.count), (value, n) => ({
+    value,
+    line: axis.firstLines[n],
+  })).sort((p, q) => p.value - q.value);
+  if (order.length < 3) return null;
+  let gapAt = 0;
+  for (let n = 1; n < order.length - 1; n++)
+    if (order[n + 1].value - order[n].value > order[gapAt + 1].value - order[gapAt].value)
+      gapAt = n;
+  const low = order.slice(0, gapAt + 1);
+  const high = order.slice(gapAt + 1);
+  const [strays, rest] = low.length <= high.length ? [low, high] : [high, low];
+  const gap = order[gapAt + 1].value - order[gapAt].value;
+  const extent = rest.at(-1).value - rest[0].value;
+  if (strays.length > 3 || rest.length < 2 || !(gap > 4 * extent)) return null;
+  const first = strays.reduce((p, q) => (q.line < p.line ? q : p));
+  return { ...first, low: rest[0].value, high: rest.at(-1).value };
+}
+
+/**
+ * Distinct values of an axis that fall on one lattice point: the lattice's step is too coarse
+ * for them (a stray value far away made it so), which would otherwise read as duplicate points.
+ */
+function checkDistinctOnLattice(file, axes, remap, lattices) {
+  for (let a = 0; a < 3; a++) {
+    const seen = new Map();
+    for (let n = 0; n < axes[a].count; n++) {
+      const other = seen.get(remap[a][n]);
+      if (other === undefined) {
+        seen.set(remap[a][n], n);
+        continue;
+      }
+      const name = 'xyz'[a];
+      throw (
+        strayError(file, axes, `the grid cannot hold it and the others on one regular lattice`) ??
+        new InputError(
+          `${file}:${axes[a].firstLines[n]}: ${name} = ${axes[a].values[n]} and ${name} = ` +
+            `${axes[a].values[other]} fall on one point of the lattice (${name} from ` +
+            `${lattices[a].first} in steps of ${lattices[a].spacing}); Canyon needs a regular grid`,
+        )
+      );
+    }
+  }
 }
 
 function duplicateError(file, store, remap, nx, ny, n, cell, lattices) {
