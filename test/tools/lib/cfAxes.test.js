@@ -1,0 +1,247 @@
+// Axes of NetCDF variables: staggered grids found by coordinate value whatever their names (a
+// PALM-like and a DALES-named file written here), averaged from valid faces only; the ghost level;
+// what cannot be resolved is refused with both grids in full.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { openNetcdf } from '../../../tools/lib/netcdfFile.js';
+import { describeCfVariable, readCfFrame } from '../../../tools/lib/cfVariable.js';
+import { coordinateLattice } from '../../../tools/lib/regularAxis.js';
+import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
+import { temporaryFolder } from '../../helpers/temporary.js';
+import { runTool } from '../../helpers/runTool.js';
+import { readDatasetJson } from '../../../tools/lib/datasetReader.js';
+
+const folder = temporaryFolder();
+const FILL = -999999;
+const double = (values) => ({ type: 'double', values: [values].flat() });
+
+/** A linear field: the mean of two faces is exactly its value at the centre between them. */
+const field = (t, x, y, z) => 0.5 * x - 0.25 * y + 0.125 * z + t;
+
+/** Samples `field` on (time, z, y, x) coordinate values, C order. */
+function sample(times, zs, ys, xs, skip = () => false) {
+  const data = [];
+  times.forEach((_, t) => {
+    for (const z of zs)
+      for (const y of ys)
+        for (const x of xs) data.push(skip(t, x, y, z) ? FILL : field(t, x, y, z));
+  });
+  return data;
+}
+
+function coordinate(name, values, attributes = {}) {
+  return { name, dimensions: [name], type: 'double', attributes, data: values };
+}
+
+/** PALM's layout: x, y, zu_3d centres (zu_3d with its ghost level 0), xu, yv, zw_3d faces. */
+function palmFixture({ xu = [0, 2, 4, 6] } = {}) {
+  const axes = {
+    time: [0, 60],
+    zu_3d: [0, 1, 3, 5],
+    zw_3d: [0, 2, 4, 6],
+    y: [1, 3, 5],
+    yv: [0, 2, 4],
+    x: [1, 3, 5, 7],
+    xu,
+  };
+  const metres = { units: 'meters' };
+  const variable = (name, dims, data) => ({
+    name,
+    dimensions: ['time', ...dims],
+    type: 'float',
+    attributes: { units: 'm/s', _FillValue: { type: 'float', values: [FILL] } },
+    data,
+  });
+  // one u face is missing: at xu = 2, y = 3, zu = 3 in both frames
+  const missingFace = (t, x, y, z) => x === 2 && y === 3 && z === 3;
+  const file = path.join(folder, `palm-${xu.join('_')}.nc`);
+  fs.writeFileSync(
+    file,
+    writeNetcdf3({
+      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
+      attributes: {
+        origin_x: double(1000),
+        origin_y: double(2000),
+        origin_z: double(4),
+        origin_time: '2019-03-06 10:00:00 +00',
+        rotation_angle: double(0),
+      },
+      variables: [
+        coordinate('time', axes.time, { units: 'seconds' }),
+        ...['zu_3d', 'zw_3d', 'y', 'yv', 'x', 'xu'].map((n) => coordinate(n, axes[n], metres)),
+        variable('theta', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
+        variable('q', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
+        variable('u', ['zu_3d', 'y', 'xu'], sample(axes.time, axes.zu_3d, axes.y, xu, missingFace)),
+        variable('v', ['zu_3d', 'yv', 'x'], sample(axes.time, axes.zu_3d, axes.yv, axes.x)),
+        variable('w', ['zw_3d', 'y', 'x'], sample(axes.time, axes.zw_3d, axes.y, axes.x)),
+      ],
+    }),
+  );
+  return file;
+}
+
+test('coordinateLattice: a regular axis, a PALM ghost level at the lowest face, an irregular axis', () => {
+  assert.deepEqual(coordinateLattice([1, 3, 5]), {
+    kind: 'regular',
+    start: 0,
+    count: 3,
+    spacing: 2,
+    low: 1,
+    ghost: null,
+  });
+  const ghost = coordinateLattice([0, 1, 3, 5, 7], { ghost: true });
+  assert.deepEqual(
+    [ghost.kind, ghost.start, ghost.count, ghost.spacing, ghost.ghost],
+    ['regular', 1, 4, 2, 0],
+  );
+  // top first: the ghost level is the last in the file
+  const down = coordinateLattice([7, 5, 3, 1, 0], { ghost: true });
+  assert.deepEqual([down.start, down.count, down.spacing], [0, 4, 2]);
+  // not at the lowest face: irregular levels, nothing dropped
+  assert.equal(coordinateLattice([0, 1.5, 3, 5, 7], { ghost: true }).kind, 'irregular');
+  assert.equal(coordinateLattice([0, 1, 3, 5, 7]).kind, 'irregular');
+  // a lattice with a gap is no lattice of the smaller step
+  assert.equal(coordinateLattice([0, 1, 2, 4]).kind, 'irregular');
+});
+
+test('PALM-like: u on xu, v on yv, w on zw_3d are averaged onto the centres of theta from valid faces', async () => {
+  const nc = await openNetcdf(palmFixture());
+  const theta = describeCfVariable(nc, 'theta');
+  assert.deepEqual(theta.grid.dimensions, [4, 3, 3]);
+  assert.deepEqual(theta.grid.spacing, [2, 2, 2]);
+  assert.deepEqual(theta.grid.origin, [1000, 2000, 4]);
+  assert.equal(theta.startTime, '2019-03-06T10:00:00.000Z');
+  assert.deepEqual(theta.times, [0, 60]);
+  assert.match(
+    theta.notes.join('\n'),
+    /zu_3d level 0 meters lies at the lowest face.*dropped, dz 2/,
+  );
+  const [xs, ys, zs] = [
+    [1, 3, 5, 7],
+    [1, 3, 5],
+    [1, 3, 5],
+  ];
+  for (const name of ['u', 'v', 'w']) {
+    const description = describeCfVariable(nc, name);
+    assert.deepEqual(description.grid, theta.grid, name);
+    const stagger = { u: 'x', v: 'y', w: 'z' }[name];
+    assert.equal(description.staggered[stagger], { u: 'xu', v: 'yv', w: 'zw_3d' }[name]);
+    const values = readCfFrame(nc, description, 1);
+    zs.forEach((z, k) =>
+      ys.forEach((y, j) =>
+        xs.forEach((x, i) => {
+          let expected = field(1, x, y, z);
+          if (name === 'u' && i === 3) expected = field(1, 6, y, z); // no face at x = 8: the one below
+          if (name === 'v' && j === 2) expected = field(1, x, 4, z); // no face at y = 6
+          if (name === 'u' && y === 3 && z === 3 && i === 0) expected = field(1, 0, y, z); // face 2 missing
+          if (name === 'u' && y === 3 && z === 3 && i === 1) expected = field(1, 4, y, z);
+          const value = values[i + 4 * (j + 3 * k)];
+          assert.ok(
+            Math.abs(value - expected) < 1e-5,
+            `${name} (${i},${j},${k}): ${value} vs ${expected}`,
+          );
+        }),
+      ),
+    );
+  }
+  nc.close();
+});
+
+test('PALM-like: theta and u, v, w convert together with --wind, on a 2 m grid at the PALM origin', () => {
+  const file = palmFixture();
+  const out = path.join(folder, 'palm-out');
+  const vars = ['theta', 'u', 'v', 'w'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
+  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars, '--wind', 'u,v,w']);
+  assert.equal(result.code, 0, result.stderr);
+  const dataset = readDatasetJson(out);
+  assert.deepEqual(dataset.grid.spacing, [2, 2, 2]);
+  assert.deepEqual(dataset.grid.origin, [1000, 2000, 4]);
+  assert.equal(dataset.startTime, '2019-03-06T10:00:00.000Z');
+  assert.deepEqual(dataset.times, [0, 60]);
+});
+
+test('a face grid that lies a quarter cell off is refused, naming both grids with their origins', () => {
+  const file = palmFixture({ xu: [0.5, 2.5, 4.5, 6.5] });
+  const out = path.join(folder, 'palm-bad');
+  const vars = ['theta', 'u'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
+  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars]);
+  assert.equal(result.code, 1);
+  assert.match(
+    result.stderr,
+    /^error: .*:u time step 0: grid 4×3×3 spacing 2,2,2 differs from theta .*: 4×3×3 spacing 2,2,2 \(origin 999\.5,2000,4 against 1000,2000,4\); frames of all variables must match/,
+  );
+});
+
+/** uDALES/DALES names: xt, yt, zt centres and xm, ym, zm faces, time in "s", no axis attributes. */
+function dalesFixture() {
+  const axes = {
+    time: [30, 90],
+    zt: [0.5, 1.5, 2.5],
+    zm: [0, 1, 2],
+    yt: [1, 3],
+    ym: [0, 2],
+    xt: [1, 3, 5],
+    xm: [0, 2, 4],
+  };
+  const variable = (name, dims, data) => ({
+    name,
+    dimensions: ['time', ...dims],
+    type: 'float',
+    data,
+  });
+  const file = path.join(folder, 'dales.nc');
+  fs.writeFileSync(
+    file,
+    writeNetcdf3({
+      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
+      variables: [
+        coordinate('time', axes.time, { units: 's' }),
+        ...['zt', 'zm', 'yt', 'ym', 'xt', 'xm'].map((n) => coordinate(n, axes[n], { units: 'm' })),
+        variable('thl', ['zt', 'yt', 'xt'], sample(axes.time, axes.zt, axes.yt, axes.xt)),
+        variable('u', ['zt', 'yt', 'xm'], sample(axes.time, axes.zt, axes.yt, axes.xm)),
+        variable('v', ['zt', 'ym', 'xt'], sample(axes.time, axes.zt, axes.ym, axes.xt)),
+        variable('w', ['zm', 'yt', 'xt'], sample(axes.time, axes.zm, axes.yt, axes.xt)),
+      ],
+    }),
+  );
+  return { file, axes };
+}
+
+test('DALES names: xm/ym/zm faces destaggered onto xt/yt/zt, spacing 2, 2, 1, times in "s"', async () => {
+  const { file, axes } = dalesFixture();
+  const nc = await openNetcdf(file);
+  const thl = describeCfVariable(nc, 'thl');
+  assert.deepEqual(thl.grid.dimensions, [3, 2, 3]);
+  assert.deepEqual(thl.grid.spacing, [2, 2, 1]);
+  assert.deepEqual(thl.grid.origin, [0, 0, 0]);
+  assert.deepEqual(thl.times, [0, 60]);
+  for (const name of ['u', 'v', 'w']) {
+    const description = describeCfVariable(nc, name);
+    assert.deepEqual(description.grid, thl.grid, name);
+    const values = readCfFrame(nc, description, 0);
+    axes.zt.forEach((z, k) =>
+      axes.yt.forEach((y, j) =>
+        axes.xt.forEach((x, i) => {
+          // the top and the far sides have one face in the file: its value
+          const upper = { u: i === 2, v: j === 1, w: k === 2 }[name];
+          const half = { u: [1, 0, 0], v: [0, 1, 0], w: [0, 0, 0.5] }[name];
+          const expected = upper
+            ? field(0, x - half[0], y - half[1], z - half[2])
+            : field(0, x, y, z);
+          assert.ok(
+            Math.abs(values[i + 3 * (j + 2 * k)] - expected) < 1e-5,
+            `${name} (${i},${j},${k})`,
+          );
+        }),
+      ),
+    );
+  }
+  nc.close();
+  const out = path.join(folder, 'dales-out');
+  const vars = ['thl', 'u', 'v', 'w'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
+  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars, '--wind', 'u,v,w']);
+  assert.equal(result.code, 0, result.stderr);
+  assert.deepEqual(readDatasetJson(out).grid.spacing, [2, 2, 1]);
+});

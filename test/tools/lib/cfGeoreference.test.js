@@ -1,0 +1,46 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { openNetcdf } from '../../../tools/lib/netcdfFile.js';
+import { describeCfVariable } from '../../../tools/lib/cfVariable.js';
+import { gridMappingCrs } from '../../../tools/lib/cfGeoreference.js';
+import { sharedData } from '../../helpers/sharedData.js';
+
+const nc = (attributes, grid = {}) => ({
+  variables: new Map([
+    ['crs', { attributes }],
+    [
+      'lambert',
+      {
+        attributes: {
+          crs_wkt: 'PROJCS["x",GEOGCS["y",AUTHORITY["EPSG","4326"]],AUTHORITY["EPSG","3035"]]',
+        },
+      },
+    ],
+  ]),
+  grid,
+});
+
+test('the CRS from a grid mapping: epsg_code, a WKT authority (the outer one), none', () => {
+  assert.equal(gridMappingCrs(nc({ epsg_code: 'EPSG:32633' }), { attributes: {} }), 'EPSG:32633');
+  assert.equal(gridMappingCrs(nc({ epsg: 25833 }), { attributes: {} }), 'EPSG:25833');
+  assert.equal(gridMappingCrs(nc({}), { attributes: { grid_mapping: 'lambert' } }), 'EPSG:3035');
+  assert.equal(
+    gridMappingCrs(nc({ grid_mapping_name: 'lambert_conformal_conic' }), { attributes: {} }),
+    null,
+  );
+});
+
+const prague = sharedData('palm/cut_cell_topography_static');
+test(
+  'PALM static driver (Prague): the crs variable gives EPSG:32633, origin_x/y place the grid',
+  { skip: prague.skip },
+  async () => {
+    const file = await openNetcdf(prague.file);
+    const description = describeCfVariable(file, 'zt');
+    assert.equal(description.grid.crs, 'EPSG:32633');
+    assert.deepEqual(description.grid.spacing.slice(0, 2), [1, 1]);
+    // x, y centres at 0.5, 1.5 … m from the origin: the first faces at origin_x, origin_y
+    assert.deepEqual(description.grid.origin.slice(0, 2), [456052.4, 5550398.2]);
+    file.close();
+  },
+);
