@@ -14,6 +14,21 @@ export const STREAMLINE_DEFAULTS = Object.freeze({
   maxLines: 400,
 });
 
+/**
+ * The largest layouts accepted (from a flag, an address or a node's fields): beyond them a page
+ * or the converter would integrate for minutes or run out of memory, so they are refused,
+ * naming the limit. Lengths are in voxels; steps bound each line's integration each way.
+ */
+export const STREAMLINE_LIMITS = Object.freeze({
+  count: { max: 100000, what: 'seeds' },
+  maxLines: { max: 10000, what: 'lines' },
+  step: { min: 0.01, max: 10, what: 'voxels' },
+  maxLength: { max: 100000, what: 'voxels' },
+  separation: { min: 0.1, max: 1000, what: 'voxels' },
+  height: { max: 100000, what: 'metres' },
+  stepsPerLine: 100000,
+});
+
 const SEEDINGS = ['grid', 'random', 'plane', 'list'];
 const DIRECTIONS = ['forward', 'backward', 'both'];
 
@@ -37,11 +52,30 @@ export function streamlineOptions(given = {}) {
   if (!(Number(options.height) >= 0))
     throw new Error(`streamlines: height is ${options.height}; give metres ≥ 0`);
   options.height = Number(options.height);
+  for (const name of ['count', 'maxLines', 'step', 'maxLength', 'separation', 'height'])
+    withinLimit(name, options[name]);
+  const steps = options.maxLength / options.step;
+  if (steps > STREAMLINE_LIMITS.stepsPerLine)
+    throw new Error(
+      `streamlines: maxLength ${options.maxLength} at step ${options.step} is ${Math.round(steps)} steps a line, over the limit of ${STREAMLINE_LIMITS.stepsPerLine}; give a shorter maxLength or a longer step`,
+    );
   if (options.seeding === 'list' && !(Array.isArray(options.points) && options.points.length))
     throw new Error(
       'streamlines: seeding "list" needs points (x y z in metres from the grid origin)',
     );
   return options;
+}
+
+function withinLimit(name, value) {
+  const { min = 0, max, what } = STREAMLINE_LIMITS[name];
+  if (value > max)
+    throw new Error(
+      `streamlines: ${name} is ${value}, over the limit of ${max} ${what}; give at most ${max}`,
+    );
+  if (value < min)
+    throw new Error(
+      `streamlines: ${name} is ${value}, under the limit of ${min} ${what}; give at least ${min}`,
+    );
 }
 
 /** The seeds (voxel coordinates) of checked options on a grid of dimensions and spacing. */
