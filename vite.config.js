@@ -74,6 +74,8 @@ function contentSecurityPolicy() {
 export default defineConfig({
   root: '.',
   publicDir: 'public',
+  // pages, not a single-page app: a missing file is a 404, never index.html
+  appType: 'mpa',
   base: './',
   plugins: [x3domVendor(), contentSecurityPolicy()],
   server: { port: 5173, strictPort: false },

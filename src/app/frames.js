@@ -51,6 +51,9 @@ export class Frames {
     const response = await fetch(url);
     if (!response.ok)
       throw new Error(`the frame ${url} cannot be loaded (HTTP ${response.status})`);
+    // a server's page for missing files (an HTML fallback) must not count as a frame
+    if (/^text\/html\b/i.test(response.headers.get('content-type') ?? ''))
+      throw new Error(`the frame ${url} cannot be loaded (the server answered with a web page)`);
     return response.blob();
   }
 

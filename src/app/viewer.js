@@ -18,19 +18,42 @@ import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js
 
 const byId = (id) => document.getElementById(id);
 
-/** A message in the page's banner (and the console); errors stay until the page reloads. */
-function banner(message, kind = 'error') {
+/**
+ * A message in the page's banner (and the console); errors stay until the page reloads. A message
+ * with a `key` replaces the earlier one of that key, so a growing count stays one line.
+ */
+function banner(message, kind = 'error', key = null) {
   const box = byId('banner');
-  const line = document.createElement('div');
+  let line = key ? box.querySelector(`:scope > [data-key="${key}"]`) : null;
+  if (!line) {
+    line = document.createElement('div');
+    if (key) line.dataset.key = key;
+    box.appendChild(line);
+    (kind === 'error' ? console.error : console.warn)(`Canyon: ${message}`);
+  }
   line.className = kind;
   line.textContent = message;
-  box.appendChild(line);
   box.hidden = false;
-  (kind === 'error' ? console.error : console.warn)(`Canyon: ${message}`);
 }
 
 function status(text) {
   byId('status').textContent = text;
+}
+
+/** Says in the banner when the buildings cannot be had (x3dom's Inline would stay silent). */
+async function checkBuildings(url) {
+  let problem = null;
+  try {
+    const response = await fetch(url);
+    const type = response.headers.get('content-type') ?? '';
+    if (!response.ok) problem = `HTTP ${response.status}`;
+    else if (/^text\/html\b/i.test(type)) problem = 'the server answered with a web page';
+    else if (!/<X3D\b/i.test((await response.text()).slice(0, 4096))) problem = 'not an X3D file';
+  } catch (error) {
+    problem = error.message;
+  }
+  if (problem)
+    banner(`Cannot load the buildings ${url} (${problem}); the volume is shown without them.`);
 }
 
 /** Resolves once x3dom has made the nodes of the scene and its runtime. */
@@ -75,6 +98,7 @@ async function main() {
       'warning',
     );
   const entry = dataset.variables[variable];
+  if (dataset.buildings) checkBuildings(new URL(dataset.buildings, base));
   byId('dataset-name').textContent = dataset.name ?? base.href;
   document.title = `Canyon: ${dataset.name ?? 'dataset'}`;
 
@@ -106,8 +130,13 @@ async function main() {
 
   const frameUrls = entry.frames.map((frame) => new URL(frame, base).href);
   volume.setFrames(frameUrls);
+  let firstFailure = null;
   const frames = new Frames(frameUrls, (loaded, total, failure) => {
-    if (failure) banner(failure);
+    if (failure) {
+      firstFailure ??= failure;
+      const failed = frames.failed.length;
+      banner(`${failed} of ${total} frames failed: first ${firstFailure}`, 'error', 'frames');
+    }
     byId('frames-progress').textContent =
       loaded < total ? `frames ${loaded}/${total}` : `${total} frames loaded`;
   });

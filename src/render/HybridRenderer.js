@@ -34,8 +34,11 @@ export function installHybridRenderer(x3dom) {
   };
 }
 
-/** A readable message over the scene (and in the console, once); the rest keeps rendering. */
-export function showError(x3dElem, message) {
+/**
+ * A readable message over the scene (and in the console, once); the rest keeps rendering. A
+ * message with a `key` replaces the earlier one of that key (a count that grows).
+ */
+export function showError(x3dElem, message, key = null) {
   if (!x3dElem || typeof document === 'undefined') {
     console.error(`Canyon: ${message}`);
     return;
@@ -51,8 +54,14 @@ export function showError(x3dElem, message) {
     x3dElem.appendChild(box);
   }
   if ([...box.children].some((line) => line.textContent === message)) return;
+  const earlier = key && [...box.children].find((line) => line.dataset.key === key);
+  if (earlier) {
+    earlier.textContent = message;
+    return;
+  }
   console.error(`Canyon: ${message}`);
   const line = document.createElement('div');
+  if (key) line.dataset.key = key;
   line.textContent = message;
   line.style.cssText =
     'background:rgba(140,20,20,.85);padding:4px 8px;margin-bottom:4px;border-radius:3px';
@@ -95,9 +104,16 @@ export class HybridRenderer {
     this.streamlines = new StreamlineLayer((message) => showError(x3dElem, message));
     this.lost = false;
     this.restored = 0;
+    // failed frames in one line, however many: "3 frames cannot be drawn; the first: …"
+    const failed = new Set();
     this.textures = this.webgl2
       ? new VolumeTextures(gl, (entry) => {
-          if (entry.state === 'error') showError(x3dElem, entry.error);
+          if (entry.state === 'error' && entry.kind === 'atlas' && !failed.has(entry.url)) {
+            failed.add(entry.url);
+            const count = failed.size === 1 ? '1 frame' : `${failed.size} frames`;
+            showError(x3dElem, `${count} cannot be drawn; the first: ${entry.error}`, 'frames');
+          } else if (entry.state === 'error' && entry.kind !== 'atlas')
+            showError(x3dElem, entry.error);
           for (const volume of VOLUMES)
             if (volume._nameSpace?.doc) volume._nameSpace.doc.needRender = true;
         })

@@ -58,7 +58,7 @@ export class VolumeTextures {
       this.atlases.set(url, entry);
       return entry;
     }
-    entry = { state: 'loading', url };
+    entry = { kind: 'atlas', state: 'loading', url };
     this.atlases.set(url, entry);
     this.load(entry).catch((error) => {
       entry.state = 'error';
@@ -73,6 +73,9 @@ export class VolumeTextures {
     const response = await fetch(entry.url);
     if (!response.ok)
       throw new Error(`cannot load the atlas ${entry.url} (HTTP ${response.status})`);
+    // a server's page for missing files (an HTML fallback) is no atlas
+    if (/^text\/html\b/i.test(response.headers.get('content-type') ?? ''))
+      throw new Error(`cannot load the atlas ${entry.url} (the server answered with a web page)`);
     const bytes = await response.arrayBuffer();
     const text = readPngText(bytes);
     let image;
@@ -81,6 +84,13 @@ export class VolumeTextures {
     } catch {
       throw new Error(`the atlas ${entry.url} is not an image the browser can decode`);
     }
+    const gl = this.gl;
+    const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+    if (image.width > largest || image.height > largest)
+      throw new Error(
+        `the atlas ${entry.url} is ${image.width}×${image.height} pixels, more than this GPU's ` +
+          `largest texture (${largest}); convert a smaller or subsampled grid`,
+      );
     const pixels = image.data;
     const coded = new Uint8Array(image.width * image.height * 2);
     for (let n = 0, p = 0; n < coded.length; n += 2, p += 4) {
@@ -88,8 +98,9 @@ export class VolumeTextures {
       coded[n] = code;
       coded[n + 1] = code === 0 || pixels[p + 3] === 0 ? 0 : 255;
     }
-    const gl = this.gl;
     entry.texture = this.texture(image.width, image.height, gl.RG, gl.RG8, coded);
+    if (gl.getError() === gl.OUT_OF_MEMORY)
+      throw new Error(`the GPU has no memory left for the atlas ${entry.url}; show fewer frames`);
     entry.coded = coded;
     entry.width = image.width;
     entry.height = image.height;
@@ -110,12 +121,15 @@ export class VolumeTextures {
     if (entry.volume !== undefined) return entry.volume;
     const tileWidth = entry.width / layout.slicesOverX;
     const tileHeight = entry.height / layout.slicesOverY;
-    if (!Number.isInteger(tileWidth) || !Number.isInteger(tileHeight) || !entry.coded) {
+    const gl = this.gl;
+    const depth = layout.numberOfSlices;
+    // beyond the GPU's 3D textures the 2D atlas still draws (more slowly)
+    const largest = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE);
+    const fits = Math.max(tileWidth, tileHeight, depth) <= largest;
+    if (!Number.isInteger(tileWidth) || !Number.isInteger(tileHeight) || !entry.coded || !fits) {
       entry.volume = null;
       return null;
     }
-    const gl = this.gl;
-    const depth = layout.numberOfSlices;
     const voxels = new Uint8Array(tileWidth * tileHeight * depth * 2);
     for (let k = 0; k < depth; k++) {
       const column = (k % layout.slicesOverX) * tileWidth;

@@ -5,38 +5,16 @@
 // evaluated script.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
 import { browserSkip, launchBrowser, serve } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { runTool } from '../helpers/runTool.js';
 import { temporaryFolder } from '../helpers/temporary.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { smallDatasetVariants } from '../helpers/smallDataset.js';
 
 const PAYLOAD = '<img src=x onerror="window.pwned=(window.pwned||0)+1">';
 
-/** A small real dataset (converted from EULAG dumps) and hostile variants of it, in `folder`. */
+/** Hostile variants of a small real dataset, in `folder`. */
 function writeDatasets(folder) {
-  const grid = { dimensions: [8, 6, 3], spacing: [4, 4, 4] };
-  const values = new Float32Array(8 * 6 * 3).map((_, n) => 300 + (n % 11) * 0.5);
-  writeEulagDump(path.join(folder, 'T_0.txt'), values, grid);
-  const good = path.join(folder, 'good');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    good,
-    '--var',
-    `temperature=${folder}/T_*.txt`,
-  ]);
-  assert.equal(code, 0, stderr);
-  const variant = (name, edit, files = {}) => {
-    const out = path.join(folder, name);
-    fs.cpSync(good, out, { recursive: true });
-    const dataset = JSON.parse(fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'));
-    edit(dataset);
-    fs.writeFileSync(path.join(out, 'dataset.json'), JSON.stringify(dataset));
-    for (const [file, text] of Object.entries(files)) fs.writeFileSync(path.join(out, file), text);
-  };
+  const variant = smallDatasetVariants(folder);
   variant('atlas', (d) => (d.atlas.numberOfSlices = `3"></imagetextureatlas>${PAYLOAD}`));
   variant('buildings-path', (d) => (d.buildings = `x">${PAYLOAD}`));
   const attribute = PAYLOAD.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
