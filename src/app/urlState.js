@@ -19,6 +19,15 @@ export const DEFAULT_STATE = Object.freeze({
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
+/**
+ * What the viewer integrates at most for a link (its wind inputs allow the same): an address
+ * asking for more is capped, with a warning, so a shared link cannot freeze the page.
+ */
+export const SEEDING_LIMITS = Object.freeze({
+  height: [0, 1000],
+  count: [1, 2000],
+  separation: [1, 50],
+});
 
 const round = (value, digits) => Number(value.toFixed(digits));
 
@@ -122,9 +131,18 @@ export function queryToState(search) {
   if (query.has('seeds')) {
     const [kind, ...numbers] = query.get('seeds').split(',');
     const [height, count, separation] = numbers.map(Number);
-    if (SEEDINGS.includes(kind) && height >= 0 && count >= 1 && separation > 0)
+    if (SEEDINGS.includes(kind) && height >= 0 && count >= 1 && separation > 0) {
       state.seeding = { kind, height, count, separation };
-    else
+      for (const [name, [low, high]] of Object.entries(SEEDING_LIMITS)) {
+        const value = state.seeding[name];
+        const capped = Math.min(high, Math.max(low, value));
+        if (capped === value) continue;
+        state.seeding[name] = capped;
+        problems.push(
+          `seeds: ${name} ${value} is beyond the viewer's ${low}..${high}; using ${capped}`,
+        );
+      }
+    } else
       problems.push(
         `seeds=${query.get('seeds')} is not "kind,height,count,separation" (kind plane, grid or random); using the default seeding`,
       );

@@ -48,3 +48,10 @@ test('points round-trip as hex; a damaged link opens with defaults and says what
   assert.match(problems.join('\n'), /tf= must be 18 colours of 8 hex digits/);
   assert.match(problems.join('\n'), /window=9,3 is not "low,high" codes/);
 });
+
+test('a link asking for more seeds than the viewer integrates is capped, with a warning', () => {
+  const { state, problems } = queryToState('?seeds=random,5000,1000000000,0.001');
+  assert.deepEqual(state.seeding, { kind: 'random', height: 1000, count: 2000, separation: 1 });
+  assert.equal(problems.length, 3);
+  assert.match(problems[1], /^seeds: count 1000000000 is beyond the viewer's 1\.\.2000; using 2000$/);
+});
