@@ -1,53 +1,70 @@
-// What a `--var NAME=SOURCE` names: a glob of EULAG text dumps (one file per time step), a glob of
-// Z-slice PNGs (one folder per time step), or FILE.nc:VARIABLE. Resolving happens once in the main
-// thread; reading a frame happens in a worker, from the plain description made here.
+// What a `--var NAME=SOURCE` names: files of one of the formats in tools/formats (told apart by
+// their first bytes, never by their names), and for formats with named variables the variable,
+// as FILE:VARIABLE. Resolving happens once in the main thread; reading a frame happens in a
+// worker, from the plain description made here.
 import fs from 'node:fs';
 import path from 'node:path';
 import { globSync } from 'tinyglobby';
 import { InputError } from './InputError.js';
-import { openNetcdf } from './netcdfFile.js';
-import { describeCfVariable, readCfFrame } from './cfVariable.js';
-import { eulagWorkspace, readEulagDump } from './eulagDump.js';
-import { readSliceStack } from './sliceStack.js';
+import { detectFormat, formatNamed, readHead } from '../formats/index.js';
 
 const naturalOrder = new Intl.Collator('en', { numeric: true, sensitivity: 'base' }).compare;
-const NETCDF = /^(.*\.(?:nc|nc3|nc4|cdf|netcdf|h5|hdf5))(?::(.*))?$/i;
 
 /**
  * @param {string} name the variable's name in the dataset
  * @param {string} spec what follows NAME= in --var
- * @returns {Promise<{ name: string, kind: 'eulag' | 'slices' | 'netcdf', frames: any[], netcdf?: object, label: string }>}
+ * @returns {Promise<{ name: string, kind: string, frames: any[], netcdf?: object, label: string,
+ *   metadata: object }>} netcdf: the NetCDF variable's description (units, grid, times …)
  */
 export async function resolveSource(name, spec, options = {}) {
-  const netcdf = NETCDF.exec(spec);
-  if (netcdf) {
-    const [, file, variable] = netcdf;
-    const nc = await openNetcdf(file);
-    try {
-      if (!variable) {
-        const names = [...nc.variables.values()].filter(
-          (v) => v.dimensions.length >= 2 && v.type !== 'char',
-        );
-        throw new InputError(
-          `--var ${name}=${spec}: name the NetCDF variable as FILE:VARIABLE; ${file} has ` +
-            names.map((v) => v.name).join(', '),
-        );
-      }
-      const description = describeCfVariable(nc, variable, options);
-      return {
-        name,
-        kind: 'netcdf',
-        label: `${file}:${variable}`,
-        netcdf: description,
-        frames: Array.from({ length: description.frames }, (_, t) => ({
-          kind: 'netcdf',
-          description,
-          t,
-        })),
-      };
-    } finally {
-      nc.close();
+  const { files, variable } = sourceFiles(name, spec);
+  const format = formatOfFiles(name, spec, files);
+  const handle = await format.open(files, { name, spec });
+  try {
+    const named = format.variables(handle);
+    if (named.length > 0 && variable === null) {
+      throw new InputError(
+        `--var ${name}=${spec}: name the NetCDF variable as FILE:VARIABLE; ${files[0]} has ` +
+          named.map((v) => v.name).join(', '),
+      );
     }
+    if (named.length === 0 && variable !== null) {
+      throw new InputError(
+        `--var ${name}=${spec}: ${files[0]} (${format.name}) holds one unnamed variable; ` +
+          `leave out ":${variable}"`,
+      );
+    }
+    const metadata = format.metadata(handle, variable, options);
+    return {
+      name,
+      kind: format.name,
+      label: metadata.label,
+      frames: metadata.frames,
+      metadata,
+      ...(metadata.description ? { netcdf: metadata.description } : {}),
+    };
+  } finally {
+    format.close(handle);
+  }
+}
+
+/**
+ * The files a spec names, and the variable after the file: the spec itself when it is a file,
+ * else the longest part before a ':' that is one (so "wrfout_d03_2018-07-19_10:00:00:T" is the
+ * file "wrfout_d03_2018-07-19_10:00:00" and the variable "T"), else a glob.
+ */
+function sourceFiles(name, spec) {
+  const isFile = (candidate) => {
+    try {
+      return fs.statSync(candidate).isFile();
+    } catch {
+      return false;
+    }
+  };
+  if (isFile(spec)) return { files: [spec], variable: null };
+  for (let at = spec.lastIndexOf(':'); at > 0; at = spec.lastIndexOf(':', at - 1)) {
+    if (isFile(spec.slice(0, at)))
+      return { files: [spec.slice(0, at)], variable: spec.slice(at + 1) };
   }
   // paths stay as the user wrote them: absolute for an absolute glob, relative otherwise
   const files = globSync(spec, {
@@ -55,101 +72,50 @@ export async function resolveSource(name, spec, options = {}) {
     onlyFiles: true,
     expandDirectories: false,
   }).sort(naturalOrder);
-  if (files.length === 0) {
-    if (fs.existsSync(spec) && fs.statSync(spec).isDirectory()) {
-      throw new InputError(
-        `--var ${name}=${spec}: is a folder; give a glob of its files, e.g. '${spec}/*.png'`,
-      );
-    }
+  if (files.length > 0) return { files, variable: null };
+  if (fs.existsSync(spec) && fs.statSync(spec).isDirectory()) {
     throw new InputError(
-      `--var ${name}=${spec}: no file matches; quote the glob so the shell leaves it alone`,
+      `--var ${name}=${spec}: is a folder; give a glob of its files, e.g. '${spec}/*.png'`,
     );
   }
-  const pngs = files.filter((file) => /\.png$/i.test(file));
-  if (pngs.length > 0 && pngs.length !== files.length) {
-    throw new InputError(
-      `--var ${name}=${spec}: matches both PNG slices and other files; narrow the glob`,
-    );
-  }
-  if (pngs.length > 0) {
-    // one folder is one time step; folders and slices in natural order
-    const folders = new Map();
-    for (const file of pngs) {
-      const folder = path.dirname(file);
-      if (!folders.has(folder)) folders.set(folder, []);
-      folders.get(folder).push(file);
-    }
-    const stacks = [...folders.keys()].sort(naturalOrder).map((folder) => folders.get(folder));
-    const levels = stacks[0].length;
-    stacks.forEach((stack) => {
-      if (stack.length !== levels) {
-        throw new InputError(
-          `${path.dirname(stack[0])}: has ${stack.length} slices but ${path.dirname(stacks[0][0])} ` +
-            `has ${levels}; every time step needs the same levels`,
-        );
-      }
-    });
-    return {
-      name,
-      kind: 'slices',
-      label: `${pngs.length} PNG slices in ${stacks.length} folder(s)`,
-      frames: stacks.map((stack) => ({ kind: 'slices', files: stack })),
-    };
-  }
-  return {
-    name,
-    kind: 'eulag',
-    label: `${files.length} text dump(s)`,
-    frames: files.map((file) => ({ kind: 'eulag', file })),
-  };
+  const colon = spec.includes(':') ? ' (nor is any part before a ":" a file)' : '';
+  throw new InputError(
+    `--var ${name}=${spec}: no file matches${colon}; quote the glob so the shell leaves it alone`,
+  );
 }
 
-const openFiles = new Map();
-let workspace = null;
+/** The one format of all the files, from their first bytes. */
+function formatOfFiles(name, spec, files) {
+  let first = null;
+  for (const file of files) {
+    let head;
+    try {
+      head = readHead(file);
+    } catch (error) {
+      throw new InputError(`${file}: cannot open (${error.code}); check the path`);
+    }
+    const format = detectFormat(head, file);
+    if (!format) {
+      throw new InputError(
+        `${file}: unknown format (not NetCDF, HDF5, PNG or text); Canyon reads NetCDF-3/4 ` +
+          'files, Z-slice PNGs and text dumps',
+      );
+    }
+    first ??= { format, file };
+    if (format !== first.format) {
+      throw new InputError(
+        `--var ${name}=${spec}: matches files of different formats (${first.file}: ` +
+          `${first.format.name}, ${file}: ${format.name}); narrow the glob`,
+      );
+    }
+  }
+  return first.format;
+}
 
 /**
  * Reads one frame (in a worker): values in voxel order with NaN for missing, and its grid. The
  * values may live in a buffer reused by the next call.
  */
 export async function readFrame(frame, options) {
-  if (frame.kind === 'eulag') {
-    workspace ??= eulagWorkspace();
-    return readEulagDump(frame.file, { missing: options.missing }, workspace);
-  }
-  if (frame.kind === 'slices') {
-    if (!options.greyRange) {
-      throw new InputError(
-        `${frame.files[0]}: grey slices need the values grey 0 and 255 stand for: --range ${options.name}=LO:HI`,
-      );
-    }
-    return readSliceStack(frame.files, options.greyRange);
-  }
-  const { description, t } = frame;
-  let nc = openFiles.get(description.file);
-  if (!nc) {
-    nc = await openNetcdf(description.file);
-    openFiles.set(description.file, nc);
-  }
-  const values = readCfFrame(nc, description, t);
-  let min = Infinity;
-  let max = -Infinity;
-  let missing = 0;
-  for (let n = 0; n < values.length; n++) {
-    const value = values[n];
-    if (value !== value) missing++;
-    else {
-      if (value < min) min = value;
-      if (value > max) max = value;
-    }
-  }
-  const { dimensions, spacing, origin } = description.grid;
-  return {
-    values,
-    grid: { dimensions, spacing, origin, coordinates: 'netcdf' },
-    points: values.length,
-    bytes: values.length * 4,
-    min,
-    max,
-    missing,
-  };
+  return formatNamed(frame.kind).readFrame(frame, options);
 }

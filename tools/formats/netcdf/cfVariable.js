@@ -3,7 +3,7 @@
 // averaged onto the mass grid's cells from the valid ones, the grid's place (cfGeoreference.js)
 // and the time axis in seconds. A description is plain data, so worker threads can read frames
 // from it.
-import { InputError } from './InputError.js';
+import { InputError } from '../../lib/InputError.js';
 import { axisOfDimension, axisSampling, massDimensions, recordDimensionOf } from './cfAxes.js';
 import { georeference } from './cfGeoreference.js';
 import { timeAxisSeconds } from './cfTime.js';

@@ -4,7 +4,7 @@
 // attribute objects, and typed arrays in C order.
 import fs from 'node:fs';
 import { NetCDFReader } from 'netcdfjs';
-import { InputError } from './InputError.js';
+import { InputError } from '../../lib/InputError.js';
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46];
 /** Attributes that belong to the HDF5 encoding of NetCDF-4, not to the data. */
@@ -26,6 +26,13 @@ export async function openNetcdf(file) {
     fs.closeSync(fd);
   } catch (error) {
     throw new InputError(`${file}: cannot open (${error.code}); check the path before the ':'`);
+  }
+  if (head.toString('latin1', 0, 4) === 'CDF\x05') {
+    // netcdfjs reads CDF-1 and CDF-2 only
+    throw new InputError(
+      `${file}: NetCDF-3 64-bit data (CDF-5) is not read yet; rewrite it as NetCDF-4 with ` +
+        `nccopy -k nc4 ${file} OUT.nc`,
+    );
   }
   if (head.toString('latin1', 0, 3) === 'CDF') return openClassic(file);
   if (HDF5_SIGNATURE.every((byte, n) => head[n] === byte)) return openHdf5(file);

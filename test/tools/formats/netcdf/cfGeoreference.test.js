@@ -1,9 +1,9 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { openNetcdf } from '../../../tools/lib/netcdfFile.js';
-import { describeCfVariable } from '../../../tools/lib/cfVariable.js';
-import { gridMappingCrs } from '../../../tools/lib/cfGeoreference.js';
-import { sharedData } from '../../helpers/sharedData.js';
+import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
+import { describeCfVariable } from '../../../../tools/formats/netcdf/cfVariable.js';
+import { gridMappingCrs } from '../../../../tools/formats/netcdf/cfGeoreference.js';
+import { sharedData } from '../../../helpers/sharedData.js';
 
 const nc = (attributes, grid = {}) => ({
   variables: new Map([

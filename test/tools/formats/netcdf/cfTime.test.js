@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseDate, parseTimeUnits } from '../../../tools/lib/cfTime.js';
+import { parseDate, parseTimeUnits } from '../../../../tools/formats/netcdf/cfTime.js';
 
 const iso = (text) => new Date(parseDate(text)).toISOString();
 

@@ -2,11 +2,11 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openNetcdf } from '../../../tools/lib/netcdfFile.js';
-import { describeCfVariable, readCfFrame } from '../../../tools/lib/cfVariable.js';
-import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
-import { temporaryFolder } from '../../helpers/temporary.js';
-import { sharedData } from '../../helpers/sharedData.js';
+import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
+import { describeCfVariable, readCfFrame } from '../../../../tools/formats/netcdf/cfVariable.js';
+import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { temporaryFolder } from '../../../helpers/temporary.js';
+import { sharedData } from '../../../helpers/sharedData.js';
 
 const folder = temporaryFolder();
 

@@ -1,0 +1,55 @@
+// The converter's input formats, one folder each, listed here once. A format module exports
+//   name                      the frame kind it reads ('netcdf', 'slices', 'eulag')
+//   detect(head, file)        'bytes' when the file's first bytes are its signature, 'text' when
+//                             they are plausible text for it, else null; never by the extension
+//   misnamed                  optional: names that promise this format; a file so named whose
+//                             bytes match no format is given to it, to be reported as broken
+//                             (a garbage "s0.png" is an unreadable PNG, not a text dump)
+//   open(files, context)      a handle on the files of one --var (a glob: one per time step)
+//   variables(handle)         [{ name, dimensions, shape, units }]: what FILE:VARIABLE may name
+//   metadata(handle, variable, options)
+//                             { label, frames } and, where the format knows them before reading
+//                             a frame, units, longName, grid, times, startTime and notes (lines
+//                             for the log); frames are plain data ({ kind: name, … }) that a
+//                             worker reads
+//   readFrame(frame, options) in a worker: { values (voxel order, NaN missing), grid, points,
+//                             bytes, min, max, missing }
+//   close(handle)
+// Adding a format is a folder and a line below.
+import fs from 'node:fs';
+import * as netcdf from './netcdf/index.js';
+import * as slices from './slices/index.js';
+import * as eulag from './eulag/index.js';
+
+export const FORMATS = [netcdf, slices, eulag];
+
+const HEAD_BYTES = 512;
+
+/** The first bytes of a file (fewer for a shorter file). */
+export function readHead(file) {
+  const fd = fs.openSync(file, 'r');
+  try {
+    const head = Buffer.alloc(HEAD_BYTES);
+    return head.subarray(0, fs.readSync(fd, head, 0, HEAD_BYTES, 0));
+  } finally {
+    fs.closeSync(fd);
+  }
+}
+
+/** The format of a file from its first bytes (see above), or null. */
+export function detectFormat(head, file) {
+  const answers = FORMATS.map((format) => format.detect(head, file));
+  return (
+    FORMATS[answers.indexOf('bytes')] ??
+    FORMATS.find((format) => format.misnamed?.test(file)) ??
+    FORMATS[answers.indexOf('text')] ??
+    null
+  );
+}
+
+/** The format that reads frames of a kind. */
+export function formatNamed(name) {
+  const format = FORMATS.find((candidate) => candidate.name === name);
+  if (!format) throw new Error(`no input format "${name}"`);
+  return format;
+}
