@@ -4,6 +4,7 @@ import { parseArgs } from 'node:util';
 import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { pathToFileURL } from 'node:url';
 import { convertDataset } from './lib/convertDataset.js';
+import { inspectFiles } from './lib/inspectFiles.js';
 import { InputError } from './lib/InputError.js';
 import { OutputFolder } from './lib/OutputFolder.js';
 import { progressBar } from './lib/progressBar.js';
@@ -61,6 +62,8 @@ with the volume, or alone for the wind already in --out)
 
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
+  --inspect FILE…        what Canyon reads in the files (format, dimensions, variables, axes,
+                         staggering, time, grid, CRS, fill) and a convert command to start from
   --help                 this text
 
 Example
@@ -96,6 +99,7 @@ const OPTIONS = {
   threads: { type: 'string' },
   quiet: { type: 'boolean', default: false },
   help: { type: 'boolean', default: false },
+  inspect: { type: 'boolean', default: false },
 };
 
 /** Parses the command line into convertDataset options (throws InputError on bad flags). */
@@ -199,6 +203,11 @@ export async function main(argv) {
     });
   }
   try {
+    // --inspect FILE…: what Canyon reads in the files, and a command to convert them
+    if (argv.includes('--inspect')) {
+      process.stdout.write(await inspectFiles(argv.filter((arg) => arg !== '--inspect')));
+      return 0;
+    }
     const options = parseConvertArguments(argv);
     if (options.help) {
       process.stdout.write(HELP);

@@ -17,6 +17,7 @@
 //   close(handle)
 // Adding a format is a folder and a line below.
 import fs from 'node:fs';
+import { InputError } from '../lib/InputError.js';
 import * as netcdf from './netcdf/index.js';
 import * as slices from './slices/index.js';
 import * as eulag from './eulag/index.js';
@@ -27,7 +28,12 @@ const HEAD_BYTES = 512;
 
 /** The first bytes of a file (fewer for a shorter file). */
 export function readHead(file) {
-  const fd = fs.openSync(file, 'r');
+  let fd;
+  try {
+    fd = fs.openSync(file, 'r');
+  } catch (error) {
+    throw new InputError(`${file}: cannot open (${error.code}); check the path`);
+  }
   try {
     const head = Buffer.alloc(HEAD_BYTES);
     return head.subarray(0, fs.readSync(fd, head, 0, HEAD_BYTES, 0));

@@ -88,12 +88,7 @@ function sourceFiles(name, spec) {
 function formatOfFiles(name, spec, files) {
   let first = null;
   for (const file of files) {
-    let head;
-    try {
-      head = readHead(file);
-    } catch (error) {
-      throw new InputError(`${file}: cannot open (${error.code}); check the path`);
-    }
+    const head = readHead(file);
     const format = detectFormat(head, file);
     if (!format) {
       throw new InputError(

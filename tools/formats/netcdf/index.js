@@ -27,14 +27,19 @@ export async function open(files, context) {
 
 /** The variables a --var may name: numbers on two or more dimensions. */
 export function variables(nc) {
-  return [...nc.variables.values()]
-    .filter((variable) => variable.dimensions.length >= 2 && variable.type !== 'char')
-    .map((variable) => ({
-      name: variable.name,
-      dimensions: variable.dimensions,
-      shape: variable.shape,
-      units: variable.attributes.units ?? null,
-    }));
+  return (
+    [...nc.variables.values()]
+      // (text: NetCDF-3 char, HDF5 fixed-length strings such as WRF's Times)
+      .filter(
+        (variable) => variable.dimensions.length >= 2 && !/^(char|[AS]\d*)$/.test(variable.type),
+      )
+      .map((variable) => ({
+        name: variable.name,
+        dimensions: variable.dimensions,
+        shape: variable.shape,
+        units: variable.attributes.units ?? null,
+      }))
+  );
 }
 
 export function metadata(nc, variable, options) {
