@@ -169,3 +169,38 @@ test(
     }
   },
 );
+
+test(
+  'PALM theta --buildings mask: the 4 buildings stand on the ground with roofs at 10, 20, 30, 40 m',
+  { skip: palm.skip },
+  () => {
+    const out = path.join(folder, 'palm-mask');
+    const args = [
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `theta=${palm.file}:theta`,
+      '--buildings',
+      'mask',
+    ];
+    const { code, stderr } = convert(...args);
+    assert.equal(code, 0, stderr);
+    const dataset = readDatasetJson(out);
+    assert.deepEqual(dataset.buildingsExtent, [0, 0, 0, 40, 40, 40]);
+    // every vertex height of the blocks, in metres above the lowest face
+    const x3d = fs.readFileSync(path.join(out, dataset.buildings), 'utf8');
+    const heights = new Set();
+    for (const [, points] of x3d.matchAll(/point='([^']*)'/g)) {
+      const numbers = points
+        .split(/[\s,]+/)
+        .filter(Boolean)
+        .map(Number);
+      for (let n = 2; n < numbers.length; n += 3) heights.add(numbers[n]);
+    }
+    assert.deepEqual(
+      [...heights].sort((a, b) => a - b),
+      [0, 10, 20, 30, 40],
+    );
+  },
+);

@@ -36,7 +36,7 @@ function coordinate(name, values, attributes = {}) {
 }
 
 /** PALM's layout: x, y, zu_3d centres (zu_3d with its ghost level 0), xu, yv, zw_3d faces. */
-function palmFixture({ xu = [0, 2, 4, 6] } = {}) {
+function palmFixture({ xu = [0, 2, 4, 6], rotation = 0 } = {}) {
   const axes = {
     time: [0, 60],
     zu_3d: [0, 1, 3, 5],
@@ -56,7 +56,7 @@ function palmFixture({ xu = [0, 2, 4, 6] } = {}) {
   });
   // one u face is missing: at xu = 2, y = 3, zu = 3 in both frames
   const missingFace = (t, x, y, z) => x === 2 && y === 3 && z === 3;
-  const file = path.join(folder, `palm-${xu.join('_')}.nc`);
+  const file = path.join(folder, `palm-${xu.join('_')}-${rotation}.nc`);
   fs.writeFileSync(
     file,
     writeNetcdf3({
@@ -66,7 +66,7 @@ function palmFixture({ xu = [0, 2, 4, 6] } = {}) {
         origin_y: double(2000),
         origin_z: double(4),
         origin_time: '2019-03-06 10:00:00 +00',
-        rotation_angle: double(0),
+        rotation_angle: double(rotation),
       },
       variables: [
         coordinate('time', axes.time, { units: 'seconds' }),
@@ -244,4 +244,11 @@ test('DALES names: xm/ym/zm faces destaggered onto xt/yt/zt, spacing 2, 2, 1, ti
   const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars, '--wind', 'u,v,w']);
   assert.equal(result.code, 0, result.stderr);
   assert.deepEqual(readDatasetJson(out).grid.spacing, [2, 2, 1]);
+});
+
+test('a PALM rotation_angle is warned about, not applied', async () => {
+  const nc = await openNetcdf(palmFixture({ rotation: 30 }));
+  const theta = describeCfVariable(nc, 'theta');
+  assert.match(theta.notes.join('\n'), /warning: .*rotation_angle 30° is not applied yet/);
+  assert.deepEqual(theta.grid.origin, [1000, 2000, 4]);
 });
