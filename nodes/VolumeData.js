@@ -4,7 +4,8 @@
 // seed paper's Figure 2), or, when none are given, the layout the converter wrote into the PNG.
 // The node parses and checks its fields and hands the renderer a plain description; it owns no
 // GL code. Script API: setFrames(urls), setFrame(index, blend), setSampleDistance(voxels).
-// `missing` says how missing voxels are treated: "mask" (the default) or "occluded".
+// `missing` says how missing voxels are treated: "mask" (the default) or "occluded". `levels`
+// places unevenly spaced slices at their heights (src/shared/levels.js).
 export const VOLUMES = new Set();
 
 export function defineVolumeData(x3dom) {
@@ -25,6 +26,9 @@ export function defineVolumeData(x3dom) {
       // scene's opaque geometry hides them (buildings made from the mask), so they are filled
       // from the air beside them and no mask is applied per sample (faster)
       this.addField_SFString(context, 'missing', 'mask');
+      // irregular layers (WRF eta levels, stretched grids): the height of each slice's centre
+      // above the box's bottom face, in the box's units; empty for evenly spaced slices
+      this.addField_MFFloat(context, 'levels', []);
       this._frames = null;
       this._frame = 0;
       this._blend = 0;
@@ -97,6 +101,7 @@ export function defineVolumeData(x3dom) {
           sampleDistance: this._vf.sampleDistance,
           allowViewpointInside: this._vf.allowViewpointInside,
           missing: this._vf.missing,
+          levels: Array.from(this._vf.levels ?? []),
           style,
         };
       },

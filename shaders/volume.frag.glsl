@@ -6,7 +6,8 @@
 // Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
 // into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values);
 // MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
-// missing voxels the opaque scene hides, filled beside the air so nothing bleeds).
+// missing voxels the opaque scene hides, filled beside the air so nothing bleeds); LEVELS
+// (unevenly spaced slices: a table turns the height in the box into the slice coordinate).
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -26,6 +27,8 @@ uniform vec3 u_atlasSlices;
 uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
 uniform vec4 u_toEntry;
+uniform sampler2D u_levelMap;
+uniform float u_levelMapSize;
 
 out vec4 fragColor;
 
@@ -35,8 +38,22 @@ out vec4 fragColor;
 #include <transferFunction>
 #include <composite>
 
+#ifdef LEVELS
+// the slice coordinate (0..1) of a height in the box (0..1), linear between the table's entries
+float levelCoordinate(float height) {
+  float x = clamp(height, 0.0, 1.0) * (u_levelMapSize - 1.0);
+  float below = floor(x);
+  float a = texelFetch(u_levelMap, ivec2(int(below), 0), 0).r;
+  float b = texelFetch(u_levelMap, ivec2(int(min(below + 1.0, u_levelMapSize - 1.0)), 0), 0).r;
+  return mix(a, b, x - below);
+}
+#endif
+
 // position: texture coordinates of the volume (0..1 over the box)
 vec2 sampleFrame(vec3 position, vec3 voxels) {
+#ifdef LEVELS
+  position.z = levelCoordinate(position.z);
+#endif
 #if defined(TEXTURE_3D) && !defined(MASK_MISSING)
   // codes only, the missing voxels beside valid ones filled: valid everywhere a ray goes
   float code = textureLod(u_volume, position, 0.0).r;

@@ -101,7 +101,8 @@ async function main() {
     const variable = dataset.variables[variableSelect.value];
     const k = Number($('level').value);
     const t = Number($('frame').value);
-    const z = dataset.grid.origin[2] + (k + 0.5) * dataset.grid.spacing[2];
+    const { origin, spacing, levels } = dataset.grid;
+    const z = origin[2] + (Array.isArray(levels) ? levels[k] : (k + 0.5) * spacing[2]);
     $('level-value').textContent = `k = ${k}, z = ${z} m`;
     $('frame-value').textContent = `t = ${dataset.times[t]} s`;
     const pixels = await atlasPixels(variable.frames[t]);

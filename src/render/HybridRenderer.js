@@ -375,6 +375,21 @@ export class HybridRenderer {
     return array;
   }
 
+  /** The level map of a volume with uneven levels, or null (a wrong count is reported). */
+  levels(description, layout) {
+    const { levels } = description;
+    if (levels.length === 0) return null;
+    const increasing = levels.every((h, k) => Number.isFinite(h) && h > (k ? levels[k - 1] : 0));
+    if (levels.length !== layout.numberOfSlices || !increasing) {
+      showError(
+        this.x3dElem,
+        `a VolumeData's levels must be ${layout.numberOfSlices} increasing heights above the box's bottom (one per slice), not ${levels.length}; its slices are drawn evenly spaced`,
+      );
+      return null;
+    }
+    return this.textures.levelMap(levels);
+  }
+
   drawVolume(description, clipToModel, volume, modelToClip) {
     if (!description.url) {
       showError(
@@ -414,12 +429,23 @@ export class HybridRenderer {
       description.missing === 'occluded' || (volumes?.complete && nextVolumes?.complete);
     const mask = !(texture3D && unmasked);
     const kind = mask ? 'mask' : 'occluded';
+    const levels = this.levels(description, layout);
     const { program, uniforms } = this.program(
       'volumeFragment',
-      { MAX_STEPS: maxSteps, FRAME_BLEND: blend, TEXTURE_3D: texture3D, MASK_MISSING: mask },
+      {
+        MAX_STEPS: maxSteps,
+        FRAME_BLEND: blend,
+        TEXTURE_3D: texture3D,
+        MASK_MISSING: mask,
+        LEVELS: Boolean(levels),
+      },
       'boxVertex',
     );
     gl.useProgram(program);
+    if (levels) {
+      this.bindTexture(6, levels.texture, uniforms.u_levelMap);
+      gl.uniform1f(uniforms.u_levelMapSize, levels.entries);
+    }
     if (texture3D) {
       for (const [unit, texture, location] of [
         [4, volumes[kind], uniforms.u_volume],

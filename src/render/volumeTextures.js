@@ -6,6 +6,7 @@
 import { readPngText } from '../shared/pngText.js';
 import { imagePixels } from './imagePixels.js';
 import { fillMissing } from '../shared/missingFill.js';
+import { levelMap } from '../shared/levels.js';
 import {
   classifiedTable,
   rampTable,
@@ -16,6 +17,8 @@ import {
 const MAX_FRAMES = 12;
 // entries of a classified table after resampling (within WebGL2's smallest texture size limit)
 const TABLE_ENTRIES = 2048;
+// heights in a level map: fine enough that a layer a thousandth of the box tall keeps its place
+const LEVEL_MAP_ENTRIES = 2048;
 
 export class VolumeTextures {
   constructor(gl, onChange) {
@@ -36,12 +39,20 @@ export class VolumeTextures {
     gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
   }
 
-  texture(width, height, format, internal, data, filter = this.gl.LINEAR) {
+  texture(
+    width,
+    height,
+    format,
+    internal,
+    data,
+    filter = this.gl.LINEAR,
+    type = this.gl.UNSIGNED_BYTE,
+  ) {
     const gl = this.gl;
     const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
     this.unpackPlain(1);
-    gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, format, gl.UNSIGNED_BYTE, data);
+    gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, format, type, data);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
@@ -186,6 +197,19 @@ export class VolumeTextures {
       }
       this.atlases.delete(url);
     }
+  }
+
+  /** The table of a volume's uneven levels (src/shared/levels.js) as a float texture, kept. */
+  levelMap(levels) {
+    const key = levels.join(' ');
+    this.levelMaps ??= new Map();
+    if (!this.levelMaps.has(key)) {
+      const gl = this.gl;
+      const map = levelMap(levels, LEVEL_MAP_ENTRIES);
+      const texture = this.texture(map.length, 1, gl.RED, gl.R32F, map, gl.NEAREST, gl.FLOAT);
+      this.levelMaps.set(key, { texture, entries: map.length });
+    }
+    return this.levelMaps.get(key);
   }
 
   /** The transfer function texture of a style (its table, its image, or the ramp). */

@@ -4,6 +4,7 @@
 // images) write this one scene, so they all show the same thing. Ids in the markup: `volume`,
 // `style`, `view`, `buildings`.
 import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
+import { gridHeight } from './levels.js';
 
 /** Text safe inside a double-quoted XML/HTML attribute. */
 export function attribute(value) {
@@ -33,7 +34,13 @@ function atlasAttributes(atlas) {
 
 /** The box of a dataset's grid in metres (east, north, up). */
 export function gridSize(dataset) {
-  return dataset.grid.dimensions.map((count, axis) => count * dataset.grid.spacing[axis]);
+  const { dimensions, spacing } = dataset.grid;
+  return [dimensions[0] * spacing[0], dimensions[1] * spacing[1], gridHeight(dataset.grid)];
+}
+
+/** The levels attribute of a dataset's VolumeData (layers at their heights), or nothing. */
+function levelsAttribute(grid) {
+  return Array.isArray(grid.levels) ? ` levels="${numbers(grid.levels)}"` : '';
 }
 
 /**
@@ -90,7 +97,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <transform rotation="${numbers(GEOGRAPHIC_ROTATION)}">
 ${buildingsInline}
 <transform translation="${numbers(size.map((s) => s / 2))}">
-<volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}">
+<volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
 <opacitymapvolumestyle id="style"></opacitymapvolumestyle>
 </volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></scene>`;
@@ -106,7 +113,7 @@ function windMarkup(dataset, wind, url, size, atlas) {
     })
     .join('');
   return `
-<volumedata id="wind" dimensions="${numbers(size)}"${attributes}>
+<volumedata id="wind" dimensions="${numbers(size)}"${levelsAttribute(dataset.grid)}${attributes}>
 <imagetextureatlas containerField="voxels" url="${url(dataset.variables[name].frames[0])}" ${atlasAttributes(atlas)}></imagetextureatlas>
 <streamlineflowstyle id="windStyle"></streamlineflowstyle>
 </volumedata>`;

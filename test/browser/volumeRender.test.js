@@ -150,6 +150,30 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       },
     );
 
+    await t.test('uneven levels put each slice at its height', async () => {
+      // slices 0..6 (blue) squeezed into the bottom sixth of the box, slice 7 (red) filling the
+      // rest: above the slab at mid-height the ray meets red only; evenly spaced, mostly blue
+      const layered = atlas('layered', (i, j, k) => (k === 7 ? 200 : 100));
+      const c6 = 0.325;
+      const c7 = (2 + 0.5 * c6) / 1.5;
+      const levels = [...Array.from({ length: 7 }, (_, k) => 0.025 + 0.05 * k), c7].join(' ');
+      const front = 1 - (1 - ALPHA) ** 4;
+      const uneven = await centrePixel(browser, vite.origin, { atlas: layered, box: '1', levels });
+      near(uneven.centre, [255 * front, 255 * (1 - front), 0], 'the top slice over the slab');
+      const even = await centrePixel(browser, vite.origin, { atlas: layered, box: '1' });
+      assert.ok(even.centre[2] > 40, `evenly spaced, the slab is veiled in blue: ${even.centre}`);
+      const page = await browser.newPage();
+      await page.goto(
+        `${vite.origin}/test/browser/pages/analytic.html?${new URLSearchParams({ table: JSON.stringify(TABLE), atlas: layered, levels: '0.5 1' })}`,
+      );
+      await page.waitForSelector('.canyon-errors', { timeout: 60000 });
+      const message = await page.evaluate(
+        () => document.querySelector('.canyon-errors').textContent,
+      );
+      await page.close();
+      assert.match(message, /levels must be 8 increasing heights .* not 2/);
+    });
+
     await t.test('two volumes, one behind the other, composite in depth order', async () => {
       const { centre } = await centrePixel(browser, vite.origin, { atlas: constant, second: '1' });
       near(centre, [255 * (1 - (1 - ALPHA) ** 16), 0, 0], 'both paths of 8 voxels');

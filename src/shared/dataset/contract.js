@@ -138,14 +138,18 @@ function validateGrid(check, grid) {
 }
 
 /**
- * Level coordinates, one per layer, strictly monotonic: either a list of level centres in metres
- * (increasing upwards) or { values, units } as the file gave them (pressure falls upwards).
+ * Level coordinates, one per layer, strictly monotonic: either a list of layer centres in metres
+ * above the grid's bottom face (increasing upwards, the first > 0: src/shared/levels.js), which
+ * the pages draw at their heights, or { values, units } as the file gave them (pressure falls
+ * upwards), which they do not.
  */
 function validateLevels(check, levels, layers) {
   const inMetres = Array.isArray(levels);
   const key = inMetres ? 'grid.levels' : 'grid.levels.values';
   const values = inMetres ? levels : levels?.values;
   check.vector(values, key, layers, Number.isFinite, 'finite numbers, one per layer');
+  if (inMetres)
+    check.that(values[0] > 0, `${key}[0]`, 'more than 0 (above the bottom face)', values[0]);
   const sign = inMetres || values.length < 2 ? 1 : Math.sign(values[1] - values[0]);
   for (let k = 1; k < values.length; k++)
     check.that(
