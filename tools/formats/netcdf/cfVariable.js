@@ -178,23 +178,27 @@ export function readCfFrame(nc, description, t) {
   for (let k = 0; k < nz; k++) {
     for (let j = 0; j < ny; j++) {
       let target = nx * (j + ny * k);
+      if (!destagger) {
+        const row = ys.offsets[2 * j] + zs.offsets[2 * k];
+        for (let i = 0; i < nx; i++) out[target++] = unpack(raw[row + xs.offsets[2 * i]]);
+        continue;
+      }
       for (let i = 0; i < nx; i++) {
-        if (!destagger) {
-          out[target++] = unpack(raw[xs[i][0] + ys[j][0] + zs[k][0]]);
-          continue;
-        }
         // a cell centre between faces: the mean of the valid ones (NaN when none is)
         let sum = 0;
         let count = 0;
-        for (const z of zs[k])
-          for (const y of ys[j])
-            for (const x of xs[i]) {
-              const value = unpack(raw[x + y + z]);
+        for (let c = 0; c < zs.counts[k]; c++) {
+          for (let b = 0; b < ys.counts[j]; b++) {
+            const row = zs.offsets[2 * k + c] + ys.offsets[2 * j + b];
+            for (let a = 0; a < xs.counts[i]; a++) {
+              const value = unpack(raw[row + xs.offsets[2 * i + a]]);
               if (value === value) {
                 sum += value;
                 count++;
               }
             }
+          }
+        }
         out[target++] = count > 0 ? sum / count : NaN;
       }
     }
@@ -202,11 +206,17 @@ export function readCfFrame(nc, description, t) {
   return out;
 }
 
-/** Per cell, the offsets (index × stride) of the one or two file points averaged for it. */
+/**
+ * Per cell n, the offsets (index × stride) of the one or two file points averaged for it:
+ * offsets[2n], offsets[2n + 1], of which counts[n] are used (typed arrays: the read loop is hot).
+ */
 function faceOffsets({ lower, upper }, stride) {
-  return lower.map((low, n) =>
-    [low, upper[n]]
-      .filter((index, m) => index >= 0 && (m === 0 || index !== low))
-      .map((index) => index * stride),
-  );
+  const offsets = new Int32Array(2 * lower.length);
+  const counts = new Uint8Array(lower.length);
+  lower.forEach((low, n) => {
+    for (const index of low === upper[n] ? [low] : [low, upper[n]]) {
+      if (index >= 0) offsets[2 * n + counts[n]++] = index * stride;
+    }
+  });
+  return { offsets, counts };
 }
