@@ -53,5 +53,8 @@ test('a link asking for more seeds than the viewer integrates is capped, with a 
   const { state, problems } = queryToState('?seeds=random,5000,1000000000,0.001');
   assert.deepEqual(state.seeding, { kind: 'random', height: 1000, count: 2000, separation: 1 });
   assert.equal(problems.length, 3);
-  assert.match(problems[1], /^seeds: count 1000000000 is beyond the viewer's 1\.\.2000; using 2000$/);
+  assert.match(
+    problems[1],
+    /^seeds: count 1000000000 is beyond the viewer's 1\.\.2000; using 2000$/,
+  );
 });
