@@ -404,8 +404,8 @@ async function convertVolume(options, output, hooks) {
       grid,
       atlas: layout,
       times,
-      ...(sources.find((source) => source.netcdf?.startTime)
-        ? { startTime: sources.find((source) => source.netcdf?.startTime).netcdf.startTime }
+      ...(sources.find((source) => source.metadata?.startTime)
+        ? { startTime: sources.find((source) => source.metadata?.startTime).metadata.startTime }
         : {}),
       variables,
       sources: Object.fromEntries(sources.map((source) => [source.name, source.label])),
@@ -463,7 +463,7 @@ function reconcileGrids(sources, summaries, options, log) {
   const origins = (a, b) =>
     `(origin ${a.origin?.join(',') ?? 'none'} against ${b.origin?.join(',') ?? 'none'})`;
   // what the sources noted about their grids (a dropped ghost level, an unapplied rotation), once
-  const notes = new Set(sources.flatMap((source) => source.netcdf?.notes ?? []));
+  const notes = new Set(sources.flatMap((source) => source.metadata?.notes ?? []));
   for (const note of notes) log(note);
   sources.forEach((source, s) => {
     summaries[s].forEach((summary, t) => {
@@ -495,14 +495,15 @@ function reconcileGrids(sources, summaries, options, log) {
       `grid: the source gives no spacing${first.spacing ? ' on every axis' : ''}; using ${spacing.join(',')} (set it with --spacing DX,DY,DZ)`,
     );
   }
-  const netcdf = sources.find((source) => source.netcdf)?.netcdf;
+  // the first source whose format knows its grid before reading (a NetCDF or ENVI-met file)
+  const known = sources.find((source) => source.metadata?.grid)?.metadata;
   const grid = {
     dimensions: first.dimensions,
     spacing,
     origin,
-    crs: options.crs ?? netcdf?.grid.crs ?? null,
+    crs: options.crs ?? known?.grid.crs ?? null,
   };
-  if (netcdf?.grid.levels && !options.spacing) grid.levels = netcdf.grid.levels;
+  if (known?.grid.levels && !options.spacing) grid.levels = known.grid.levels;
   log(
     `grid: ${grid.dimensions.join('×')} cells of ${spacing.join('×')}, origin ${origin.join(',')}${grid.crs ? ` in ${grid.crs}` : ''}`,
   );
@@ -541,7 +542,7 @@ function frameNames(name, count) {
 
 function frameTimes(sources, count, dt) {
   if (dt === undefined) {
-    const axis = sources.find((source) => source.netcdf?.times)?.netcdf.times;
+    const axis = sources.find((source) => source.metadata?.times)?.metadata.times;
     if (axis) return axis;
   }
   const step = dt ?? 30;

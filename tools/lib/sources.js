@@ -13,8 +13,9 @@ const naturalOrder = new Intl.Collator('en', { numeric: true, sensitivity: 'base
 /**
  * @param {string} name the variable's name in the dataset
  * @param {string} spec what follows NAME= in --var
- * @returns {Promise<{ name: string, kind: string, frames: any[], netcdf?: object, label: string,
- *   metadata: object }>} netcdf: the NetCDF variable's description (units, grid, times …)
+ * @returns {Promise<{ name: string, kind: string, frames: any[], label: string, metadata: object,
+ *   netcdf?: object }>} metadata: what the format knows before reading a frame (see
+ *   tools/formats/index.js); netcdf: the same, where it includes the grid
  */
 export async function resolveSource(name, spec, options = {}) {
   const { files, variable } = sourceFiles(name, spec);
@@ -41,7 +42,8 @@ export async function resolveSource(name, spec, options = {}) {
       label: metadata.label,
       frames: metadata.frames,
       metadata,
-      ...(metadata.description ? { netcdf: metadata.description } : {}),
+      // the name convertVolume reads units and long names under, from its NetCDF-only days
+      ...(metadata.grid ? { netcdf: metadata } : {}),
     };
   } finally {
     format.close(handle);
