@@ -1,6 +1,6 @@
 // Where a NetCDF grid lies on the Earth: PALM's global origin_x, origin_y and origin_z (its x, y
 // and z coordinates are distances from them), its rotation_angle, and the CF grid mapping (a crs
-// variable) when it names an EPSG code.
+// variable) when it names an EPSG code or has UTM's parameters.
 
 const EPSG_ATTRIBUTES = ['epsg_code', 'EPSG_code', 'epsg', 'EPSG'];
 const WKT_ATTRIBUTES = ['crs_wkt', 'spatial_ref', 'esri_pe_string'];
@@ -45,5 +45,30 @@ export function gridMappingCrs(nc, variable) {
     ];
     if (codes.length > 0) return `EPSG:${codes[codes.length - 1][1]}`;
   }
-  return null;
+  return utmFromParameters(attributes);
+}
+
+/**
+ * A CF transverse_mercator mapping with UTM's parameters (scale 0.9996, false easting 500 km, a
+ * zone's central meridian) as its EPSG code: WGS 84 / UTM (326zz north, 327zz south), or
+ * ETRS89 / UTM (258zz) on the GRS 80 ellipsoid in zones 28 to 38 north.
+ */
+function utmFromParameters(attributes) {
+  const number = (key) => Number([attributes[key]].flat()[0]);
+  if (!/^transverse_mercator$/i.test(String(attributes.grid_mapping_name ?? ''))) return null;
+  const meridian = number('longitude_of_central_meridian');
+  const zone = (meridian + 183) / 6;
+  const utm =
+    Math.abs(number('scale_factor_at_central_meridian') - 0.9996) < 1e-9 &&
+    number('false_easting') === 500000 &&
+    Number.isInteger(zone) &&
+    zone >= 1 &&
+    zone <= 60 &&
+    (number('latitude_of_projection_origin') || 0) === 0;
+  if (!utm) return null;
+  const south = number('false_northing') === 10000000;
+  if (!south && (number('false_northing') || 0) !== 0) return null;
+  const grs80 = Math.abs(number('inverse_flattening') - 298.257222101) < 1e-6;
+  if (grs80 && !south && zone >= 28 && zone <= 38) return `EPSG:${25800 + zone}`;
+  return `EPSG:${(south ? 32700 : 32600) + zone}`;
 }

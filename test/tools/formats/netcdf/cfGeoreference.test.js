@@ -30,6 +30,25 @@ test('the CRS from a grid mapping: epsg_code, a WKT authority (the outer one), n
   );
 });
 
+test('the CRS from UTM parameters of a transverse_mercator mapping, when no code is given', () => {
+  const utm = (zone, extra = {}) => ({
+    grid_mapping_name: 'transverse_mercator',
+    longitude_of_central_meridian: 6 * zone - 183,
+    latitude_of_projection_origin: 0,
+    scale_factor_at_central_meridian: 0.9996,
+    false_easting: 500000,
+    false_northing: 0,
+    inverse_flattening: 298.257223563,
+    ...extra,
+  });
+  const crsOf = (attributes) => gridMappingCrs(nc(attributes), { attributes: {} });
+  assert.equal(crsOf(utm(33)), 'EPSG:32633');
+  assert.equal(crsOf(utm(19, { false_northing: 10000000 })), 'EPSG:32719');
+  assert.equal(crsOf(utm(33, { inverse_flattening: 298.257222101 })), 'EPSG:25833');
+  assert.equal(crsOf(utm(33, { scale_factor_at_central_meridian: 1 })), null);
+  assert.equal(crsOf(utm(33, { longitude_of_central_meridian: 16 })), null);
+});
+
 const prague = sharedData('palm/cut_cell_topography_static');
 test(
   'PALM static driver (Prague): the crs variable gives EPSG:32633, origin_x/y place the grid',
