@@ -12,11 +12,12 @@ import { openShapefileBuildings } from './shapefileSource.js';
 import { openCityGmlBuildings } from './cityGmlSource.js';
 import { openCityJsonBuildings } from './cityJsonSource.js';
 import { openMaskBuildings } from './maskSource.js';
+import { isPalmStaticDriver, openPalmStaticBuildings } from './palmStaticSource.js';
 import { footprintColumns } from './footprintColumns.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
 
-/** Opens the source `--buildings` names, by its extension. */
+/** Opens the source `--buildings` names: a NetCDF file (a PALM static driver) by its contents, others by their extension. */
 export async function openBuildingSource(file, options, datasetFolder) {
   if (file === 'mask') {
     if (!datasetFolder)
@@ -25,11 +26,12 @@ export async function openBuildingSource(file, options, datasetFolder) {
       );
     return openMaskBuildings(datasetFolder);
   }
+  if (await isPalmStaticDriver(file)) return openPalmStaticBuildings(file);
   if (/\.shp$/i.test(file)) return openShapefileBuildings(file, options);
   if (/\.(gml|citygml|xml)$/i.test(file)) return openCityGmlBuildings(file);
   if (/\.(json|jsonl)$/i.test(file)) return openCityJsonBuildings(file);
   throw new InputError(
-    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, or "mask"`,
+    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, a PALM static driver, or "mask"`,
   );
 }
 
@@ -141,8 +143,9 @@ export async function convertBuildings(options, target, hooks = {}) {
           const part = extrudeFootprint(rings, z0, z0 + building.height);
           if (part.degenerate) summary.degenerate++;
           if (part.distorted) summary.distorted++;
+          // (not push(...list): a footprint of 10⁶ vertices would overflow the stack)
           for (const semantic of ['roof', 'wall', 'ground'])
-            triangles[semantic].push(...part[semantic]);
+            for (const triangle of part[semantic]) triangles[semantic].push(triangle);
         }
       } else {
         const surfaces = building.surfaces.map((surface) => ({

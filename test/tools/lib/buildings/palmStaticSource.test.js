@@ -1,0 +1,76 @@
+// The buildings of PALM's own urban_environment case from its static driver (buildings_3d), joined
+// to the run's output in its frame: the same four buildings, with roofs at 10, 20, 30 and 40 m
+// above the ground, as the output's own fill gives them (--buildings mask).
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { runTool } from '../../../helpers/runTool.js';
+import { temporaryFolder } from '../../../helpers/temporary.js';
+import { sharedData } from '../../../helpers/sharedData.js';
+import { readBuildingsX3d, shapeTriangles } from '../../../helpers/x3dBuildings.js';
+import { readDatasetJson } from '../../../../tools/lib/datasetReader.js';
+
+const driver = sharedData('palm/urban_environment_static');
+const output = sharedData('palm/canyon_urban_nc4_3d.000.nc');
+const folder = temporaryFolder();
+const skip = driver.skip || output.skip;
+
+/** Roof heights (the z of upward faces) and the footprint cells of a buildings.x3d. */
+function roofs(file) {
+  const heights = new Map();
+  for (const shape of readBuildingsX3d(file).shapes.filter((s) => s.semantic === 'roof'))
+    for (const [a, b, c] of shapeTriangles(shape)) {
+      const key = [a, b, c].map((p) => `${Math.floor(p[0] / 2)},${Math.floor(p[1] / 2)}`)[0];
+      heights.set(key, Math.max(heights.get(key) ?? 0, a[2], b[2], c[2]));
+    }
+  return heights;
+}
+
+test('a PALM static driver gives the four buildings of its run, in the run frame', { skip }, () => {
+  const convert = (name, buildings) => {
+    const out = path.join(folder, name);
+    const { code, stderr } = runTool('tools/convert.js', [
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `theta=${output.file}:theta`,
+      '--buildings',
+      buildings,
+    ]);
+    assert.equal(code, 0, stderr);
+    return out;
+  };
+  const fromDriver = convert('driver', driver.file);
+  const fromMask = convert('mask', 'mask');
+  const dataset = readDatasetJson(fromDriver);
+  assert.deepEqual(dataset.buildingsExtent, [0, 0, 0, 40, 40, 40]);
+  assert.deepEqual(dataset.buildingsExtent, readDatasetJson(fromMask).buildingsExtent);
+  const file = path.join(fromDriver, 'buildings.x3d');
+  assert.deepEqual(
+    [...readBuildingsX3d(file).heights.values()].sort((a, b) => a - b),
+    [10, 20, 30, 40],
+  );
+  const driverRoofs = roofs(file);
+  assert.deepEqual(
+    [...new Set(driverRoofs.values())].sort((a, b) => a - b),
+    [10, 20, 30, 40],
+  );
+  assert.deepEqual(driverRoofs, roofs(path.join(fromMask, 'buildings.x3d')));
+});
+
+test('the driver alone makes a buildings-only dataset at its origin', { skip: driver.skip }, () => {
+  const out = path.join(folder, 'alone');
+  const { code, stderr } = runTool('tools/convert.js', [
+    '--quiet',
+    '--out',
+    out,
+    '--buildings',
+    driver.file,
+  ]);
+  assert.equal(code, 0, stderr);
+  const dataset = readDatasetJson(out);
+  // origin_x, origin_y; z on the lowest terrain (zt = 4 m)
+  assert.deepEqual(dataset.grid.origin, [3455249, 5424815, 4]);
+  assert.deepEqual(dataset.buildingsExtent, [0, 0, 0, 40, 40, 40]);
+});

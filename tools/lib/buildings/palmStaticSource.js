@@ -1,0 +1,147 @@
+// Buildings of a PALM static driver (the NetCDF input that gives PALM its topography): the
+// `buildings_3d` flags (a building cell per grid cell and layer) when the driver has them, else
+// the `buildings_2d` heights, as blocks on the driver's grid (see maskSource: roofs merged into
+// rectangles, walls where the height drops). Coordinates are the model's: the driver's cell
+// faces from 0 plus its origin_x, origin_y and origin_z, so they join a PALM output dataset,
+// whose grid origin comes from the same attributes.
+import { InputError } from '../InputError.js';
+import { openNetcdf } from '../../formats/netcdf/netcdfFile.js';
+import { gridMappingCrs } from '../../formats/netcdf/cfGeoreference.js';
+import { blocksFromHeights } from './maskSource.js';
+
+/** Whether a file is a PALM static driver: NetCDF with buildings_2d or buildings_3d. */
+export async function isPalmStaticDriver(file) {
+  try {
+    const nc = await openNetcdf(file);
+    const found = nc.variables.has('buildings_2d') || nc.variables.has('buildings_3d');
+    nc.close();
+    return found;
+  } catch {
+    return false;
+  }
+}
+
+export async function openPalmStaticBuildings(file) {
+  const nc = await openNetcdf(file);
+  try {
+    const x = axis(nc, file, 'x');
+    const y = axis(nc, file, 'y');
+    const origin = ['origin_x', 'origin_y', 'origin_z'].map(
+      (key) => Number(nc.attributes[key] ?? 0) || 0,
+    );
+    const { heights, overhangs, source } = nc.variables.has('buildings_3d')
+      ? heightsFrom3d(nc, file, x.count * y.count)
+      : heightsFrom2d(nc, x.count * y.count);
+    const rotation = Number(nc.attributes.rotation_angle ?? 0);
+    const terrain = terrainRange(nc);
+    const skipped = {};
+    if (terrain.high > terrain.low)
+      skipped[
+        `columns on terrain zt from ${terrain.low} to ${terrain.high} m drawn on the lowest (terrain not drawn yet)`
+      ] = 1;
+    if (overhangs > 0)
+      skipped['building cells above open air (overhangs), not drawn yet'] = overhangs;
+    if (rotation) skipped[`rotation_angle ${rotation}° of the driver, not applied`] = 1;
+    // the model places x = 0 at the driver's first cell face, and z = 0 on its lowest terrain
+    // (as its output's origin_z says)
+    const offset = [
+      origin[0] + x.first - x.spacing / 2,
+      origin[1] + y.first - y.spacing / 2,
+      origin[2] + terrain.low,
+    ];
+    return {
+      format: 'PALM static driver',
+      crs: gridMappingCrs(nc, nc.variables.get(source)) ?? null,
+      gridFrame: false,
+      extent: [
+        offset[0],
+        offset[1],
+        offset[2],
+        offset[0] + x.count * x.spacing,
+        offset[1] + y.count * y.spacing,
+        offset[2],
+      ],
+      skipped,
+      choice: `blocks from ${source} on ${x.count}×${y.count} cells of ${x.spacing}×${y.spacing} m`,
+      async *buildings() {
+        for (const block of blocksFromHeights(heights, x.count, y.count, [
+          x.spacing,
+          y.spacing,
+          1,
+        ])) {
+          for (const surface of block.surfaces)
+            surface.rings = surface.rings.map((ring) =>
+              ring.map((point) => point.map((v, a) => v + offset[a])),
+            );
+          yield block;
+        }
+      },
+    };
+  } finally {
+    nc.close();
+  }
+}
+
+/** The lowest and highest terrain height (zt) of the driver, 0 without one. */
+function terrainRange(nc) {
+  const variable = nc.variables.get('zt');
+  if (!variable) return { low: 0, high: 0 };
+  const fill = Number(variable.attributes._FillValue ?? -9999);
+  let low = Infinity;
+  let high = -Infinity;
+  for (const value of nc.read('zt')) {
+    if (value === fill || !Number.isFinite(value)) continue;
+    low = Math.min(low, value);
+    high = Math.max(high, value);
+  }
+  return Number.isFinite(low) ? { low, high } : { low: 0, high: 0 };
+}
+
+/** A regular horizontal coordinate of the driver: first centre, spacing, count. */
+function axis(nc, file, name) {
+  const variable = nc.variables.get(name);
+  if (!variable || variable.dimensions.length !== 1)
+    throw new InputError(`${file}: a PALM static driver needs the coordinate variable "${name}"`);
+  const values = Array.from(nc.read(name), Number);
+  const spacing = values.length > 1 ? values[1] - values[0] : 1;
+  const regular = values.every(
+    (value, n) => Math.abs(value - (values[0] + n * spacing)) <= 1e-3 * spacing,
+  );
+  if (!(spacing > 0) || !regular)
+    throw new InputError(`${file}: "${name}" is not evenly spaced; PALM grids are`);
+  return { first: values[0], spacing, count: values.length };
+}
+
+/** Roof heights (metres above origin_z) from buildings_2d; the fill value is no building. */
+function heightsFrom2d(nc, cells) {
+  const variable = nc.variables.get('buildings_2d');
+  const fill = Number(variable.attributes._FillValue ?? -9999);
+  const raw = nc.read('buildings_2d');
+  const heights = new Float64Array(cells);
+  for (let n = 0; n < cells; n++) heights[n] = raw[n] === fill || !(raw[n] > 0) ? 0 : raw[n];
+  return { heights, overhangs: 0, source: 'buildings_2d' };
+}
+
+/**
+ * Roof heights from the buildings_3d flags on z (z = 0 is the surface level, below the first
+ * layer): the top face of each column's building cells standing on the ground; flagged cells
+ * above open air are counted.
+ */
+function heightsFrom3d(nc, file, cells) {
+  const z = Array.from(nc.read('z'), Number);
+  const flags = nc.read('buildings_3d');
+  if (flags.length !== z.length * cells)
+    throw new InputError(`${file}: buildings_3d is not on (z, y, x) of the driver's grid`);
+  const first = z[0] <= 0 ? 1 : 0;
+  const top = (k) => (k + 1 < z.length ? (z[k] + z[k + 1]) / 2 : z[k] + (z[k] - z[k - 1]) / 2);
+  const heights = new Float64Array(cells);
+  let overhangs = 0;
+  for (let n = 0; n < cells; n++) {
+    let k = first;
+    while (k < z.length && flags[n + cells * k] === 1) k++;
+    heights[n] = k > first ? top(k - 1) : 0;
+    for (let above = k + 1; above < z.length; above++)
+      if (flags[n + cells * above] === 1) overhangs++;
+  }
+  return { heights, overhangs, source: 'buildings_3d' };
+}
