@@ -21,8 +21,9 @@ import { InputError } from '../lib/InputError.js';
 import * as netcdf from './netcdf/index.js';
 import * as slices from './slices/index.js';
 import * as eulag from './eulag/index.js';
+import * as envimet from './envimet/index.js';
 
-export const FORMATS = [netcdf, slices, eulag];
+export const FORMATS = [netcdf, slices, envimet, eulag];
 
 const HEAD_BYTES = 512;
 

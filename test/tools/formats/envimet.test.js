@@ -1,0 +1,120 @@
+// ENVI-met EDX/EDT: the real header of an ENVI-met v4 run (../shared/data/envimet), with an EDT
+// body this test writes from it (the body itself is not public): the grid and its telescoping
+// levels as the header gives them, each variable read at its offset, -999 as missing, and the
+// conversion placing every value at its height.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { sharedData } from '../../helpers/sharedData.js';
+import { temporaryFolder } from '../../helpers/temporary.js';
+import { runTool } from '../../helpers/runTool.js';
+import * as envimet from '../../../tools/formats/envimet/index.js';
+import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReader.js';
+import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
+import { heightToLayer } from '../../../src/shared/levels.js';
+
+const header = sharedData('envimet/NewSimulationGebaeude1_AT_08.00.01 23.06.2015.EDX');
+const folder = temporaryFolder();
+const [NX, NY, NZ, VARIABLES] = [100, 100, 30, 36];
+const TEMPERATURE = 8; // "Air Temperature (°C)", the ninth name in the header
+
+/** Variable v at cell (i, j, k): smooth, distinct per variable; a building of -999 near (20, 30). */
+const value = (v, i, j, k) =>
+  i >= 18 && i < 24 && j >= 28 && j < 34 && k < 6 ? -999 : 20 + v + 0.01 * i - 0.02 * j + 0.1 * k;
+
+/** The EDX (copied) and an EDT written for it, in a folder of the test's. */
+function writeRun(name, { truncate = 0 } = {}) {
+  const run = path.join(folder, name);
+  fs.mkdirSync(run);
+  const edx = path.join(run, path.basename(header.file));
+  fs.copyFileSync(header.file, edx);
+  const body = new Float32Array(VARIABLES * NX * NY * NZ);
+  let n = 0;
+  for (let v = 0; v < VARIABLES; v++)
+    for (let k = 0; k < NZ; k++)
+      for (let j = 0; j < NY; j++) for (let i = 0; i < NX; i++) body[n++] = value(v, i, j, k);
+  const bytes = Buffer.from(body.buffer);
+  fs.writeFileSync(edx.replace(/\.EDX$/, '.EDT'), bytes.subarray(0, bytes.length - truncate));
+  return edx;
+}
+
+test(
+  'the EDX header: grid, telescoping levels, variables, model time',
+  { skip: header.skip },
+  async () => {
+    const edx = writeRun('header');
+    const [head] = await envimet.open([edx]);
+    assert.deepEqual(head.dimensions, [NX, NY, NZ]);
+    // layers of 1, 1, 1.2, 1.44 … m: centres 0.5, 1.5, 2.6, 3.92 …
+    assert.deepEqual(head.levels.slice(0, 4), [0.5, 1.5, 2.6, 3.92]);
+    // the top two layers, 137.37 and 164.84 m thick: centres half of each apart
+    assert.ok(Math.abs(head.levels[29] - head.levels[28] - (137.3707 + 164.84485) / 2) < 1e-3);
+    assert.equal(head.variables.length, VARIABLES);
+    assert.equal(head.variables[TEMPERATURE].short, 'Air Temperature');
+    assert.equal(head.variables[TEMPERATURE].units, '°C');
+    const meta = envimet.metadata([head], 'air temperature');
+    assert.equal(meta.startTime, '2015-06-23T08:00:01.000Z');
+    assert.deepEqual(meta.grid.spacing.slice(0, 2), [1, 1]);
+    assert.match(meta.notes[0], /rotated by -4\.4°/);
+    assert.throws(
+      () => envimet.metadata([head], 'Air Temp'),
+      /no variable "Air Temp"; it has "Objects"/,
+    );
+  },
+);
+
+test('a variable is read at its offset, -999 missing', { skip: header.skip }, async () => {
+  const edx = writeRun('frame');
+  const meta = envimet.metadata(await envimet.open([edx]), 'Air Temperature (°C)');
+  const frame = await envimet.readFrame(meta.frames[0]);
+  assert.equal(frame.values.length, NX * NY * NZ);
+  for (const [i, j, k] of [
+    [0, 0, 0],
+    [99, 0, 7],
+    [40, 77, 29],
+  ])
+    assert.ok(Math.abs(frame.values[i + NX * (j + NY * k)] - value(TEMPERATURE, i, j, k)) < 1e-4);
+  assert.ok(Number.isNaN(frame.values[20 + NX * (30 + NY * 2)]));
+  assert.equal(frame.missing, 6 * 6 * 6);
+});
+
+test('a truncated EDT body is refused naming both files', { skip: header.skip }, async () => {
+  const edx = writeRun('truncated', { truncate: 4000 });
+  await assert.rejects(
+    envimet.open([edx]),
+    /\.EDT: holds \d+ bytes, but its EDX header describes \d+; the EDT file is truncated/,
+  );
+});
+
+test('ENVI-met output converts with each layer at its height', { skip: header.skip }, () => {
+  const edx = writeRun('convert');
+  const out = path.join(folder, 'dataset');
+  const { code, stderr } = runTool('tools/convert.js', [
+    '--quiet',
+    '--out',
+    out,
+    '--var',
+    `temperature=${edx}:Air Temperature`,
+  ]);
+  assert.equal(code, 0, stderr);
+  const dataset = readDatasetJson(out);
+  assert.deepEqual(dataset.grid.dimensions, [NX, NY, NZ]);
+  assert.equal(dataset.grid.levels.length, NZ);
+  assert.deepEqual(dataset.grid.levels.slice(0, 3), [0.5, 1.5, 2.6]);
+  assert.equal(dataset.variables.temperature.units, '°C');
+  assert.equal(dataset.startTime, '2015-06-23T08:00:01.000Z');
+  const codes = readFrameCodes(out, dataset, 'temperature', 0);
+  const { range } = dataset.variables.temperature;
+  for (const [i, j, height] of [
+    [5, 5, 0.5],
+    [60, 20, 3.92],
+    [99, 99, dataset.grid.levels[20]],
+  ]) {
+    // the layer whose centre is at that height holds the value the model put there
+    const k = Math.round(heightToLayer(dataset.grid.levels, height) - 0.5);
+    const decoded = decodeValue(codes[i + NX * (j + NY * k)], range);
+    assert.ok(Math.abs(decoded - value(TEMPERATURE, i, j, k)) <= quantisationError(range) + 1e-6);
+  }
+  assert.equal(codes[20 + NX * (30 + NY * 2)], 0);
+});
