@@ -53,7 +53,8 @@ export async function resolveSource(name, spec, options = {}) {
 /**
  * The files a spec names, and the variable after the file: the spec itself when it is a file,
  * else the longest part before a ':' that is one (so "wrfout_d03_2018-07-19_10:00:00:T" is the
- * file "wrfout_d03_2018-07-19_10:00:00" and the variable "T"), else a glob.
+ * file "wrfout_d03_2018-07-19_10:00:00" and the variable "T"), else a glob, else a glob before a
+ * ':' and the variable after it.
  */
 function sourceFiles(name, spec) {
   const isFile = (candidate) => {
@@ -68,13 +69,13 @@ function sourceFiles(name, spec) {
     if (isFile(spec.slice(0, at)))
       return { files: [spec.slice(0, at)], variable: spec.slice(at + 1) };
   }
-  // paths stay as the user wrote them: absolute for an absolute glob, relative otherwise
-  const files = globSync(spec, {
-    absolute: path.isAbsolute(spec),
-    onlyFiles: true,
-    expandDirectories: false,
-  }).sort(naturalOrder);
+  const files = globFiles(spec);
   if (files.length > 0) return { files, variable: null };
+  // a glob of files with a variable: 'run/*.EDX:Air Temperature', 'wrf/wrfout_*:T'
+  for (let at = spec.lastIndexOf(':'); at > 0; at = spec.lastIndexOf(':', at - 1)) {
+    const matched = globFiles(spec.slice(0, at));
+    if (matched.length > 0) return { files: matched, variable: spec.slice(at + 1) };
+  }
   if (fs.existsSync(spec) && fs.statSync(spec).isDirectory()) {
     throw new InputError(
       `--var ${name}=${spec}: is a folder; give a glob of its files, e.g. '${spec}/*.png'`,
@@ -84,6 +85,15 @@ function sourceFiles(name, spec) {
   throw new InputError(
     `--var ${name}=${spec}: no file matches${colon}; quote the glob so the shell leaves it alone`,
   );
+}
+
+/** The files a glob matches, in natural order; paths as the user wrote them (absolute or not). */
+function globFiles(pattern) {
+  return globSync(pattern, {
+    absolute: path.isAbsolute(pattern),
+    onlyFiles: true,
+    expandDirectories: false,
+  }).sort(naturalOrder);
 }
 
 /** The one format of all the files, from their first bytes. */

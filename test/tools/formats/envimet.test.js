@@ -118,3 +118,32 @@ test('ENVI-met output converts with each layer at its height', { skip: header.sk
   }
   assert.equal(codes[20 + NX * (30 + NY * 2)], 0);
 });
+
+test(
+  'several output times as a glob with the variable: frames in time order',
+  { skip: header.skip },
+  () => {
+    const run = path.dirname(writeRun('series'));
+    // a second output an hour later (ENVI-met names each pair by its time)
+    const later = path.join(run, 'NewSimulationGebaeude1_AT_09.00.01 23.06.2015.EDX');
+    const first = path.join(run, path.basename(header.file));
+    fs.writeFileSync(
+      later,
+      fs.readFileSync(first, 'latin1').replaceAll('08:00:01', '09:00:01'),
+      'latin1',
+    );
+    fs.copyFileSync(first.replace(/\.EDX$/, '.EDT'), later.replace(/\.EDX$/, '.EDT'));
+    const out = path.join(folder, 'series-dataset');
+    const { code, stderr } = runTool('tools/convert.js', [
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `wind_u=${run}/*.EDX:Flow u`,
+    ]);
+    assert.equal(code, 0, stderr);
+    const dataset = readDatasetJson(out);
+    assert.deepEqual(dataset.times, [0, 3600]);
+    assert.equal(dataset.variables.wind_u.units, 'm/s');
+  },
+);
