@@ -15,6 +15,7 @@
 //   readFrame(frame, options) in a worker: { values (voxel order, NaN missing), grid, points,
 //                             bytes, min, max, missing }
 //   close(handle)
+//   summary(handle)           optional, for --inspect: { format (its version), dimensions }
 // Adding a format is a folder and a line below.
 import fs from 'node:fs';
 import { InputError } from '../lib/InputError.js';

@@ -34,7 +34,7 @@ async function inspectFile(file) {
   }
 }
 
-/** A file with named variables (NetCDF): each described as the converter would. */
+/** A file with named variables (NetCDF, ENVI-met): each described as the converter would. */
 function inspectNamed(file, format, handle, variables) {
   const described = variables.map((variable) => {
     try {
@@ -54,10 +54,10 @@ function inspectNamed(file, format, handle, variables) {
     counts.set(gridKey(entry), { cells, count: count + 1 });
   }
   const main = [...counts].sort(([, a], [, b]) => b.cells - a.cells || b.count - a.count)[0]?.[0];
-  const lines = [`${file}: ${format.name} (${handle.format})`];
-  lines.push(
-    `  dimensions: ${[...handle.dimensions].map(([n, size]) => `${n} ${size}`).join(', ')}`,
-  );
+  const summary = format.summary?.(handle);
+  const lines = [`${file}: ${format.name}${summary ? ` (${summary.format})` : ''}`];
+  if (summary)
+    lines.push(`  dimensions: ${summary.dimensions.map(([n, size]) => `${n} ${size}`).join(', ')}`);
   const reference = readable.find((entry) => gridKey(entry) === main)?.metadata;
   if (reference) lines.push(...gridLines(reference));
   lines.push('  variables:');
@@ -92,18 +92,19 @@ function gridLines(metadata) {
 function variableLine({ variable, metadata, error }, main, gridKey) {
   const head = `${variable.name}(${variable.dimensions.join(', ')})${variable.units ? ` ${variable.units}` : ''}`;
   if (error) return `${head}: not readable: ${error}`;
-  const { description } = metadata;
-  const staggered = Object.entries(description.staggered)
+  // a NetCDF variable's description says more: its staggering and fill values
+  const { description, grid } = metadata;
+  const staggered = Object.entries(description?.staggered ?? {})
     .filter(([, dimension]) => dimension)
     .map(([axis, dimension]) => `${axis} on ${dimension}`);
-  const fills = description.packing.fills;
+  const fills = description?.packing.fills ?? [];
   const parts = [
-    fills.length > 0 ? `fill ${fills.join(', ')}` : 'no fill value',
+    fills.length > 0 ? `fill ${fills.join(', ')}` : description ? 'no fill value' : null,
     staggered.length > 0 ? `staggered (${staggered.join(', ')}), averaged onto the cells` : null,
     gridKey({ metadata }) === main
       ? null
-      : `on another grid: ${description.grid.dimensions.join('×')} origin ` +
-        description.grid.origin.map((v) => v ?? '?').join(','),
+      : `on another grid: ${grid.dimensions.join('×')} origin ` +
+        grid.origin.map((v) => v ?? '?').join(','),
   ];
   return `${head}: ${parts.filter(Boolean).join('; ')}`;
 }

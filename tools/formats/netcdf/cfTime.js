@@ -48,11 +48,13 @@ function zoneMinutes(zone) {
 }
 
 /**
- * @returns {{ seconds: number[] | null, start: string | null }} seconds after the first step, or
- *   null when the file says nothing about time (the caller then uses --dt)
+ * @returns {{ seconds: number[] | null, start: string | null, first: number | null }} seconds
+ *   after the first step, or null when the file says nothing about time (the caller then uses
+ *   --dt); first: the first step in seconds on the file's own axis (since its epoch, or since
+ *   the run began when there is none), to order the files of a series
  */
 export function timeAxisSeconds(nc, dimension, frames) {
-  if (dimension === null) return { seconds: null, start: null };
+  if (dimension === null) return { seconds: null, start: null, first: null };
   const candidates = [dimension, 'XTIME', 'time', 'Time'];
   for (const name of candidates) {
     const variable = nc.variables.get(name);
@@ -67,7 +69,11 @@ export function timeAxisSeconds(nc, dimension, frames) {
     if (values.length !== frames) continue;
     const seconds = values.map((value) => (value - values[0]) * units.secondsPerUnit);
     const startMs = units.epoch + values[0] * units.secondsPerUnit * 1000;
-    return { seconds, start: Number.isFinite(startMs) ? new Date(startMs).toISOString() : null };
+    return {
+      seconds,
+      start: Number.isFinite(startMs) ? new Date(startMs).toISOString() : null,
+      first: values[0] * units.secondsPerUnit,
+    };
   }
   const strings = nc.variables.get('Times');
   if (strings && strings.dimensions[0] === dimension) {
@@ -78,11 +84,12 @@ export function timeAxisSeconds(nc, dimension, frames) {
     if (epochs.length === frames && epochs.every(Number.isFinite)) {
       return {
         seconds: epochs.map((ms) => (ms - epochs[0]) / 1000),
+        first: epochs[0] / 1000,
         start: new Date(epochs[0]).toISOString(),
       };
     }
   }
-  return { seconds: null, start: null };
+  return { seconds: null, start: null, first: null };
 }
 
 function chunkStrings(characters, length) {

@@ -72,6 +72,7 @@ export function describeCfVariable(nc, name, options = {}) {
     packing: packingOf(variable.attributes, options),
     times: time.seconds,
     startTime: time.start,
+    firstTime: time.first,
   };
 }
 

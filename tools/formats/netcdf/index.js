@@ -1,8 +1,8 @@
-// NetCDF-3 (CDF-1, CDF-2) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways: one file
-// per --var, FILE:VARIABLE, every time step of the variable a frame.
-import { InputError } from '../../lib/InputError.js';
+// NetCDF-3 (CDF-1, CDF-2) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways:
+// FILE:VARIABLE, or a glob of files of one run ('wrfout_d01_*:T'), every time step a frame.
 import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
+import { orderSeries } from './series.js';
 
 export const name = 'netcdf';
 export const misnamed = /\.(nc|nc3|nc4|cdf|netcdf|h5|hdf5)$/i;
@@ -15,20 +15,27 @@ export function detect(head) {
   return HDF5.every((byte, n) => head[n] === byte) ? 'bytes' : null;
 }
 
-export async function open(files, context) {
-  if (files.length > 1) {
-    throw new InputError(
-      `--var ${context.name}=${context.spec}: matches ${files.length} NetCDF files; a series of ` +
-        `files is not read yet: give one FILE:VARIABLE (${files[0]}:VARIABLE)`,
-    );
+/** The files, opened one after the other (a NetCDF-3 file is read whole to open it). */
+export async function open(files) {
+  const opened = [];
+  try {
+    for (const file of files) opened.push(await openNetcdf(file));
+  } catch (error) {
+    close(opened);
+    throw error;
   }
-  return openNetcdf(files[0]);
+  return opened;
+}
+
+/** Its format and dimensions, for --inspect. */
+export function summary(files) {
+  return { format: files[0].format, dimensions: [...files[0].dimensions] };
 }
 
 /** The variables a --var may name: numbers on two or more dimensions. */
-export function variables(nc) {
+export function variables(files) {
   return (
-    [...nc.variables.values()]
+    [...files[0].variables.values()]
       // (text: NetCDF-3 char, HDF5 fixed-length strings such as WRF's Times)
       .filter(
         (variable) => variable.dimensions.length >= 2 && !/^(char|[AS]\d*)$/.test(variable.type),
@@ -42,18 +49,25 @@ export function variables(nc) {
   );
 }
 
-export function metadata(nc, variable, options) {
-  const description = describeCfVariable(nc, variable, options);
+export function metadata(files, variable, options) {
+  const series = orderSeries(files.map((nc) => describeCfVariable(nc, variable, options)));
+  const [first] = series.parts;
+  const last = series.parts.at(-1);
   return {
-    label: `${nc.file}:${variable}`,
-    frames: Array.from({ length: description.frames }, (_, t) => ({ kind: name, description, t })),
-    units: description.units,
-    longName: description.longName,
-    grid: description.grid,
-    times: description.times,
-    startTime: description.startTime,
-    notes: description.notes,
-    description,
+    label:
+      files.length === 1
+        ? `${first.file}:${variable}`
+        : `${files.length} files (${first.file} … ${last.file}):${variable}`,
+    frames: series.parts.flatMap((description) =>
+      Array.from({ length: description.frames }, (_, t) => ({ kind: name, description, t })),
+    ),
+    units: first.units,
+    longName: first.longName,
+    grid: first.grid,
+    times: series.times,
+    startTime: series.startTime,
+    notes: [...new Set(series.parts.flatMap((part) => part.notes))],
+    description: first,
   };
 }
 
@@ -91,6 +105,6 @@ export async function readFrame(frame) {
   };
 }
 
-export function close(nc) {
-  nc.close();
+export function close(files) {
+  for (const nc of files) nc.close();
 }
