@@ -42,13 +42,18 @@ Options
 Buildings (with the volume, or alone: then added to the dataset in --out, or a new
 buildings-only dataset when --out holds none)
   --buildings FILE       SHP (with .shx, .dbf, optional .prj, .cpg), CityGML 1.0/2.0/3.0
-                         (.gml), CityJSON 1.0/1.1/2.0 (.json) or CityJSONSeq (.jsonl); or
-                         "mask": blocks from the volume's missing voxels standing on the ground
+                         (.gml), CityJSON 1.0/1.1/2.0 (.json) or CityJSONSeq (.jsonl), a PALM
+                         static driver (buildings_3d or buildings_2d), STL (ASCII or binary, in
+                         the grid frame); or "mask": blocks from the volume's missing voxels
+                         standing on the ground
   --height-field NAME    shapefile field holding the height (default: height, HEIGHT,
                          AVGHT_M, MEANHEIGHT, H, measuredHeight…, else a storeys field)
   --height-unit m|ft     unit of that field (default m; ft for names ending in _ft)
   --storey-height M      metres per storey for a storeys field (default 3)
   --crs EPSG:CODE        also the CRS of buildings that name none
+  --mask-buildings       the cells inside the buildings become missing in every frame (for
+                         immersed-boundary models such as uDALES, DALES and MicroHH, which
+                         store numbers there)
 Streamlines (one X3D line set per frame of the wind, coloured by speed, into streamlines/;
 with the volume, or alone for the wind already in --out)
   --streamlines          write them
@@ -88,6 +93,7 @@ const OPTIONS = {
   'height-field': { type: 'string' },
   'height-unit': { type: 'string' },
   'storey-height': { type: 'string' },
+  'mask-buildings': { type: 'boolean', default: false },
   streamlines: { type: 'boolean', default: false },
   seeding: { type: 'string' },
   'seed-count': { type: 'string' },
@@ -156,6 +162,7 @@ export function parseConvertArguments(argv) {
       values['storey-height'] === undefined
         ? undefined
         : number('storey-height', values['storey-height'], (v) => v > 0),
+    maskBuildings: maskBuildings(values),
     streamlines: values.streamlines ? streamlineFlags(values) : null,
     threads:
       values.threads === undefined
@@ -178,6 +185,16 @@ function vector(flag, text, valid) {
     throw new InputError(`--${flag} ${text}: expected three numbers X,Y,Z`);
   }
   return parts;
+}
+
+/** --mask-buildings needs a volume and buildings from a file (not from the volume's own mask). */
+function maskBuildings(values) {
+  if (!values['mask-buildings']) return false;
+  if (values.var.length === 0 || !values.buildings || values.buildings === 'mask')
+    throw new InputError(
+      '--mask-buildings: give the volume (--var) and its buildings from a file (--buildings FILE)',
+    );
+  return true;
 }
 
 function heightUnit(text) {

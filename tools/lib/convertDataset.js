@@ -57,8 +57,18 @@ export async function convertDataset(options, hooks = {}) {
   });
   try {
     let dataset;
+    // --mask-buildings: the buildings are made on the volume's grid before its ranges, and the
+    // cells inside them become missing in every frame
+    let masked = null;
+    const maskCells = options.maskBuildings
+      ? async (grid) => {
+          masked = await buildingsOnGrid(grid, options, output, hooks);
+          return masked.summary.hidden;
+        }
+      : null;
     if (options.variables.length > 0) {
-      dataset = await convertVolume(options, output, hooks);
+      dataset = await convertVolume(options, output, { ...hooks, maskCells });
+      if (masked) dataset.buildings = BUILDINGS_FILE;
       if (!options.buildings && previous?.buildings && sameGrid(previous.grid, dataset.grid)) {
         // re-converting a volume on the same grid keeps the buildings that were there
         fs.copyFileSync(
@@ -81,29 +91,9 @@ export async function convertDataset(options, hooks = {}) {
     } else {
       dataset = newDataset(options.name ?? path.basename(path.resolve(options.out)));
     }
-    if (options.buildings) {
-      const writeJson = () => fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
-      writeJson(); // the mask reads the volume from the folder being written
-      const { grid, summary } = await convertBuildings(
-        options,
-        {
-          grid: dataset.grid?.dimensions ? dataset.grid : null,
-          datasetFolder: options.buildings === 'mask' ? output.path() : null,
-          outputFile: output.path(BUILDINGS_FILE),
-        },
-        hooks,
-      );
-      if (!dataset.grid) dataset.grid = grid;
-      dataset.buildings = BUILDINGS_FILE;
-      // where the buildings are, in the grid frame, for framing the camera
-      dataset.buildingsExtent = summary.extent;
-      // buildings that hide every missing voxel (blocks made from the mask, or footprints whose
-      // cells hold all of them): pages showing them may let the ray caster skip its per-sample
-      // mask (VolumeData missing="occluded")
-      if (hidesMissing(output.path(), dataset, summary.hidden))
-        dataset.buildingsCoverMissing = true;
-      else delete dataset.buildingsCoverMissing;
-    }
+    if (options.buildings && !dataset.buildings)
+      await addBuildings(dataset, options, output, hooks);
+    else if (options.buildings) finishBuildings(dataset, output, masked);
     if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
     fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
     output.commit();
@@ -145,6 +135,72 @@ function writeError(error, out) {
     `--out ${out}: cannot write the dataset (${why}: ${error.message}); nothing was changed in ` +
       `${out}. Free space or choose another --out`,
   );
+}
+
+/** Converts --buildings into the folder, on the dataset's grid (the mask reads its volume there). */
+async function buildingsOnGrid(grid, options, output, hooks) {
+  return convertBuildings(
+    options,
+    {
+      grid: grid?.dimensions ? grid : null,
+      datasetFolder: options.buildings === 'mask' ? output.path() : null,
+      outputFile: output.path(BUILDINGS_FILE),
+    },
+    hooks,
+  );
+}
+
+async function addBuildings(dataset, options, output, hooks) {
+  fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
+  const result = await buildingsOnGrid(dataset.grid, options, output, hooks);
+  if (!dataset.grid) dataset.grid = result.grid;
+  finishBuildings(dataset, output, result);
+}
+
+/** The buildings' keys in dataset.json, once buildings.x3d is written. */
+function finishBuildings(dataset, output, { summary }) {
+  dataset.buildings = BUILDINGS_FILE;
+  // where the buildings are, in the grid frame, for framing the camera
+  dataset.buildingsExtent = summary.extent;
+  // buildings that hide every missing voxel (blocks made from the mask, or footprints whose
+  // cells hold all of them): pages showing them may let the ray caster skip its per-sample
+  // mask (VolumeData missing="occluded")
+  if (hidesMissing(output.path(), dataset, summary.hidden)) dataset.buildingsCoverMissing = true;
+  else delete dataset.buildingsCoverMissing;
+}
+
+/**
+ * Marks the cells inside the buildings missing in every spilled frame (immersed-boundary models
+ * store numbers there), and corrects each frame's range and count of missing values.
+ */
+function maskRawFrames(sources, summaries, hidden, rawFile, log) {
+  let cells = 0;
+  for (let n = 0; n < hidden.length; n++) cells += hidden[n];
+  if (cells === 0)
+    throw new InputError(
+      '--mask-buildings: no cell of the grid lies inside the buildings; check their frame',
+    );
+  sources.forEach((source, s) =>
+    summaries[s].forEach((summary, t) => {
+      const file = rawFile(source.name, t);
+      const values = new Float32Array(fs.readFileSync(file).buffer.slice(0));
+      let min = Infinity;
+      let max = -Infinity;
+      let missing = 0;
+      for (let n = 0; n < values.length; n++) {
+        if (hidden[n]) values[n] = NaN;
+        const value = values[n];
+        if (value !== value) missing++;
+        else {
+          if (value < min) min = value;
+          if (value > max) max = value;
+        }
+      }
+      fs.writeFileSync(file, values);
+      Object.assign(summary, { min, max, missing });
+    }),
+  );
+  log(`--mask-buildings: ${cells} cells inside the buildings are missing in every frame`);
 }
 
 /**
@@ -279,6 +335,8 @@ async function convertVolume(options, output, hooks) {
       ),
     );
     const grid = reconcileGrids(sources, summaries, options, log);
+    if (hooks.maskCells)
+      maskRawFrames(sources, summaries, await hooks.maskCells(grid), rawFile, log);
     const layout = atlasLayout(grid.dimensions);
 
     // ranges: given, or min/max over all frames ignoring missing values

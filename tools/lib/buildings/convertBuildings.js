@@ -13,6 +13,7 @@ import { openCityGmlBuildings } from './cityGmlSource.js';
 import { openCityJsonBuildings } from './cityJsonSource.js';
 import { openMaskBuildings } from './maskSource.js';
 import { isPalmStaticDriver, openPalmStaticBuildings } from './palmStaticSource.js';
+import { isStl, openStlBuildings } from './stlSource.js';
 import { footprintColumns } from './footprintColumns.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
@@ -27,11 +28,12 @@ export async function openBuildingSource(file, options, datasetFolder) {
     return openMaskBuildings(datasetFolder);
   }
   if (await isPalmStaticDriver(file)) return openPalmStaticBuildings(file);
+  if (isStl(file)) return openStlBuildings(file);
   if (/\.shp$/i.test(file)) return openShapefileBuildings(file, options);
   if (/\.(gml|citygml|xml)$/i.test(file)) return openCityGmlBuildings(file);
   if (/\.(json|jsonl)$/i.test(file)) return openCityJsonBuildings(file);
   throw new InputError(
-    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, a PALM static driver, or "mask"`,
+    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, a PALM static driver, an STL file, or "mask"`,
   );
 }
 
@@ -199,7 +201,7 @@ export async function convertBuildings(options, target, hooks = {}) {
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
     );
   // sources of their own cells (mask blocks) mark them too
-  if (hidden) source.markHidden?.(hidden);
+  if (hidden) source.markHidden?.(hidden, grid);
   return { grid, summary: { ...summary, seconds, crs: sourceCrs, hidden } };
 }
 

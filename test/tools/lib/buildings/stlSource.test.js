@@ -1,0 +1,142 @@
+// STL buildings (ASCII and binary) in the grid frame, as uDALES writes its geometry, and
+// --mask-buildings for an immersed-boundary run that stores numbers inside them: the cells whose
+// centres lie inside the closed surfaces become missing, so ranges and the picture leave them out.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { runTool } from '../../../helpers/runTool.js';
+import { temporaryFolder } from '../../../helpers/temporary.js';
+import { readBuildingsX3d } from '../../../helpers/x3dBuildings.js';
+import { writeEulagDump } from '../../../../tools/lib/eulagWriter.js';
+import { readDatasetJson, readFrameCodes } from '../../../../tools/lib/datasetReader.js';
+import { isStl, readStlTriangles } from '../../../../tools/lib/buildings/stlSource.js';
+
+const folder = temporaryFolder();
+const grid = { dimensions: [16, 12, 8], spacing: [2, 2, 2] };
+const [nx, ny, nz] = grid.dimensions;
+// two boxes in metres: [x0, y0, z0, x1, y1, z1]
+const BOXES = [
+  [4, 4, 0, 12, 10, 10],
+  [18, 14, 0, 26, 22, 6],
+];
+
+/** The 12 triangles of a box, wound outward. */
+function boxTriangles([x0, y0, z0, x1, y1, z1]) {
+  const p = (i) => [i & 1 ? x1 : x0, i & 2 ? y1 : y0, i & 4 ? z1 : z0];
+  const quads = [
+    [0, 2, 3, 1], // bottom
+    [4, 5, 7, 6], // top
+    [0, 1, 5, 4], // south
+    [2, 6, 7, 3], // north
+    [0, 4, 6, 2], // west
+    [1, 3, 7, 5], // east
+  ];
+  return quads.flatMap(([a, b, c, d]) => [
+    [p(a), p(b), p(c)],
+    [p(a), p(c), p(d)],
+  ]);
+}
+
+function writeAsciiStl(file, triangles) {
+  const facets = triangles.map(
+    (t) =>
+      `facet normal 0 0 0\n outer loop\n${t.map((v) => `  vertex ${v.join(' ')}`).join('\n')}\n endloop\nendfacet`,
+  );
+  fs.writeFileSync(file, `solid district\n${facets.join('\n')}\nendsolid district\n`);
+}
+
+function writeBinaryStl(file, triangles) {
+  const bytes = Buffer.alloc(84 + 50 * triangles.length);
+  bytes.write('binary STL written by a Canyon test', 0, 'latin1');
+  bytes.writeUInt32LE(triangles.length, 80);
+  triangles.forEach((t, n) =>
+    t.flat().forEach((value, v) => bytes.writeFloatLE(value, 84 + 50 * n + 12 + 4 * v)),
+  );
+  fs.writeFileSync(file, bytes);
+}
+
+const inside = (i, j, k) =>
+  BOXES.some(
+    ([x0, y0, z0, x1, y1, z1]) =>
+      (i + 0.5) * 2 > x0 &&
+      (i + 0.5) * 2 < x1 &&
+      (j + 0.5) * 2 > y0 &&
+      (j + 0.5) * 2 < y1 &&
+      (k + 0.5) * 2 > z0 &&
+      (k + 0.5) * 2 < z1,
+  );
+
+test('STL, ASCII and binary, gives the same triangles', () => {
+  const triangles = BOXES.flatMap(boxTriangles);
+  writeAsciiStl(path.join(folder, 'a.stl'), triangles);
+  writeBinaryStl(path.join(folder, 'b.stl'), triangles);
+  assert.ok(isStl(path.join(folder, 'a.stl')) && isStl(path.join(folder, 'b.stl')));
+  assert.deepEqual(
+    readStlTriangles(path.join(folder, 'a.stl')),
+    readStlTriangles(path.join(folder, 'b.stl')),
+  );
+  fs.writeFileSync(path.join(folder, 'c.stl'), 'solid nothing\nfacet normal 0 0 1\n');
+  assert.throws(() => readStlTriangles(path.join(folder, 'c.stl')), /c\.stl: not an STL file/);
+});
+
+test('--mask-buildings: an immersed-boundary run with STL buildings', () => {
+  // a uDALES-like run: numbers inside the buildings (the immersed boundary's own), never missing
+  const run = path.join(folder, 'run');
+  fs.mkdirSync(run);
+  const values = new Float32Array(nx * ny * nz);
+  for (let k = 0; k < nz; k++)
+    for (let j = 0; j < ny; j++)
+      for (let i = 0; i < nx; i++)
+        values[i + nx * (j + ny * k)] = inside(i, j, k) ? 250 : 300 + 0.1 * i + 0.05 * k;
+  writeEulagDump(path.join(run, 'T_0.txt'), values, grid);
+  for (const [kind, write] of [
+    ['ascii', writeAsciiStl],
+    ['binary', writeBinaryStl],
+  ]) {
+    const stl = path.join(folder, `${kind}.stl`);
+    write(stl, BOXES.flatMap(boxTriangles));
+    const out = path.join(folder, `masked-${kind}`);
+    const { code, stderr } = runTool('tools/convert.js', [
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `temperature=${run}/T_*.txt`,
+      '--buildings',
+      stl,
+      '--mask-buildings',
+    ]);
+    assert.equal(code, 0, stderr);
+    const dataset = readDatasetJson(out);
+    // the 250 K inside the buildings is gone from the range
+    assert.ok(
+      dataset.variables.temperature.range[0] >= 300,
+      `${dataset.variables.temperature.range}`,
+    );
+    assert.equal(dataset.buildingsCoverMissing, true);
+    const codes = readFrameCodes(out, dataset, 'temperature', 0);
+    for (let k = 0; k < nz; k++)
+      for (let j = 0; j < ny; j++)
+        for (let i = 0; i < nx; i++)
+          assert.equal(codes[i + nx * (j + ny * k)] === 0, inside(i, j, k), `cell ${i},${j},${k}`);
+    const buildings = readBuildingsX3d(path.join(out, 'buildings.x3d'));
+    assert.deepEqual(
+      [...buildings.heights.values()].sort((a, b) => a - b),
+      [6, 10],
+    );
+  }
+});
+
+test('--mask-buildings needs a volume and buildings from a file', () => {
+  const { code, stderr } = runTool('tools/convert.js', [
+    '--out',
+    path.join(folder, 'x'),
+    '--mask-buildings',
+  ]);
+  assert.equal(code, 1);
+  assert.match(
+    stderr,
+    /^error: --mask-buildings: give the volume \(--var\) and its buildings from a file/,
+  );
+});
