@@ -146,6 +146,7 @@ export class StreamlineLayer {
           range: variable.range,
           spacing: variable.spacing,
           boxSize: description.boxSize,
+          levels: description.levels,
           options: description.style.options,
           lineWidth: description.style.lineWidth,
           source: description.url,

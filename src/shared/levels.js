@@ -59,3 +59,12 @@ export function levelMap(centres, size = 1024) {
   for (let i = 0; i < size; i++) map[i] = heightToLayer(centres, (i / (size - 1)) * top) / n;
   return map;
 }
+
+/** Metres per unit of layer coordinate at a layer coordinate: the slope of layerToHeight there. */
+export function metresPerLayer(centres, layer) {
+  const n = centres.length;
+  if (layer <= 0.5) return 2 * centres[0];
+  if (layer >= n - 0.5) return 2 * (levelFaces(centres)[n] - centres[n - 1]);
+  const k = Math.floor(layer - 0.5);
+  return centres[k + 1] - centres[k];
+}

@@ -38,3 +38,30 @@ test('the level map samples that mapping over the box, 0 at the bottom and 1 at 
   assert.ok(Math.abs(map[300] - 3.5 / 5) < 1e-6);
   for (let i = 1; i < map.length; i++) assert.ok(map[i] > map[i - 1]);
 });
+
+test('streamlines on uneven levels: vertical speed per layer thickness, seeds at their heights', async () => {
+  const { VectorField } = await import('../../src/shared/flow/vectorField.js');
+  const { seedsFor, streamlineOptions } =
+    await import('../../src/shared/flow/streamlineOptions.js');
+  const { metresPerLayer } = await import('../../src/shared/levels.js');
+  // two layers, 1 m and 4 m thick: centres 0.5 and 3 m; a wind rising at 1 m/s
+  const levels = [0.5, 3];
+  const ones = new Float32Array(2).fill(1);
+  const field = new VectorField(
+    [1, 1, 2],
+    [2, 2, 2.5],
+    [ones, ones, ones],
+    new Uint8Array([1, 1]),
+    levels,
+  );
+  assert.equal(metresPerLayer(levels, 1), 2.5);
+  const { voxels } = field.sample([0.5, 0.5, 1]);
+  assert.deepEqual(voxels, [0.5, 0.5, 1 / 2.5]);
+  const seeds = seedsFor(
+    streamlineOptions({ seeding: 'plane', height: 3, count: 1 }),
+    [1, 1, 2],
+    [2, 2, 2.5],
+    levels,
+  );
+  assert.deepEqual(seeds, [[0.5, 0.5, 1.5]]);
+});

@@ -6,6 +6,7 @@
 import fs from 'node:fs';
 import { readPng } from './pngFile.js';
 import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
+import { layerToHeight } from '../../src/shared/levels.js';
 import { computeStreamlines } from '../../src/shared/flow/streamlines.js';
 import { lineSetX3d } from '../../src/shared/flow/streamlineGeometry.js';
 import os from 'node:os';
@@ -222,7 +223,15 @@ function writeStreamlines(dataset, output, given, log) {
   let range = given.speedRange ?? null;
   dataset.streamlines = wind.frames.map((frame, t) => {
     const image = readPng(output.path(frame));
-    const field = vectorFieldFromAtlas(image.rgba, dataset.atlas, wind.range, spacing, dimensions);
+    const levels = Array.isArray(dataset.grid.levels) ? dataset.grid.levels : null;
+    const field = vectorFieldFromAtlas(
+      image.rgba,
+      dataset.atlas,
+      wind.range,
+      spacing,
+      dimensions,
+      levels,
+    );
     let result;
     try {
       result = computeStreamlines(field, { ...given, speedRange: range ?? undefined }, frame);
@@ -232,7 +241,11 @@ function writeStreamlines(dataset, output, given, log) {
     // one colour scale for every frame: the first frame's
     range ??= result.range;
     const file = `${STREAMLINES_FOLDER}/${String(t).padStart(3, '0')}.x3d`;
-    const toFrame = (point) => point.map((value, axis) => value * spacing[axis]);
+    const toFrame = ([x, y, z]) => [
+      x * spacing[0],
+      y * spacing[1],
+      levels ? layerToHeight(levels, z) : z * spacing[2],
+    ];
     fs.writeFileSync(
       output.path(file),
       lineSetX3d(result.lines, toFrame, range, {

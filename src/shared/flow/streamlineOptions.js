@@ -1,6 +1,7 @@
 // The options of a streamline layout, shared by the converter's --streamlines flags and the
 // StreamLineFlowStyle node, with their defaults and checks, and the seeds they describe.
 import { gridSeeds, planeSeeds, randomSeeds } from './seeds.js';
+import { heightToLayer } from '../levels.js';
 
 export const STREAMLINE_DEFAULTS = Object.freeze({
   seeding: 'plane',
@@ -78,16 +79,20 @@ function withinLimit(name, value) {
     );
 }
 
-/** The seeds (voxel coordinates) of checked options on a grid of dimensions and spacing. */
-export function seedsFor(options, dimensions, spacing) {
+/**
+ * The seeds (voxel coordinates) of checked options on a grid of dimensions and spacing; with
+ * uneven levels (their centres in metres, src/shared/levels.js) heights become layer coordinates.
+ */
+export function seedsFor(options, dimensions, spacing, levels = null) {
+  const layer = (metres) => (levels ? heightToLayer(levels, metres) : metres / spacing[2]);
   switch (options.seeding) {
     case 'grid':
       return gridSeeds(dimensions, options.count);
     case 'random':
       return randomSeeds(dimensions, options.count, options.seed);
     case 'plane':
-      return planeSeeds(dimensions, options.count, options.height / spacing[2]);
+      return planeSeeds(dimensions, options.count, layer(options.height));
     default:
-      return options.points.map((point) => point.map((value, axis) => value / spacing[axis]));
+      return options.points.map(([x, y, z]) => [x / spacing[0], y / spacing[1], layer(z)]);
   }
 }

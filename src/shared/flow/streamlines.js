@@ -14,7 +14,7 @@ export function computeStreamlines(field, given = {}, source = 'the wind') {
   const started = performance.now();
   if (field.maxSpeed === 0)
     throw new Error(`${source} is zero everywhere (or missing): there are no streamlines to draw`);
-  const seeds = seedsFor(options, field.dimensions, field.spacing);
+  const seeds = seedsFor(options, field.dimensions, field.spacing, field.levels);
   // seeds on a plane keep their layer (pedestrian level stays pedestrian level); others fill space
   const placed = placeStreamlines(field, seeds, { ...options, above: options.seeding !== 'plane' });
   if (placed.lines.length === 0) {

@@ -4,6 +4,7 @@
 // + 0.5, as the renderer samples). Velocities come back in voxels per second, so that integrating
 // in voxel space respects anisotropic spacing (4 m cells, 1 m layers).
 import { decodeValue, MISSING_CODE } from '../valueEncoding.js';
+import { metresPerLayer } from '../levels.js';
 
 export class VectorField {
   /**
@@ -11,10 +12,13 @@ export class VectorField {
    * @param {number[]} spacing metres per voxel [dx, dy, dz]
    * @param {Float32Array[]} components [u, v, w] in m/s, x fastest, then y, then z
    * @param {Uint8Array} valid 1 where the voxel has a value
+   * @param {number[] | null} levels uneven layers: their centres in metres above the bottom
+   *   (src/shared/levels.js); voxel z is then the layer coordinate
    */
-  constructor(dimensions, spacing, components, valid) {
+  constructor(dimensions, spacing, components, valid, levels = null) {
     this.dimensions = dimensions;
     this.spacing = spacing;
+    this.levels = levels?.length === dimensions[2] ? levels : null;
     this.components = components;
     this.valid = valid;
     let fastest = 0;
@@ -74,9 +78,10 @@ export class VectorField {
     }
     if (weight < 0.5) return null;
     const metres = [u / weight, v / weight, w / weight];
+    const dz = this.levels ? metresPerLayer(this.levels, point[2]) : this.spacing[2];
     return {
       metres,
-      voxels: metres.map((value, axis) => value / this.spacing[axis]),
+      voxels: [metres[0] / this.spacing[0], metres[1] / this.spacing[1], metres[2] / dz],
     };
   }
 }
@@ -85,7 +90,14 @@ export class VectorField {
  * The field of an rgb8 wind atlas (the dataset contract: R, G, B each code one component over
  * `range`; 0, 0, 0 is missing) from its RGBA pixels and layout.
  */
-export function vectorFieldFromAtlas(rgba, layout, range, spacing, dimensions = null) {
+export function vectorFieldFromAtlas(
+  rgba,
+  layout,
+  range,
+  spacing,
+  dimensions = null,
+  levels = null,
+) {
   const nx = dimensions?.[0] ?? layout.tileWidth ?? layout.width / layout.slicesOverX;
   const ny = dimensions?.[1] ?? layout.tileHeight ?? layout.height / layout.slicesOverY;
   const nz = dimensions?.[2] ?? layout.numberOfSlices;
@@ -111,5 +123,5 @@ export function vectorFieldFromAtlas(rgba, layout, range, spacing, dimensions = 
         components[2][n] = table[b];
       }
   }
-  return new VectorField([nx, ny, nz], spacing, components, valid);
+  return new VectorField([nx, ny, nz], spacing, components, valid, levels);
 }
