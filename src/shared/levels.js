@@ -1,16 +1,29 @@
-// Vertical levels that are not a regular lattice (WRF eta levels, stretched PALM grids): the
-// height of each layer's centre in metres above the grid's bottom face. Layer k spans from the
-// face halfway below its centre to the face halfway above; the bottom face is at 0 and the top
-// layer is as thick above its centre as below. Shared by the converter, the nodes, the renderer
-// and the pages, so a layer is at the same height everywhere.
+// Vertical levels that are not a regular lattice (WRF eta levels, stretched PALM grids, ENVI-met's
+// telescoping layers): the height of each layer's centre in metres above the grid's bottom face.
+// The faces between the layers follow from the centres: the bottom face is at 0 and each centre
+// lies halfway between its two faces, as it does in these models (f[k+1] = 2 c[k] - f[k]); for
+// centres no such faces fit (each centre must lie between its faces), the faces are the midpoints
+// between centres and the top layer is as thick above its centre as below. Shared by the
+// converter, the nodes, the renderer and the pages, so a layer is at the same height everywhere.
 
 /** The faces of the layers (one more than the centres), bottom (0) to top, in metres. */
 export function levelFaces(centres) {
   const n = centres.length;
   const faces = new Float64Array(n + 1);
+  let fits = true;
+  for (let k = 0; k < n && fits; k++) {
+    faces[k + 1] = 2 * centres[k] - faces[k];
+    fits = faces[k + 1] > centres[k] && (k + 1 === n || faces[k + 1] < centres[k + 1]);
+  }
+  if (fits) return faces;
   for (let k = 1; k < n; k++) faces[k] = (centres[k - 1] + centres[k]) / 2;
   faces[n] = n === 1 ? 2 * centres[0] : 2 * centres[n - 1] - faces[n - 1];
   return faces;
+}
+
+/** The height of layer k's centre above a grid's bottom face, in metres, even or not. */
+export function layerCentre(grid, k) {
+  return Array.isArray(grid.levels) ? grid.levels[k] : (k + 0.5) * grid.spacing[2];
 }
 
 /** The height of a grid's box in metres: its top face. */

@@ -154,8 +154,8 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       // slices 0..6 (blue) squeezed into the bottom sixth of the box, slice 7 (red) filling the
       // rest: above the slab at mid-height the ray meets red only; evenly spaced, mostly blue
       const layered = atlas('layered', (i, j, k) => (k === 7 ? 200 : 100));
-      const c6 = 0.325;
-      const c7 = (2 + 0.5 * c6) / 1.5;
+      // faces 0, 0.05 … 0.35 and the top at 2, the box's height
+      const c7 = (0.35 + 2) / 2;
       const levels = [...Array.from({ length: 7 }, (_, k) => 0.025 + 0.05 * k), c7].join(' ');
       const front = 1 - (1 - ALPHA) ** 4;
       const uneven = await centrePixel(browser, vite.origin, { atlas: layered, box: '1', levels });

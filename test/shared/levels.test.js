@@ -11,9 +11,13 @@ import {
 // WRF-like: thin layers at the ground, thicker aloft
 const centres = [25, 80, 160, 300, 550];
 
-test('faces lie halfway between centres, the bottom at 0, the top layer symmetric', () => {
-  assert.deepEqual(Array.from(levelFaces(centres)), [0, 52.5, 120, 230, 425, 675]);
-  assert.equal(gridHeight({ levels: centres, dimensions: [1, 1, 5], spacing: [1, 1, 135] }), 675);
+test('faces: each centre halfway between its faces from the bottom at 0, else the midpoints', () => {
+  assert.deepEqual(Array.from(levelFaces(centres)), [0, 50, 110, 210, 390, 710]);
+  assert.equal(gridHeight({ levels: centres, dimensions: [1, 1, 5], spacing: [1, 1, 142] }), 710);
+  // ENVI-met's telescoping layers: 1, 1, 1.2, 1.44 m thick, exactly
+  assert.deepEqual(Array.from(levelFaces([0.5, 1.5, 2.6, 3.92])), [0, 1, 2, 3.2, 4.64]);
+  // centres no faces fit (the second face would lie above the second centre): midpoints
+  assert.deepEqual(Array.from(levelFaces([1, 1.5, 4])), [0, 1.25, 2.75, 5.25]);
   assert.equal(gridHeight({ dimensions: [1, 1, 5], spacing: [1, 1, 2] }), 10);
   assert.deepEqual(Array.from(levelFaces([3])), [0, 6]);
 });
@@ -21,9 +25,9 @@ test('faces lie halfway between centres, the bottom at 0, the top layer symmetri
 test('a height becomes the layer coordinate the ray caster samples, and back', () => {
   centres.forEach((c, k) => assert.equal(heightToLayer(centres, c), k + 0.5));
   assert.equal(heightToLayer(centres, 0), 0);
-  assert.equal(heightToLayer(centres, 675), 5);
+  assert.equal(heightToLayer(centres, 710), 5);
   assert.equal(heightToLayer(centres, 120), 2.5 - 40 / 80);
-  for (const height of [0, 10, 25, 60, 120, 299, 400, 675])
+  for (const height of [0, 10, 25, 60, 120, 299, 400, 710])
     assert.ok(Math.abs(layerToHeight(centres, heightToLayer(centres, height)) - height) < 1e-9);
   // evenly spaced levels are the identity of the regular grid
   const even = [1, 3, 5, 7];
@@ -31,9 +35,9 @@ test('a height becomes the layer coordinate the ray caster samples, and back', (
 });
 
 test('the level map samples that mapping over the box, 0 at the bottom and 1 at the top', () => {
-  const map = levelMap(centres, 676);
+  const map = levelMap(centres, 711);
   assert.equal(map[0], 0);
-  assert.equal(map[675], 1);
+  assert.equal(map[710], 1);
   assert.ok(Math.abs(map[25] - 0.5 / 5) < 1e-6);
   assert.ok(Math.abs(map[300] - 3.5 / 5) < 1e-6);
   for (let i = 1; i < map.length; i++) assert.ok(map[i] > map[i - 1]);

@@ -147,3 +147,27 @@ test(
     assert.equal(dataset.variables.wind_u.units, 'm/s');
   },
 );
+
+test(
+  'buildings from the mask of uneven layers stand as tall as the layers they fill',
+  { skip: header.skip },
+  () => {
+    const edx = writeRun('mask');
+    const out = path.join(folder, 'mask-dataset');
+    const { code, stderr } = runTool('tools/convert.js', [
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `temperature=${edx}:Air Temperature`,
+      '--buildings',
+      'mask',
+    ]);
+    assert.equal(code, 0, stderr);
+    const dataset = readDatasetJson(out);
+    // the -999 building fills layers 0..5: 1 + 1 + 1.2 + 1.44 + 1.728 + 2.0736 m
+    const top = 1 + 1 + 1.2 + 1.44 + 1.728 + 2.0736;
+    assert.ok(Math.abs(dataset.buildingsExtent[5] - top) < 0.01, `${dataset.buildingsExtent}`);
+    assert.equal(dataset.buildingsCoverMissing, true);
+  },
+);

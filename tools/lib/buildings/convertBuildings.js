@@ -15,6 +15,7 @@ import { openMaskBuildings } from './maskSource.js';
 import { isPalmStaticDriver, openPalmStaticBuildings } from './palmStaticSource.js';
 import { isStl, openStlBuildings } from './stlSource.js';
 import { footprintColumns } from './footprintColumns.js';
+import { layerCentre } from '../../../src/shared/levels.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
 
@@ -247,10 +248,9 @@ function describeSkipped(skipped) {
 /** Marks the cells of `grid` inside a footprint [outer, ...holes] between base and top (metres). */
 function markFootprint(cells, rings, base, top, grid) {
   const [nx, ny, nz] = grid.dimensions;
-  const dz = grid.spacing[2];
   footprintColumns(rings, grid, (i, j) => {
     for (let k = 0; k < nz; k++) {
-      const z = (k + 0.5) * dz;
+      const z = layerCentre(grid, k);
       if (z >= base && z < top) cells[i + nx * (j + ny * k)] = 1;
     }
   });

@@ -5,6 +5,7 @@
 // the grid's own frame (metres from its origin).
 import { readDatasetJson, readFrameCodes } from '../datasetReader.js';
 import { InputError } from '../InputError.js';
+import { levelFaces } from '../../../src/shared/levels.js';
 
 /** Column heights (in voxels) of missing voxels standing on the ground, voxel order i + nx * j. */
 export function columnHeights(codes, dimensions, channels = 1) {
@@ -202,7 +203,14 @@ export async function openMaskBuildings(folder) {
         for (let k = 0; k < heights[column]; k++) cells[column + nx * ny * k] = 1;
     },
     async *buildings() {
-      yield* blocksFromHeights(heights, nx, ny, dataset.grid.spacing);
+      // uneven layers: roofs at the layers' top faces, in metres
+      const { levels, spacing } = dataset.grid;
+      if (!Array.isArray(levels)) yield* blocksFromHeights(heights, nx, ny, spacing);
+      else {
+        const faces = levelFaces(levels);
+        const metres = Float64Array.from(heights, (layers) => faces[layers]);
+        yield* blocksFromHeights(metres, nx, ny, [spacing[0], spacing[1], 1]);
+      }
     },
   };
 }

@@ -6,6 +6,7 @@
 // buildings hide every missing voxel.
 import fs from 'node:fs';
 import { InputError } from '../InputError.js';
+import { layerCentre } from '../../../src/shared/levels.js';
 
 const BINARY_HEADER = 84;
 const BINARY_TRIANGLE = 50;
@@ -165,7 +166,7 @@ function connectedComponents(triangles, valid) {
  */
 function markInside(triangles, valid, cells, grid) {
   const [nx, ny, nz] = grid.dimensions;
-  const [dx, dy, dz] = grid.spacing;
+  const [dx, dy] = grid.spacing;
   const crossings = Array.from({ length: nx * ny }, () => []);
   for (let t = 0; t < valid.length; t++) {
     if (!valid[t]) continue;
@@ -184,12 +185,10 @@ function markInside(triangles, valid, cells, grid) {
   for (let column = 0; column < nx * ny; column++) {
     const heights = crossings[column].sort((p, q) => p - q);
     for (let n = 0; n + 1 < heights.length; n += 2)
-      for (
-        let k = Math.max(0, Math.ceil(heights[n] / dz - 0.5));
-        k < nz && (k + 0.5) * dz <= heights[n + 1];
-        k++
-      )
-        cells[column + nx * ny * k] = 1;
+      for (let k = 0; k < nz; k++) {
+        const z = layerCentre(grid, k);
+        if (z >= heights[n] && z <= heights[n + 1]) cells[column + nx * ny * k] = 1;
+      }
   }
 }
 
