@@ -74,7 +74,9 @@ export function latticeIndex(axis, value) {
  * a regular lattice, a regular lattice below whose first centre the model wrote one ghost level
  * (PALM's zu_3d = 0, 1, 3, 5 …: level 0 lies below the lowest face, underground), or irregular.
  * @param {ArrayLike<number>} values centres in file order, increasing or decreasing
- * @param {{ ghost?: boolean }} options whether a ghost level at the low end may be dropped
+ * @param {{ ghost?: boolean, lowestFace?: number }} options whether a ghost level at the low end
+ *   may be dropped; lowestFace: where the model's face axis starts (PALM's zw_3d), which tells a
+ *   ghost level on a stretched axis too
  * @returns {{ kind: 'regular' | 'irregular', start: number, count: number, spacing: number | null,
  *   low: number, ghost: number | null }} start and count: the kept file indices; low: the lowest
  *   kept centre; ghost: the dropped value, if any
@@ -99,9 +101,12 @@ export function coordinateLattice(values, options = {}) {
   // PALM writes its ghost level at the lowest face, half a cell below the first centre
   const atLowestFace =
     rest !== null && Math.abs(sorted[1] - rest / 2 - sorted[0]) <= RELATIVE_TOLERANCE * rest;
-  if (options.ghost && sorted.length >= 4 && atLowestFace) {
+  const onFace =
+    options.lowestFace !== undefined &&
+    Math.abs(sorted[0] - options.lowestFace) <= RELATIVE_TOLERANCE * (sorted[1] - sorted[0]);
+  if (options.ghost && sorted.length >= 4 && (atLowestFace || onFace)) {
     return {
-      kind: 'regular',
+      kind: rest === null ? 'irregular' : 'regular',
       start: increasing ? 1 : 0,
       count: all.length - 1,
       spacing: rest,

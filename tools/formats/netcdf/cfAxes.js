@@ -91,7 +91,10 @@ export function axisCells(nc, dimension, axis) {
   const increasing = values.length < 2 || values[values.length - 1] > values[0];
   // j must run north, k up (slice 0 at the ground)
   const flip = axis === 'z' ? increasing === down : !increasing;
-  const lattice = coordinateLattice(values, { ghost: axis === 'z' && !down });
+  const lattice = coordinateLattice(values, {
+    ghost: axis === 'z' && !down,
+    lowestFace: axis === 'z' ? lowestFace(nc, dimension) : undefined,
+  });
   const indices = Array.from({ length: lattice.count }, (_, i) =>
     flip ? lattice.start + lattice.count - 1 - i : lattice.start + i,
   );
@@ -116,9 +119,20 @@ export function axisCells(nc, dimension, axis) {
     cells.origin = fit.first - fit.spacing / 2;
   } else if (axis === 'z') {
     // irregular or pressure levels: kept as they are, bottom first; voxels are one unit tall
-    cells.levels = [...values].sort((p, q) => (down ? q - p : p - q));
+    cells.levels = [...cells.centres].sort((p, q) => (down ? q - p : p - q));
   }
   return cells;
+}
+
+/** The lowest value of the file's face axis in z beside a centre axis (zw_3d beside zu_3d). */
+function lowestFace(nc, dimension) {
+  for (const variable of nc.variables.values()) {
+    const [only] = variable.dimensions;
+    if (variable.dimensions.length !== 1 || only !== variable.name || only === dimension) continue;
+    if (!FACE_NAMES.test(only) || axisOfDimension(nc, only) !== 'z') continue;
+    return Math.min(...Array.from(nc.read(only), Number));
+  }
+  return undefined;
 }
 
 function plainCells(dimension, size) {
@@ -165,7 +179,11 @@ export function axisSampling(nc, axis, dimension, mass) {
   return { cells, lower: cells.indices, upper: cells.indices, staggered: null };
 }
 
-/** The faces below and above each cell centre, found by coordinate value; null if not halfway. */
+/**
+ * The faces on either side of each cell centre, found by coordinate value: the one face between
+ * it and each neighbour centre (mirrored at the ends), with the centre halfway between its two
+ * faces, as on an Arakawa C grid (stretched ones too); null when the dimension is no such grid.
+ */
 function faceIndices(nc, dimension, size, cells) {
   const coordinate = nc.variables.get(dimension);
   const hasCoordinate = coordinate?.dimensions.length === 1 && coordinate.type !== 'char';
@@ -176,26 +194,35 @@ function faceIndices(nc, dimension, size, cells) {
   }
   const faces = Array.from(nc.read(dimension), Number);
   const centres = cells.centres;
+  if (centres.length < 2) return null;
   const lower = [];
   const upper = [];
   for (let i = 0; i < centres.length; i++) {
-    // half the cell's width on each side: from its neighbours, or the other side at an end
-    const below = i > 0 ? (centres[i] - centres[i - 1]) / 2 : null;
-    const above = i < centres.length - 1 ? (centres[i + 1] - centres[i]) / 2 : null;
-    const halfLow = below ?? above;
-    const halfHigh = above ?? below;
-    if (halfLow === null) return null;
-    lower.push(nearestIndex(faces, centres[i] - halfLow, Math.abs(halfLow)));
-    upper.push(nearestIndex(faces, centres[i] + halfHigh, Math.abs(halfHigh)));
-    // inner cells need both faces; only an end cell may lack the one outside the file
-    const end = i === 0 || i === centres.length - 1;
-    if (end ? lower[i] < 0 && upper[i] < 0 : lower[i] < 0 || upper[i] < 0) return null;
+    const centre = centres[i];
+    const previous = i > 0 ? centres[i - 1] : 2 * centre - centres[i + 1];
+    const next = i < centres.length - 1 ? centres[i + 1] : 2 * centre - centres[i - 1];
+    lower.push(faceBetween(faces, previous, centre));
+    upper.push(faceBetween(faces, centre, next));
+    if (lower[i] === -2 || upper[i] === -2) return null;
+    if (lower[i] >= 0 && upper[i] >= 0) {
+      const [low, high] = [faces[lower[i]], faces[upper[i]]];
+      if (Math.abs(centre - (low + high) / 2) > TOLERANCE * Math.abs(high - low)) return null;
+    } else if (i > 0 && i < centres.length - 1) return null;
+    // (only an end cell may lack the face beyond the file's last one)
+    else if (lower[i] < 0 && upper[i] < 0) return null;
   }
   return { lower, upper };
 }
 
-function nearestIndex(values, target, scale) {
-  for (let n = 0; n < values.length; n++)
-    if (Math.abs(values[n] - target) <= TOLERANCE * scale) return n;
-  return -1;
+/** The index of the one face strictly between two coordinates; -1 if none, -2 if several. */
+function faceBetween(faces, a, b) {
+  const [low, high] = a < b ? [a, b] : [b, a];
+  const margin = TOLERANCE * (high - low);
+  let found = -1;
+  for (let n = 0; n < faces.length; n++) {
+    if (faces[n] <= low + margin || faces[n] >= high - margin) continue;
+    if (found >= 0) return -2;
+    found = n;
+  }
+  return found;
 }

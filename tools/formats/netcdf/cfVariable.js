@@ -131,7 +131,8 @@ function gridOfAxes(nc, variable, axes) {
   if (z?.ghost !== null && z?.ghost !== undefined) {
     notes.push(
       `${nc.file}: ${z.dimension} level ${z.ghost} ${z.units} lies at the lowest face, below ` +
-        `the first cell (the model's ghost level, below the surface); dropped, dz ${z.spacing}`,
+        "the first cell (the model's ghost level, below the surface); dropped, " +
+        (z.spacing === null ? `${z.levels.length} levels kept` : `dz ${z.spacing}`),
     );
   }
   let crs = place.crs;

@@ -252,3 +252,50 @@ test('a PALM rotation_angle is warned about, not applied', async () => {
   assert.match(theta.notes.join('\n'), /warning: .*rotation_angle 30° is not applied yet/);
   assert.deepEqual(theta.grid.origin, [1000, 2000, 4]);
 });
+
+test('a stretched PALM axis: the ghost level told by zw_3d, levels at the centres, w averaged onto them', async () => {
+  const axes = {
+    time: [0],
+    zu_3d: [0, 1, 3, 5.5, 9],
+    zw_3d: [0, 2, 4, 7, 11],
+    y: [1, 3],
+    x: [1, 3],
+  };
+  const file = path.join(folder, 'stretched.nc');
+  const metres = { units: 'meters' };
+  fs.writeFileSync(
+    file,
+    writeNetcdf3({
+      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
+      variables: [
+        coordinate('time', axes.time, { units: 'seconds' }),
+        ...['zu_3d', 'zw_3d', 'y', 'x'].map((n) => coordinate(n, axes[n], metres)),
+        ...['theta', 'q'].map((name) => ({
+          name,
+          dimensions: ['time', 'zu_3d', 'y', 'x'],
+          type: 'float',
+          data: sample(axes.time, axes.zu_3d, axes.y, axes.x),
+        })),
+        {
+          name: 'w',
+          dimensions: ['time', 'zw_3d', 'y', 'x'],
+          type: 'float',
+          data: sample(axes.time, axes.zw_3d, axes.y, axes.x),
+        },
+      ],
+    }),
+  );
+  const nc = await openNetcdf(file);
+  const theta = describeCfVariable(nc, 'theta');
+  assert.deepEqual(theta.grid.dimensions, [2, 2, 4]);
+  assert.deepEqual(theta.grid.levels, { values: [1, 3, 5.5, 9], units: 'meters' });
+  assert.match(theta.notes.join('\n'), /zu_3d level 0 meters .*dropped, 4 levels kept/);
+  const w = describeCfVariable(nc, 'w');
+  assert.deepEqual(w.grid, theta.grid);
+  const values = readCfFrame(nc, w, 0);
+  // each centre is the mean of its faces: 1 of 0 and 2, 5.5 of 4 and 7, 9 of 7 and 11
+  [1, 3, 5.5, 9].forEach((z, k) =>
+    assert.ok(Math.abs(values[4 * k] - field(0, 1, 1, z)) < 1e-6, `level ${z}: ${values[4 * k]}`),
+  );
+  nc.close();
+});
