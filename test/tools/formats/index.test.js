@@ -30,6 +30,8 @@ test('detection by magic bytes: CDF 1, 2, 5, HDF5, PNG, text; names only explain
   assert.equal(detect(Buffer.from('1.0 2.0 3.0 300.5\n'), 'dump.nc'), 'netcdf');
   assert.equal(detect(Buffer.from('1.0 2.0 3.0 300.5\n'), 'wrfout_d01'), 'eulag');
   assert.equal(detect([], 'empty.txt'), 'eulag');
+  // a dump with a stray NUL is still text, for its reader to name the line
+  assert.equal(detect(Buffer.from('1 2 3 4\n5 6 7 \0\n9 9 9 9\n'), 'dump.txt'), 'eulag');
   assert.equal(detect([0x1f, 0x8b, 0x08, 0x00], 'dump.txt.gz'), null);
 });
 

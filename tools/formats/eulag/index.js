@@ -4,10 +4,15 @@ import { eulagWorkspace, readEulagDump } from '../../lib/eulagDump.js';
 
 export const name = 'eulag';
 
-/** Text: no NUL and no control bytes but tab, line feed and carriage return (UTF-8 passes). */
+/**
+ * Text: at most a tenth of the first bytes are control bytes other than tab, line feed and
+ * carriage return (UTF-8 passes), so a dump with a stray NUL still reaches the reader, which
+ * names its line, while compressed or other binary files do not.
+ */
 export function detect(head) {
-  for (const byte of head) if (byte < 32 && byte !== 9 && byte !== 10 && byte !== 13) return null;
-  return 'text';
+  let control = 0;
+  for (const byte of head) if (byte < 32 && byte !== 9 && byte !== 10 && byte !== 13) control++;
+  return control <= head.length / 10 ? 'text' : null;
 }
 
 export async function open(files) {
