@@ -50,6 +50,15 @@ function snapshot(root) {
   return files;
 }
 
+/** Resolves once a conversion into `name` has made its partial folder (it is under way). */
+async function untilPartial(name) {
+  for (let n = 0; n < 600; n++) {
+    if (fs.readdirSync(folder).some((entry) => entry.startsWith(`.${name}.partial-`))) return;
+    await new Promise((resolve) => setTimeout(resolve, 50));
+  }
+  throw new Error(`no conversion into ${name} started within 30 s`);
+}
+
 const leftovers = () =>
   fs.readdirSync(folder).filter((name) => /\.(partial|previous)-\d+$/.test(name));
 
@@ -215,7 +224,8 @@ for (const [signal, exitCode] of [
     );
     let stderr = '';
     child.stderr.on('data', (chunk) => (stderr += chunk));
-    await new Promise((resolve) => setTimeout(resolve, 700));
+    // its handlers are set before it writes anything: signal once the partial folder is there
+    await untilPartial(path.basename(out));
     child.kill(signal);
     const code = await new Promise((resolve) => child.on('exit', (exitCode) => resolve(exitCode)));
     assert.equal(code, exitCode, `the conversion ended before the signal: ${stderr}`);
