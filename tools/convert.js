@@ -21,11 +21,18 @@ SOURCE is one of
   'slices/*/*.png'       Z-slice PNG stacks, one folder per time step (or one folder): grey g
                          stands for LO + g (HI - LO) / 255 of --range NAME=LO:HI, alpha 0 is
                          missing, image row r is voxel row j = r, the first slice at the ground
-  FILE.nc:VARIABLE       NetCDF-3 or NetCDF-4 (CF or WRF), every time step of VARIABLE
-Quote globs, so the shell leaves them to the converter.
+  FILE:VARIABLE          NetCDF-3 or NetCDF-4 (CF, WRF, PALM, DALES; told by its first bytes,
+                         any name), every time step of VARIABLE; 'GLOB:VARIABLE' takes the
+                         files of one run (WRF hourly files, PALM restart cycles) in time order
+  'run/*.EDX:NAME'       ENVI-met output (EDX header with its EDT body), NAME with or without
+                         its units ("Air Temperature")
+Quote globs, so the shell leaves them to the converter. --inspect FILE… shows what a file holds
+as Canyon reads it, and a convert command for it.
 
 Options
-  --out DIR              dataset folder to write (replaced only when all of it is written)
+  --out DIR              dataset folder: absent, empty or an earlier Canyon dataset (anything
+                         else is refused); replaced only when all of it is written, keeping
+                         the files Canyon did not write
   --var NAME=SOURCE      a variable; repeat for several
   --range NAME=LO:HI     value range coded into 1..255 (default: min/max over all frames,
                          ignoring missing values); outside values are clamped and reported
