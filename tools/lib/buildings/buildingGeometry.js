@@ -1,9 +1,11 @@
 // Building geometry as triangles: footprints extruded into walls, roofs and floors, and LoD1/LoD2
-// polygons triangulated in their own plane (earcut, holes kept). Every triangle is wound so that
+// polygons triangulated in their own plane (earcut, holes kept; large ones through largePolygon). Every triangle is wound so that
 // its normal points out of the building. Pure functions over plain arrays.
-import earcut from 'earcut';
+import { simplifyLargeRings, triangulateFlat } from './largePolygon.js';
 
 export const SEMANTICS = ['roof', 'wall', 'ground'];
+// how far a vertex of a large footprint may lie from its neighbours' line and still be dropped
+const SIMPLIFY_METRES = 0.005;
 
 /** CityGML and CityJSON semantic surface types, as the kinds of surface Canyon draws. */
 export const SURFACE_TYPES = {
@@ -80,6 +82,15 @@ export function openRing(ring) {
  *   when the triangles' area differs from the polygon's (self-intersection)
  */
 export function triangulatePolygon(rings) {
+  return runSteps(triangulatePolygonSteps(rings));
+}
+
+/**
+ * triangulatePolygon as steps: yields { flat, holes } (the 2D polygon, as earcut takes it) and
+ * goes on with the triangle indices it is sent, so that a caller may triangulate large
+ * polygons off its thread (runStepsAsync).
+ */
+export function* triangulatePolygonSteps(rings) {
   const clean = rings.map(openRing).filter((ring) => ring.length >= 3);
   if (clean.length === 0)
     return { triangles: [], normal: [0, 0, 1], degenerate: true, distorted: false };
@@ -105,7 +116,7 @@ export function triangulatePolygon(rings) {
       points.push(point);
     }
   }
-  const indices = earcut(flat, holes, 2);
+  const indices = yield { flat, holes };
   const triangles = [];
   let triangulated = 0;
   for (let n = 0; n < indices.length; n += 3) {
@@ -127,7 +138,30 @@ export function triangulatePolygon(rings) {
  * @returns {{ roof: number[][][], wall: number[][][], ground: number[][][], degenerate: boolean, distorted: boolean }}
  */
 export function extrudeFootprint(rings, base, top) {
-  const clean = rings.map(openRing).filter((ring) => ring.length >= 3);
+  return runSteps(extrudeFootprintSteps(rings, base, top));
+}
+
+/** Runs triangulation steps here, each polygon through triangulateFlat. */
+export function runSteps(steps) {
+  let step = steps.next();
+  while (!step.done) step = steps.next(triangulateFlat(step.value.flat, step.value.holes));
+  return step.value;
+}
+
+/** Runs triangulation steps, each polygon through `triangulate` (async: a worker, say). */
+export async function runStepsAsync(steps, triangulate) {
+  let step = steps.next();
+  while (!step.done) step = steps.next(await triangulate(step.value));
+  return step.value;
+}
+
+/** extrudeFootprint as steps (see triangulatePolygonSteps). */
+export function* extrudeFootprintSteps(rings, base, top) {
+  // buildings.x3d holds centimetres: detail within half of one of a line is not worth a wall
+  const clean = simplifyLargeRings(
+    rings.map(openRing).filter((ring) => ring.length >= 3),
+    SIMPLIFY_METRES,
+  );
   const result = { roof: [], wall: [], ground: [], degenerate: false, distorted: false };
   if (clean.length === 0 || !(top > base)) return { ...result, degenerate: true };
   // outline counter-clockwise, holes clockwise: the inside is then on the left of every edge
@@ -135,7 +169,9 @@ export function extrudeFootprint(rings, base, top) {
     const counterClockwise = signedArea(ring) > 0;
     return (n === 0) === counterClockwise ? ring : [...ring].reverse();
   });
-  const roof = triangulatePolygon(oriented.map((ring) => ring.map(([x, y]) => [x, y, top])));
+  const roof = yield* triangulatePolygonSteps(
+    oriented.map((ring) => ring.map(([x, y]) => [x, y, top])),
+  );
   if (roof.degenerate) return { ...result, degenerate: true };
   result.distorted = roof.distorted;
   result.roof = roof.triangles;

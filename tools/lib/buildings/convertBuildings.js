@@ -5,7 +5,8 @@
 // triangulated and written one at a time.
 import path from 'node:path';
 import { InputError } from '../InputError.js';
-import { extrudeFootprint, surfaceTriangles } from './buildingGeometry.js';
+import { extrudeFootprintSteps, runStepsAsync, surfaceTriangles } from './buildingGeometry.js';
+import { offThreadTriangulator } from './offThreadTriangulator.js';
 import { X3dBuildingsWriter } from './x3dBuildingsWriter.js';
 import { isGeographic, projector, utmZoneCrs } from './crs.js';
 import { openShapefileBuildings } from './shapefileSource.js';
@@ -64,6 +65,9 @@ export async function convertBuildings(options, target, hooks = {}) {
   let grid = target.grid;
   let sourceCrs = null;
   const started = performance.now();
+  const pause = pauser();
+  // large footprints are triangulated in a worker: signals act while it works
+  const triangulator = offThreadTriangulator();
 
   /** Fixes the frame once the first building is read (CityGML names its CRS as it goes). */
   const setUp = (first) => {
@@ -129,6 +133,7 @@ export async function convertBuildings(options, target, hooks = {}) {
   const hidden = grid?.dimensions ? new Uint8Array(grid.dimensions.reduce((a, b) => a * b)) : null;
   try {
     for await (const building of source.buildings()) {
+      await pause();
       if (!writer) setUp(building);
       let triangles;
       if (building.footprint) {
@@ -143,7 +148,10 @@ export async function convertBuildings(options, target, hooks = {}) {
         }
         triangles = { roof: [], wall: [], ground: [] };
         for (const rings of polygons) {
-          const part = extrudeFootprint(rings, z0, z0 + building.height);
+          const part = await runStepsAsync(
+            extrudeFootprintSteps(rings, z0, z0 + building.height),
+            triangulator.triangulate,
+          );
           if (part.degenerate) summary.degenerate++;
           if (part.distorted) summary.distorted++;
           // (not push(...list): a footprint of 10⁶ vertices would overflow the stack)
@@ -167,7 +175,10 @@ export async function convertBuildings(options, target, hooks = {}) {
       // extruded footprints and blocks Canyon made face outward by construction; a file's
       // surfaces are oriented as a whole (surfaceTriangles) but may hold single faces wound inward
       const outward = Boolean(building.footprint || building.oriented);
-      if (writer.add({ id: building.id, height }, triangles, { outward })) {
+      const steps = writer.adding({ id: building.id, height }, triangles, { outward });
+      let step;
+      while (!(step = steps.next()).done) await pause();
+      if (step.value) {
         summary.buildings++;
         summary.parts += building.parts ?? 0;
       }
@@ -184,6 +195,8 @@ export async function convertBuildings(options, target, hooks = {}) {
   } catch (error) {
     writer?.discard();
     throw error;
+  } finally {
+    await triangulator.close();
   }
   const seconds = (performance.now() - started) / 1000;
   log(
@@ -243,6 +256,20 @@ function describeSkipped(skipped) {
   return entries.length
     ? ` (skipped: ${entries.map(([reason, count]) => `${count} ${reason}`).join(', ')})`
     : '';
+}
+
+/**
+ * Lets the event loop run (a signal's handler above all: Ctrl-C must act within a second) when
+ * 50 ms of work have passed since it last did; an async generator of sources read from memory
+ * would otherwise never let it.
+ */
+function pauser(every = 50) {
+  let last = performance.now();
+  return async () => {
+    if (performance.now() - last < every) return;
+    await new Promise(setImmediate);
+    last = performance.now();
+  };
 }
 
 /** Marks the cells of `grid` inside a footprint [outer, ...holes] between base and top (metres). */

@@ -11,6 +11,8 @@ import { triangleNormal } from './buildingGeometry.js';
 import { collectGarbage } from '../collectGarbage.js';
 
 const MAX_VERTICES = 65000;
+// the most triangles added to a mesh at once: three vertices each, unwelded, fit one mesh
+const PIECE_TRIANGLES = Math.floor(MAX_VERTICES / 3);
 export const SURFACE_COLOURS = {
   roof: '0.72 0.34 0.26',
   wall: '0.86 0.84 0.8',
@@ -35,7 +37,8 @@ class MeshChunk {
   }
 
   vertex(point, normal) {
-    const key = `${point[0].toFixed(3)},${point[1].toFixed(3)},${point[2].toFixed(3)},${normal[0].toFixed(2)},${normal[1].toFixed(2)},${normal[2].toFixed(2)}`;
+    // millimetres and hundredths of the normal, as integers: toFixed was most of the time spent
+    const key = `${Math.round(point[0] * 1000)},${Math.round(point[1] * 1000)},${Math.round(point[2] * 1000)},${Math.round(normal[0] * 100)},${Math.round(normal[1] * 100)},${Math.round(normal[2] * 100)}`;
     let index = this.weld.get(key);
     if (index === undefined) {
       index = this.vertexCount;
@@ -99,33 +102,56 @@ export class X3dBuildingsWriter {
   /**
    * Adds one building: { id, height } and its triangles by surface kind (local coordinates);
    * `outward`: every triangle is known to face out of the building (else drawn two-sided).
+   * Returns whether it had any triangle.
    */
-  add(building, triangles, { outward = false } = {}) {
+  add(building, triangles, options) {
+    const steps = this.adding(building, triangles, options);
+    let step;
+    while (!(step = steps.next()).done);
+    return step.value;
+  }
+
+  /**
+   * The same, one mesh's worth of triangles at a time (a building of millions of triangles
+   * spans several meshes, each within 16-bit indices): yields after each, so that the caller
+   * may let signals and other work in; returns what add returns.
+   */
+  *adding(building, triangles, { outward = false } = {}) {
     let any = false;
     for (const semantic of Object.keys(SURFACE_COLOURS)) {
       const list = triangles[semantic];
       if (!list || list.length === 0) continue;
       any = true;
       const key = chunkKey(semantic, outward);
-      let chunk = this.chunks[key];
-      if (chunk && chunk.vertexCount + 3 * list.length > MAX_VERTICES) {
-        this.flush(key);
-        chunk = null;
-      }
-      chunk ??= this.chunks[key] = new MeshChunk(semantic, outward);
-      chunk.add(building, list);
-      this.triangles += list.length;
-      for (const triangle of list) {
-        for (const point of triangle) {
-          for (let axis = 0; axis < 3; axis++) {
-            if (point[axis] < this.extent[axis]) this.extent[axis] = point[axis];
-            if (point[axis] > this.extent[axis + 3]) this.extent[axis + 3] = point[axis];
-          }
+      for (let start = 0; start < list.length; start += PIECE_TRIANGLES) {
+        const piece =
+          list.length > PIECE_TRIANGLES ? list.slice(start, start + PIECE_TRIANGLES) : list;
+        let chunk = this.chunks[key];
+        if (chunk && chunk.vertexCount + 3 * piece.length > MAX_VERTICES) {
+          this.flush(key);
+          chunk = null;
         }
+        chunk ??= this.chunks[key] = new MeshChunk(semantic, outward);
+        chunk.add(building, piece);
+        this.triangles += piece.length;
+        this.grow(piece);
+        yield;
       }
     }
     if (any) this.buildings++;
     return any;
+  }
+
+  /** Widens the extent to hold the triangles. */
+  grow(triangles) {
+    for (const triangle of triangles) {
+      for (const point of triangle) {
+        for (let axis = 0; axis < 3; axis++) {
+          if (point[axis] < this.extent[axis]) this.extent[axis] = point[axis];
+          if (point[axis] > this.extent[axis + 3]) this.extent[axis + 3] = point[axis];
+        }
+      }
+    }
   }
 
   flush(key) {
