@@ -184,7 +184,11 @@ function maskRawFrames(sources, summaries, hidden, rawFile, log) {
   sources.forEach((source, s) =>
     summaries[s].forEach((summary, t) => {
       const file = rawFile(source.name, t);
-      const values = new Float32Array(fs.readFileSync(file).buffer.slice(0));
+      // (a small file's Buffer is a view into a shared pool: copy out just its bytes)
+      const bytes = fs.readFileSync(file);
+      const values = new Float32Array(
+        bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength),
+      );
       let min = Infinity;
       let max = -Infinity;
       let missing = 0;

@@ -6,7 +6,12 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { sharedData } from '../../helpers/sharedData.js';
+import {
+  ENVIMET_GRID,
+  ENVIMET_HEADER,
+  envimetValue,
+  writeEnvimetRun,
+} from '../../helpers/envimetRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { runTool } from '../../helpers/runTool.js';
 import * as envimet from '../../../tools/formats/envimet/index.js';
@@ -14,30 +19,12 @@ import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReade
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
 import { heightToLayer } from '../../../src/shared/levels.js';
 
-const header = sharedData('envimet/NewSimulationGebaeude1_AT_08.00.01 23.06.2015.EDX');
+const header = ENVIMET_HEADER;
 const folder = temporaryFolder();
-const [NX, NY, NZ, VARIABLES] = [100, 100, 30, 36];
+const { nx: NX, ny: NY, nz: NZ, variables: VARIABLES } = ENVIMET_GRID;
 const TEMPERATURE = 8; // "Air Temperature (°C)", the ninth name in the header
-
-/** Variable v at cell (i, j, k): smooth, distinct per variable; a building of -999 near (20, 30). */
-const value = (v, i, j, k) =>
-  i >= 18 && i < 24 && j >= 28 && j < 34 && k < 6 ? -999 : 20 + v + 0.01 * i - 0.02 * j + 0.1 * k;
-
-/** The EDX (copied) and an EDT written for it, in a folder of the test's. */
-function writeRun(name, { truncate = 0 } = {}) {
-  const run = path.join(folder, name);
-  fs.mkdirSync(run);
-  const edx = path.join(run, path.basename(header.file));
-  fs.copyFileSync(header.file, edx);
-  const body = new Float32Array(VARIABLES * NX * NY * NZ);
-  let n = 0;
-  for (let v = 0; v < VARIABLES; v++)
-    for (let k = 0; k < NZ; k++)
-      for (let j = 0; j < NY; j++) for (let i = 0; i < NX; i++) body[n++] = value(v, i, j, k);
-  const bytes = Buffer.from(body.buffer);
-  fs.writeFileSync(edx.replace(/\.EDX$/, '.EDT'), bytes.subarray(0, bytes.length - truncate));
-  return edx;
-}
+const value = envimetValue;
+const writeRun = (name, options) => writeEnvimetRun(path.join(folder, name), options);
 
 test(
   'the EDX header: grid, telescoping levels, variables, model time',

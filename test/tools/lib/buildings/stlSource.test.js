@@ -11,6 +11,7 @@ import { readBuildingsX3d } from '../../../helpers/x3dBuildings.js';
 import { writeEulagDump } from '../../../../tools/lib/eulagWriter.js';
 import { readDatasetJson, readFrameCodes } from '../../../../tools/lib/datasetReader.js';
 import { isStl, readStlTriangles } from '../../../../tools/lib/buildings/stlSource.js';
+import { asciiStl, binaryStl, boxTriangles } from '../../../helpers/stlWriter.js';
 
 const folder = temporaryFolder();
 const grid = { dimensions: [16, 12, 8], spacing: [2, 2, 2] };
@@ -21,40 +22,8 @@ const BOXES = [
   [18, 14, 0, 26, 22, 6],
 ];
 
-/** The 12 triangles of a box, wound outward. */
-function boxTriangles([x0, y0, z0, x1, y1, z1]) {
-  const p = (i) => [i & 1 ? x1 : x0, i & 2 ? y1 : y0, i & 4 ? z1 : z0];
-  const quads = [
-    [0, 2, 3, 1], // bottom
-    [4, 5, 7, 6], // top
-    [0, 1, 5, 4], // south
-    [2, 6, 7, 3], // north
-    [0, 4, 6, 2], // west
-    [1, 3, 7, 5], // east
-  ];
-  return quads.flatMap(([a, b, c, d]) => [
-    [p(a), p(b), p(c)],
-    [p(a), p(c), p(d)],
-  ]);
-}
-
-function writeAsciiStl(file, triangles) {
-  const facets = triangles.map(
-    (t) =>
-      `facet normal 0 0 0\n outer loop\n${t.map((v) => `  vertex ${v.join(' ')}`).join('\n')}\n endloop\nendfacet`,
-  );
-  fs.writeFileSync(file, `solid district\n${facets.join('\n')}\nendsolid district\n`);
-}
-
-function writeBinaryStl(file, triangles) {
-  const bytes = Buffer.alloc(84 + 50 * triangles.length);
-  bytes.write('binary STL written by a Canyon test', 0, 'latin1');
-  bytes.writeUInt32LE(triangles.length, 80);
-  triangles.forEach((t, n) =>
-    t.flat().forEach((value, v) => bytes.writeFloatLE(value, 84 + 50 * n + 12 + 4 * v)),
-  );
-  fs.writeFileSync(file, bytes);
-}
+const writeAsciiStl = (file, triangles) => fs.writeFileSync(file, asciiStl(triangles));
+const writeBinaryStl = (file, triangles) => fs.writeFileSync(file, binaryStl(triangles));
 
 const inside = (i, j, k) =>
   BOXES.some(
