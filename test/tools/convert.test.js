@@ -2,10 +2,8 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { spawn } from 'node:child_process';
 import { runTool } from '../helpers/runTool.js';
 import { temporaryFolder } from '../helpers/temporary.js';
-import { REPOSITORY } from '../helpers/sharedData.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
 import { readDatasetJson, readFrameCodes } from '../../tools/lib/datasetReader.js';
 import { decodeValue, quantisationError } from '../../src/shared/valueEncoding.js';
@@ -298,46 +296,6 @@ test('a failed conversion leaves an existing dataset untouched', () => {
   assert.equal(code, 1);
   assert.equal(fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'), before);
   assert.deepEqual(fs.readdirSync(path.join(out, 'temperature')), ['000.png']);
-});
-
-test('Ctrl-C leaves nothing partial and the existing dataset untouched', async () => {
-  const big = { dimensions: [250, 250, 25], spacing: [4, 4, 4] };
-  const run = path.join(folder, 'interrupt');
-  fs.mkdirSync(run);
-  const values = field(() => 0);
-  const bigValues = new Float32Array(250 * 250 * 25).fill(301.5);
-  bigValues.set(values);
-  for (let t = 0; t < 8; t++)
-    writeEulagDump(path.join(run, `T_${t}.txt`), bigValues, big, { format: 'E15.7' });
-  const out = path.join(folder, 'interrupt-dataset');
-  fs.mkdirSync(out);
-  fs.writeFileSync(path.join(out, 'dataset.json'), '{"format":"canyon-dataset","precious":true}');
-  const child = spawn(
-    process.execPath,
-    [
-      path.join(REPOSITORY, 'tools/convert.js'),
-      '--out',
-      out,
-      '--var',
-      `temperature=${run}/T_*.txt`,
-    ],
-    { stdio: 'pipe' },
-  );
-  let stderr = '';
-  child.stderr.on('data', (chunk) => (stderr += chunk));
-  await new Promise((resolve) => setTimeout(resolve, 700));
-  child.kill('SIGINT');
-  const code = await new Promise((resolve) => child.on('exit', (exitCode) => resolve(exitCode)));
-  assert.equal(code, 130, `the conversion ended before the signal: ${stderr}`);
-  assert.match(stderr, /interrupted: nothing was written/);
-  assert.equal(
-    fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'),
-    '{"format":"canyon-dataset","precious":true}',
-  );
-  assert.deepEqual(
-    fs.readdirSync(folder).filter((name) => name.includes('.partial-')),
-    [],
-  );
 });
 
 test('--streamlines writes one X3D line set per frame, in the grid frame, listed in dataset.json', () => {

@@ -197,6 +197,7 @@ test('what a dead conversion left is undone by the next run on the same folder',
 });
 
 for (const [signal, exitCode] of [
+  ['SIGINT', 130],
   ['SIGTERM', 143],
   ['SIGHUP', 129],
 ]) {
