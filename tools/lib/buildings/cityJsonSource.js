@@ -8,6 +8,7 @@ import readline from 'node:readline';
 import { InputError } from '../InputError.js';
 import { epsgFromName, horizontalCrs } from './crs.js';
 import { SURFACE_TYPES } from './buildingGeometry.js';
+import { printable } from '../printable.js';
 
 const VERSIONS = ['1.0', '1.1', '2.0'];
 
@@ -25,9 +26,22 @@ function checkHeader(file, document, line = null) {
   return {
     version,
     crs: reference ? (horizontalCrs(epsgFromName(reference)) ?? reference) : null,
-    transform: document.transform ?? null,
+    transform: checkTransform(where, document.transform),
     extent: document.metadata?.geographicalExtent ?? null,
   };
+}
+
+const isTriple = (value) =>
+  Array.isArray(value) && value.length === 3 && value.every(Number.isFinite);
+
+/** The quantisation `transform`, checked: scale and translate, three finite numbers each. */
+function checkTransform(where, transform) {
+  if (transform === undefined || transform === null) return null;
+  if (isTriple(transform.scale) && isTriple(transform.translate)) return transform;
+  throw new InputError(
+    `${where}: "transform" is ${printable(JSON.stringify(transform) ?? String(transform))}; ` +
+      'it needs "scale" and "translate", three numbers each (or no "transform" at all)',
+  );
 }
 
 /** @param {string} file a .json CityJSON file or a .jsonl CityJSON Text Sequence */
@@ -52,8 +66,8 @@ export async function openCityJsonBuildings(file) {
       skipped,
       choice: 'geometry of the LoD closest to 2 of each building and its parts',
       async *buildings() {
-        const vertices = decodeVertices(document.vertices ?? [], header.transform);
-        yield* buildingsOf(document.CityObjects ?? {}, vertices, skipped);
+        const vertices = decodeVertices(file, document.vertices ?? [], header.transform);
+        yield* buildingsOf(file, document.CityObjects ?? {}, vertices, skipped);
       },
     };
   }
@@ -82,28 +96,41 @@ export async function openCityJsonBuildings(file) {
           throw new InputError(
             `${file}:${line}: "type" is ${JSON.stringify(feature.type)}, not "CityJSONFeature"`,
           );
-        const vertices = decodeVertices(feature.vertices ?? [], header.transform);
-        yield* buildingsOf(feature.CityObjects ?? {}, vertices, skipped);
+        const where = `${file}:${line}`;
+        const vertices = decodeVertices(where, feature.vertices ?? [], header.transform);
+        yield* buildingsOf(where, feature.CityObjects ?? {}, vertices, skipped);
       }
     },
   };
 }
 
-function decodeVertices(vertices, transform) {
-  if (!transform) return vertices;
-  const [sx, sy, sz] = transform.scale;
-  const [tx, ty, tz] = transform.translate;
-  return vertices.map(([x, y, z]) => [x * sx + tx, y * sy + ty, z * sz + tz]);
+/** The vertices in metres, each checked: three finite numbers (what boundaries index). */
+function decodeVertices(where, vertices, transform) {
+  if (!Array.isArray(vertices))
+    throw new InputError(`${where}: "vertices" is not a list; expected [[x, y, z], …]`);
+  const [sx, sy, sz] = transform?.scale ?? [1, 1, 1];
+  const [tx, ty, tz] = transform?.translate ?? [0, 0, 0];
+  return vertices.map((vertex, n) => {
+    if (!isTriple(vertex))
+      throw new InputError(
+        `${where}: vertex ${n} is ${printable(JSON.stringify(vertex) ?? String(vertex), 60)}; ` +
+          'every vertex must be three numbers [x, y, z]',
+      );
+    return [vertex[0] * sx + tx, vertex[1] * sy + ty, vertex[2] * sz + tz];
+  });
 }
 
-function* buildingsOf(objects, vertices, skipped) {
+function* buildingsOf(where, objects, vertices, skipped) {
+  if (typeof objects !== 'object' || Array.isArray(objects))
+    throw new InputError(`${where}: "CityObjects" is not an object of id: CityObject`);
   for (const [id, object] of Object.entries(objects)) {
-    if (object.type !== 'Building') continue;
-    const members = [
-      object,
-      ...(object.children ?? []).map((child) => objects[child]).filter(Boolean),
-    ];
-    const geometries = members.flatMap((member) => member.geometry ?? []);
+    if (object?.type !== 'Building') continue;
+    const children = Array.isArray(object.children) ? object.children : [];
+    const members = [object, ...children.map((child) => objects[child]).filter(Boolean)];
+    // (a geometry that is not an object is no geometry: counted as such below)
+    const geometries = members
+      .flatMap((member) => (Array.isArray(member.geometry) ? member.geometry : []))
+      .filter((geometry) => geometry && typeof geometry === 'object');
     const lods = [...new Set(geometries.map((geometry) => String(geometry.lod)))];
     if (lods.length === 0) {
       skipped['buildings without geometry'] = (skipped['buildings without geometry'] ?? 0) + 1;
@@ -113,7 +140,13 @@ function* buildingsOf(objects, vertices, skipped) {
     const lod = lods.sort((a, b) => Math.abs(Number(a) - 2.2) - Math.abs(Number(b) - 2.2))[0];
     const surfaces = [];
     for (const geometry of geometries)
-      if (String(geometry.lod) === lod) surfaces.push(...surfacesOf(geometry, vertices));
+      if (String(geometry.lod) === lod)
+        for (const surface of surfacesOf(
+          geometry,
+          vertices,
+          `${where}: CityObject "${printable(id)}"`,
+        ))
+          surfaces.push(surface);
     const height = Number(object.attributes?.measuredHeight ?? object.attributes?.height);
     yield {
       id,
@@ -125,29 +158,46 @@ function* buildingsOf(objects, vertices, skipped) {
   }
 }
 
-/** Flattens any CityJSON geometry into { semantic, rings } surfaces. */
-function surfacesOf(geometry, vertices) {
+/**
+ * Flattens any CityJSON geometry into { semantic, rings } surfaces; boundaries that are not
+ * nested lists, and vertex indices that are not whole numbers below the vertex count, are
+ * errors naming the object (`where`).
+ */
+function surfacesOf(geometry, vertices, where) {
   const types = geometry.semantics?.surfaces ?? [];
   const semanticOf = (index) =>
     index === null || index === undefined ? null : (SURFACE_TYPES[types[index]?.type] ?? 'other');
+  const list = (value, what) => {
+    if (Array.isArray(value)) return value;
+    throw new InputError(
+      `${where}: a ${geometry.type} ${what} is ${printable(JSON.stringify(value) ?? String(value), 40)}, not a list; fix the geometry (cjio validate)`,
+    );
+  };
+  const vertex = (index) => {
+    if (Number.isInteger(index) && index >= 0 && index < vertices.length) return vertices[index];
+    throw new InputError(
+      `${where}: vertex index ${printable(JSON.stringify(index) ?? String(index), 40)} is not one of the ${vertices.length} vertices (0 to ${vertices.length - 1}); fix the geometry (cjio validate)`,
+    );
+  };
   const surface = (boundary, value) => ({
     semantic: semanticOf(value),
-    rings: boundary.map((ring) => ring.map((v) => vertices[v])),
+    rings: list(boundary, 'surface').map((ring) => list(ring, 'ring').map(vertex)),
   });
   const values = geometry.semantics?.values;
+  const boundaries = () => list(geometry.boundaries, '"boundaries"');
   switch (geometry.type) {
     case 'MultiSurface':
     case 'CompositeSurface':
-      return geometry.boundaries.map((boundary, s) => surface(boundary, values?.[s]));
+      return boundaries().map((boundary, s) => surface(boundary, values?.[s]));
     case 'Solid':
-      return geometry.boundaries.flatMap((shell, h) =>
-        shell.map((boundary, s) => surface(boundary, values?.[h]?.[s])),
+      return boundaries().flatMap((shell, h) =>
+        list(shell, 'shell').map((boundary, s) => surface(boundary, values?.[h]?.[s])),
       );
     case 'MultiSolid':
     case 'CompositeSolid':
-      return geometry.boundaries.flatMap((solid, d) =>
-        solid.flatMap((shell, h) =>
-          shell.map((boundary, s) => surface(boundary, values?.[d]?.[h]?.[s])),
+      return boundaries().flatMap((solid, d) =>
+        list(solid, 'solid').flatMap((shell, h) =>
+          list(shell, 'shell').map((boundary, s) => surface(boundary, values?.[d]?.[h]?.[s])),
         ),
       );
     default:

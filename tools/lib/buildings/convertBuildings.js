@@ -57,6 +57,8 @@ export async function convertBuildings(options, target, hooks = {}) {
     outside: 0,
     degenerate: 0,
     distorted: 0,
+    notFinite: 0,
+    empty: 0,
     triangles: 0,
     shapes: 0,
   };
@@ -98,13 +100,13 @@ export async function convertBuildings(options, target, hooks = {}) {
       const targetCrs =
         sourceCrs && isGeographic(sourceCrs) ? utmZoneCrs(...firstPoint(first)) : sourceCrs;
       const project = projector(sourceCrs, targetCrs);
-      const corner = source.extent
-        ? project([source.extent[0], source.extent[1]])
-        : project(firstPoint(first));
+      // a header's extent that is not numbers (a damaged .shp bounding box) is no extent
+      const extent = source.extent?.every(Number.isFinite) ? source.extent : null;
+      const corner = extent ? project([extent[0], extent[1]]) : project(firstPoint(first));
       const origin = [
         Math.floor(corner[0]),
         Math.floor(corner[1]),
-        source.extent ? Math.floor(source.extent[2]) : 0,
+        extent ? Math.floor(extent[2]) : 0,
       ];
       grid = {
         dimensions: null,
@@ -134,6 +136,11 @@ export async function convertBuildings(options, target, hooks = {}) {
   try {
     for await (const building of source.buildings()) {
       await pause();
+      // NaN or infinite coordinates (a damaged file) would place nothing, or the origin nowhere
+      if (!finiteBuilding(building)) {
+        summary.notFinite++;
+        continue;
+      }
       if (!writer) setUp(building);
       let triangles;
       if (building.footprint) {
@@ -167,6 +174,10 @@ export async function convertBuildings(options, target, hooks = {}) {
         summary.degenerate += triangles.degenerate;
         summary.distorted += triangles.distorted;
       }
+      if (!['roof', 'wall', 'ground'].some((semantic) => triangles[semantic].length > 0)) {
+        summary.empty++;
+        continue;
+      }
       if (extent && !overlaps(triangles, extent)) {
         summary.outside++;
         continue;
@@ -183,14 +194,7 @@ export async function convertBuildings(options, target, hooks = {}) {
         summary.parts += building.parts ?? 0;
       }
     }
-    if (!writer)
-      throw new InputError(
-        `${options.buildings}: no buildings to convert${describeSkipped(source.skipped)}`,
-      );
-    if (summary.buildings === 0)
-      throw new InputError(
-        `${options.buildings}: none of the buildings lies on the grid (${summary.outside} outside it); check the CRS and --origin`,
-      );
+    if (summary.buildings === 0) throw noBuildings(options.buildings, summary, source.skipped);
     Object.assign(summary, writer.finish());
   } catch (error) {
     writer?.discard();
@@ -210,6 +214,10 @@ export async function convertBuildings(options, target, hooks = {}) {
     );
   if (summary.degenerate)
     warn(`warning: buildings: ${summary.degenerate} degenerate polygon(s) (no area) left out`);
+  if (summary.notFinite)
+    warn(
+      `warning: buildings: ${summary.notFinite} building(s) with coordinates that are not finite numbers left out`,
+    );
   if (summary.distorted)
     warn(
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
@@ -217,6 +225,40 @@ export async function convertBuildings(options, target, hooks = {}) {
   // sources of their own cells (mask blocks) mark them too
   if (hidden) source.markHidden?.(hidden, grid);
   return { grid, summary: { ...summary, seconds, crs: sourceCrs, hidden } };
+}
+
+/** Why no building was written: each reason counted, with what to check. */
+function noBuildings(file, summary, skipped) {
+  const reasons = [
+    [summary.outside, 'lie outside the grid (check the CRS and --origin)'],
+    [summary.notFinite, 'have coordinates that are not finite numbers (a damaged file?)'],
+    [summary.empty, 'are degenerate: no polygon with an area'],
+  ].filter(([count]) => count > 0);
+  if (reasons.length === 0)
+    return new InputError(`${file}: no buildings to convert${describeSkipped(skipped)}`);
+  if (summary.outside > 0 && reasons.length === 1)
+    return new InputError(
+      `${file}: none of the buildings lies on the grid (${summary.outside} outside it); check the CRS and --origin`,
+    );
+  return new InputError(
+    `${file}: no building to convert: ${reasons.map(([count, why]) => `${count} ${why}`).join('; ')}${describeSkipped(skipped)}`,
+  );
+}
+
+/** Whether every coordinate of a building's footprint or surfaces is a finite number. */
+function finiteBuilding(building) {
+  const rings = building.footprint
+    ? building.footprint.polygons.flat()
+    : building.surfaces.flatMap((surface) => surface.rings);
+  for (const ring of rings)
+    for (const point of ring)
+      if (!(
+        Number.isFinite(point[0]) &&
+        Number.isFinite(point[1]) &&
+        (point[2] ?? 0) - (point[2] ?? 0) === 0
+      ))
+        return false;
+  return Number.isFinite(building.footprint?.base ?? 0);
 }
 
 function firstPoint(building) {

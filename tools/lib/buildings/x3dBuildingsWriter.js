@@ -62,7 +62,22 @@ class MeshChunk {
   }
 }
 
-const escapeAttribute = (text) => String(text).replace(/[<&']/g, (c) => `&#${c.charCodeAt(0)};`);
+/**
+ * Text XML 1.0 can hold: C0 controls (not allowed even as references) become their control
+ * pictures (U+0001 as ␁, visible and harmless), noncharacters and lone surrogates U+FFFD.
+ */
+const xmlText = (text) =>
+  String(text)
+    // eslint-disable-next-line no-control-regex -- replacing control characters is the point
+    .replace(/[\x00-\x1f\x7f]/g, (c) =>
+      String.fromCharCode(0x2400 + (c === '\x7f' ? 0x21 : c.charCodeAt(0))),
+    )
+    .replace(
+      /[\ufffe\uffff]|[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/g,
+      '\ufffd',
+    );
+
+const escapeAttribute = (text) => xmlText(text).replace(/[<&']/g, (c) => `&#${c.charCodeAt(0)};`);
 
 const number = (value, digits) => {
   const text = value.toFixed(digits);
@@ -159,7 +174,7 @@ export class X3dBuildingsWriter {
     if (!chunk || chunk.indices.length === 0) return;
     const { semantic } = chunk;
     const name = `${semantic}-${this.shapes++}`;
-    const ids = chunk.buildings.map((b) => `"${String(b.id).replace(/["\\]/g, '')}"`).join(' ');
+    const ids = chunk.buildings.map((b) => `"${xmlText(b.id).replace(/["\\]/g, '')}"`).join(' ');
     this.write(
       `<Shape DEF='${name}'>\n` +
         `<MetadataSet name='canyon:buildings' containerField='metadata'>` +
