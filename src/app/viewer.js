@@ -12,6 +12,7 @@ import { drawLegend } from './legend.js';
 import { viridis } from '../shared/colorMap.js';
 import { queryToState, stateToQuery } from './urlState.js';
 import { datasetSceneMarkup, gridSize } from '../shared/sceneMarkup.js';
+import { gridHeight } from '../shared/levels.js';
 import { overviewViewpoint, geographicToWorld } from '../shared/viewpoint.js';
 import { defaultPoints, parsePreset, presetJson } from '../shared/transferPoints.js';
 import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
@@ -38,6 +39,15 @@ function banner(message, kind = 'error', key = null) {
 
 function status(text) {
   byId('status').textContent = text;
+}
+
+/** "250 × 250 × 25 voxels of 4 × 4 × 4 m", or with uneven layers "… of 1 × 1 m, 30 layers up to 985 m". */
+function gridSummary(grid) {
+  const metres = (value) => String(Number(value.toPrecision(4)));
+  const [dx, dy, dz] = grid.spacing.map(metres);
+  const cells = `${grid.dimensions.join(' × ')} voxels`;
+  if (!Array.isArray(grid.levels)) return `${cells} of ${dx} × ${dy} × ${dz} m`;
+  return `${cells} of ${dx} × ${dy} m, ${grid.dimensions[2]} uneven layers up to ${metres(gridHeight(grid))} m`;
 }
 
 /** Says in the banner when the buildings cannot be had (x3dom's Inline would stay silent). */
@@ -352,7 +362,7 @@ async function main() {
   current.camera = state.camera;
 
   status(
-    `${dataset.grid.dimensions.join(' × ')} voxels of ${dataset.grid.spacing.join(' × ')} m, ${entry.frames.length} frames`,
+    `${gridSummary(dataset.grid)}, ${entry.frames.length} frame${entry.frames.length === 1 ? '' : 's'}`,
   );
   window.canyonViewer = { editor, time, navigation, style, volume, frames, state: current };
 }
