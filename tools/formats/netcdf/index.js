@@ -3,6 +3,7 @@
 import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
 import { orderSeries } from './series.js';
+import { derivedVariables, describeWrfVariable, isWrf, readWrfFrame } from './wrf.js';
 
 export const name = 'netcdf';
 export const misnamed = /\.(nc|nc3|nc4|cdf|netcdf|h5|hdf5)$/i;
@@ -34,6 +35,7 @@ export function summary(files) {
 
 /** The variables a --var may name: numbers on two or more dimensions. */
 export function variables(files) {
+  const derived = isWrf(files[0]) ? derivedVariables(files[0]) : [];
   return (
     [...files[0].variables.values()]
       // (text: NetCDF-3 char, HDF5 fixed-length strings such as WRF's Times)
@@ -46,11 +48,17 @@ export function variables(files) {
         shape: variable.shape,
         units: variable.attributes.units ?? null,
       }))
+      // and WRF's derived ones (theta, tk, pressure)
+      .concat(derived)
   );
 }
 
 export function metadata(files, variable, options) {
-  const series = orderSeries(files.map((nc) => describeCfVariable(nc, variable, options)));
+  // WRF output is read its own way (wrf.js), its files together (its levels are their mean)
+  const { parts, notes } = isWrf(files[0])
+    ? describeWrfVariable(files, variable, options)
+    : { parts: files.map((nc) => describeCfVariable(nc, variable, options)), notes: [] };
+  const series = orderSeries(parts);
   const [first] = series.parts;
   const last = series.parts.at(-1);
   return {
@@ -66,7 +74,7 @@ export function metadata(files, variable, options) {
     grid: first.grid,
     times: series.times,
     startTime: series.startTime,
-    notes: [...new Set(series.parts.flatMap((part) => part.notes))],
+    notes: [...new Set([...series.parts.flatMap((part) => part.notes), ...notes])],
     description: first,
   };
 }
@@ -81,7 +89,9 @@ export async function readFrame(frame) {
     nc = await openNetcdf(description.file);
     openFiles.set(description.file, nc);
   }
-  const values = readCfFrame(nc, description, t);
+  const values = description.wrf
+    ? readWrfFrame(nc, description, t)
+    : readCfFrame(nc, description, t);
   let min = Infinity;
   let max = -Infinity;
   let missing = 0;
