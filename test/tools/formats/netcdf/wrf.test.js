@@ -15,11 +15,16 @@ import { followTerrain } from '../../../../tools/formats/netcdf/wrfLevels.js';
 import { wrfProjection } from '../../../../tools/formats/netcdf/wrfProjection.js';
 import { isGeographic, projector } from '../../../../tools/lib/buildings/crs.js';
 import { levelFaces } from '../../../../src/shared/levels.js';
+import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
 import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { runTool } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
 
 const folder = temporaryFolder();
+const WGS84 =
+  'GEOGCS["GCS_WGS_1984",DATUM["D_WGS_1984",SPHEROID["WGS_1984",6378137,298.257223563]],' +
+  'PRIMEM["Greenwich",0],UNIT["Degree",0.017453292519943295]]';
 const FILES = ['wrf/wrf_d01_allvars_cropped.nc', 'netcdf/ci_test_file.nc'].map(sharedData);
 
 /** A variable's time step t as plain numbers, straight from the file. */
@@ -346,3 +351,49 @@ test('without WRF attributes a variable T is left as the file gives it', async (
   assert.ok(Math.abs(values[5] - 0.5) < 1e-6);
   nc.close();
 });
+
+test(
+  'WRF: buildings in WGS 84 degrees land on the cells whose XLONG/XLAT they share',
+  { skip: ci.skip },
+  async () => {
+    const nc = await openNetcdf(ci.file);
+    const [lon, lat] = [raw(nc, 'XLONG'), raw(nc, 'XLAT')];
+    nc.close();
+    // one footprint between the centres of cells (10, 12) and (11, 13), clockwise
+    const at = (i, j) => [lon[i + 48 * j], lat[i + 48 * j]];
+    const base = path.join(folder, 'footprint');
+    writePolygonShapefile(
+      base,
+      [
+        {
+          rings: [[at(10, 12), at(10, 13), at(11, 13), at(11, 12), at(10, 12)]],
+          properties: { height: 30 },
+        },
+      ],
+      [{ name: 'height', type: 'N', length: 8, decimals: 1 }],
+      WGS84,
+    );
+    const out = path.join(folder, 'wrf-buildings');
+    const { code, stderr } = runTool('tools/convert.js', [
+      '--out',
+      out,
+      '--var',
+      `theta=${ci.file}:T`,
+      '--buildings',
+      `${base}.shp`,
+    ]);
+    assert.equal(code, 0, stderr);
+    const dataset = JSON.parse(fs.readFileSync(path.join(out, 'dataset.json'), 'utf8'));
+    assert.match(dataset.grid.crs, /^\+proj=merc /);
+    const [x0, y0, z0, x1, y1, z1] = dataset.buildingsExtent;
+    const dx = 10000;
+    for (const [value, expected] of [
+      [x0, 10.5 * dx],
+      [y0, 12.5 * dx],
+      [x1, 11.5 * dx],
+      [y1, 13.5 * dx],
+    ])
+      assert.ok(Math.abs(value - expected) < 0.01 * dx, `${dataset.buildingsExtent}`);
+    assert.deepEqual([z0, z1], [0, 30]);
+  },
+);
