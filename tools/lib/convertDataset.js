@@ -579,8 +579,16 @@ function reconcileGrids(sources, summaries, options, log) {
     crs: options.crs ?? known?.grid.crs ?? null,
   };
   if (known?.grid.levels && !options.spacing) grid.levels = known.grid.levels;
+  // uneven layers at their heights (the box as tall as nz mean thicknesses), or levels for reference
+  const metres = (value) => Math.round(value * 1000) / 1000;
+  const layers = Array.isArray(grid.levels)
+    ? `; ${grid.levels.length} uneven layers, centres ${grid.levels[0]} … ${grid.levels.at(-1)} m, ` +
+      `top ${metres(spacing[2] * grid.dimensions[2])} m`
+    : grid.levels
+      ? `; levels in ${grid.levels.units || 'no units'} (for reference), drawn evenly spaced`
+      : '';
   log(
-    `grid: ${grid.dimensions.join('×')} cells of ${spacing.join('×')}, origin ${origin.join(',')}${grid.crs ? ` in ${grid.crs}` : ''}`,
+    `grid: ${grid.dimensions.join('×')} cells of ${spacing.map(metres).join('×')}, origin ${origin.map(metres).join(',')}${grid.crs ? ` in ${grid.crs}` : ''}${layers}`,
   );
   return grid;
 }
