@@ -6,9 +6,13 @@ import { codeHistogram } from './histogram.js';
 import { imagePixels } from '../render/imagePixels.js';
 
 export class Frames {
-  /** @param {string[]} urls absolute frame URLs; onProgress(loaded, total, failedUrl | null) */
-  constructor(urls, onProgress) {
+  /**
+   * @param {string[]} urls absolute frame URLs; onProgress(loaded, total, failedUrl | null)
+   * @param {{ width: number, height: number } | null} size the atlas size dataset.json promises
+   */
+  constructor(urls, onProgress, size = null) {
     this.urls = urls;
+    this.size = size;
     this.onProgress = onProgress;
     this.arrivals = new Map();
     this.histograms = new Map();
@@ -63,7 +67,15 @@ export class Frames {
     if (!this.histograms.has(url)) {
       this.histograms.set(
         url,
-        this.fetchBlob(url).then(async (blob) => codeHistogram((await imagePixels(blob)).data)),
+        this.fetchBlob(url).then(async (blob) => {
+          const image = await imagePixels(blob);
+          const { width, height } = this.size ?? image;
+          if (image.width !== width || image.height !== height)
+            throw new Error(
+              `the frame ${url} is ${image.width}×${image.height} pixels, but dataset.json's atlas says ${width}×${height}; convert the dataset again`,
+            );
+          return codeHistogram(image.data);
+        }),
       );
     }
     return this.histograms.get(url);

@@ -22,7 +22,7 @@ function showError(message) {
 }
 
 /** The RGBA pixels of a frame's atlas, decoded once and kept. */
-async function atlasPixels(path) {
+async function atlasPixels(path, atlas) {
   if (!images.has(path)) {
     images.set(
       path,
@@ -35,6 +35,10 @@ async function atlasPixels(path) {
         } catch {
           throw new Error(`Cannot load the frame ${url}`);
         }
+        if (image.width !== atlas.width || image.height !== atlas.height)
+          throw new Error(
+            `The frame ${url} is ${image.width}×${image.height} pixels, but dataset.json's atlas says ${atlas.width}×${atlas.height}; convert the dataset again`,
+          );
         const canvas = new OffscreenCanvas(image.width, image.height);
         const context = canvas.getContext('2d', { willReadFrequently: true });
         context.drawImage(image, 0, 0);
@@ -105,7 +109,7 @@ async function main() {
     const z = origin[2] + (Array.isArray(levels) ? levels[k] : (k + 0.5) * spacing[2]);
     $('level-value').textContent = `k = ${k}, z = ${z} m`;
     $('frame-value').textContent = `t = ${dataset.times[t]} s`;
-    const pixels = await atlasPixels(variable.frames[t]);
+    const pixels = await atlasPixels(variable.frames[t], dataset.atlas);
     const component = $('component').value;
     const channel = variable.kind === 'vector' ? variable.components.indexOf(component) : 0;
     const range = variable.range;

@@ -108,6 +108,7 @@ async function main() {
   const wind = byId('wind');
   const { time, frames } = timePanel({
     frameUrls: entry.frames.map(url),
+    atlas: dataset.atlas,
     times: dataset.times ?? entry.frames.map((_, n) => n),
     startTime: dataset.startTime ?? null,
     position: state.time,

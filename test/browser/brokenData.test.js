@@ -9,6 +9,7 @@ import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
+import { writePng } from '../../tools/lib/pngFile.js';
 
 // under public/datasets (git-ignored), so that the dev server serves them from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.broken-${process.pid}`);
@@ -22,6 +23,8 @@ test(
     const variant = smallDatasetVariants(folder, 3);
     variant('frames', () => {}, { 'temperature/001.png': null, 'temperature/002.png': null });
     variant('buildings', (d) => (d.buildings = 'buildings.x3d'));
+    variant('size', () => {});
+    writePng(path.join(folder, 'size/temperature/000.png'), new Uint8Array(16), 4, 4, 1);
     const vite = await startVite();
     const browser = await launchBrowser();
     const open = async (name) => {
@@ -74,6 +77,20 @@ test(
           /Cannot load the buildings .*buildings\.x3d \(HTTP 404\); the volume is shown without them/,
         );
         assert.deepEqual(errors, []);
+        await page.close();
+      });
+
+      await t.test('a frame of another size than the atlas says is named', async () => {
+        const { page } = await open('size');
+        await page.waitForFunction(
+          () => document.getElementById('banner').textContent.includes('pixels, but dataset.json'),
+          { timeout: 60000 },
+        );
+        const lines = await bannerLines(page);
+        assert.match(
+          lines.join('\n'),
+          /temperature\/000\.png is 4×4 pixels, but dataset\.json's atlas says \d+×\d+/,
+        );
         await page.close();
       });
     } finally {

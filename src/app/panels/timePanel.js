@@ -7,13 +7,14 @@ import { banner } from './banner.js';
 const byId = (id) => document.getElementById(id);
 
 /**
- * @param {object} options frameUrls, times, startTime, position (from the address), volume (the
- *   VolumeData node), wind (its node, or null), editor (for the histogram), onChange(position,
- *   playing)
+ * @param {object} options frameUrls, atlas (dataset.json's: the size each frame must have),
+ *   times, startTime, position (from the address), volume (the VolumeData node), wind (its
+ *   node, or null), editor (for the histogram), onChange(position, playing)
  * @returns {{ time: TimeControls, frames: Frames }}
  */
 export function timePanel({
   frameUrls,
+  atlas,
   times,
   startTime,
   position,
@@ -24,18 +25,22 @@ export function timePanel({
 }) {
   volume.setFrames(frameUrls);
   let firstFailure = null;
-  const frames = new Frames(frameUrls, (loaded, total, failure) => {
-    if (failure) {
-      firstFailure ??= failure;
-      banner(
-        `${frames.failed.length} of ${total} frames failed: first ${firstFailure}`,
-        'error',
-        'frames',
-      );
-    }
-    byId('frames-progress').textContent =
-      loaded < total ? `frames ${loaded}/${total}` : `${total} frames loaded`;
-  });
+  const frames = new Frames(
+    frameUrls,
+    (loaded, total, failure) => {
+      if (failure) {
+        firstFailure ??= failure;
+        banner(
+          `${frames.failed.length} of ${total} frames failed: first ${firstFailure}`,
+          'error',
+          'frames',
+        );
+      }
+      byId('frames-progress').textContent =
+        loaded < total ? `frames ${loaded}/${total}` : `${total} frames loaded`;
+    },
+    atlas,
+  );
   frames.prefetch();
   let histogramFrame = -1;
   const show = (at) => {
@@ -46,7 +51,12 @@ export function timePanel({
     histogramFrame = index;
     frames.histogram(index).then(
       (counts) => editor.setHistogram(counts),
-      () => editor.setHistogram(null),
+      (error) => {
+        editor.setHistogram(null);
+        // a frame that loaded but does not fit the atlas is said; one that failed is already
+        if (/pixels, but dataset\.json/.test(error.message))
+          banner(error.message, 'error', 'frame-size');
+      },
     );
   };
   const time = new TimeControls(byId('time'), {
