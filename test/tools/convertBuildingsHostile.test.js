@@ -173,3 +173,36 @@ test('footprints that are NaN or have no area are said to be so', () => {
   );
   assert.doesNotMatch(result.stderr, /lies on the grid/);
 });
+
+test('a CityJSON file with a UTF-8 byte order mark converts', () => {
+  const file = cityJson();
+  fs.writeFileSync(file, `\ufeff${fs.readFileSync(file, 'utf8')}`);
+  const result = convert(file);
+  assert.equal(result.code, 0, result.stderr);
+});
+
+test('broken JSON is quoted on one line, a .dbf shorter than its .shp is named', () => {
+  const file = path.join(folder, 'broken.json');
+  fs.writeFileSync(file, '{"type": "CityJSON",\n\t\t"version": "1.1", "vertices": [\n\tJ3]}');
+  const broken = convert(file);
+  assertRefused(broken, /broken\.json: not valid JSON \(.*\\x0a/);
+  assert.equal(broken.stderr.trimEnd().split('\n').length, 1);
+  const base = path.join(folder, 'short');
+  const square = (x) => [
+    [x, 0],
+    [x + 5, 0],
+    [x + 5, 5],
+    [x, 5],
+  ];
+  writePolygonShapefile(
+    base,
+    [1, 2, 3].map((n) => ({ rings: [square(10 * n)], properties: { id: n, height: 9 } })),
+    [
+      { name: 'id', type: 'N', length: 4 },
+      { name: 'height', type: 'N', length: 4 },
+    ],
+  );
+  const dbf = fs.readFileSync(`${base}.dbf`);
+  fs.writeFileSync(`${base}.dbf`, dbf.subarray(0, dbf.length - 10));
+  assertRefused(convert(`${base}.shp`), /short\.dbf: record 3 has no attributes/);
+});

@@ -96,7 +96,8 @@ export function* triangulatePolygonSteps(rings) {
     return { triangles: [], normal: [0, 0, 1], degenerate: true, distorted: false };
   const newell = newellNormal(clean[0]);
   const area = length(newell) / 2;
-  if (!(area > 1e-6))
+  // (an infinite area: coordinates so large, 1e308 say, that their products overflow)
+  if (!(area > 1e-6 && area < Infinity))
     return { triangles: [], normal: [0, 0, 1], degenerate: true, distorted: false };
   const normal = newell.map((value) => value / (2 * area));
   // project onto the plane of the two axes other than the normal's dominant one

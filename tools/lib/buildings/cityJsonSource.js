@@ -51,9 +51,11 @@ export async function openCityJsonBuildings(file) {
   const skipped = {};
   const parse = (text, where) => {
     try {
-      return JSON.parse(text);
+      // a UTF-8 byte order mark (Windows editors write one) is no JSON, but welcome
+      return JSON.parse(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text);
     } catch (error) {
-      throw new InputError(`${where}: not valid JSON (${error.message})`);
+      // (the parser quotes the text around the fault: tabs and newlines escaped, on one line)
+      throw new InputError(`${where}: not valid JSON (${printable(error.message, 160)})`);
     }
   };
   if (!sequence) {

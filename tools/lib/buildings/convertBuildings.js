@@ -148,7 +148,12 @@ export async function convertBuildings(options, target, hooks = {}) {
         const polygons = building.footprint.polygons.map((rings) =>
           rings.map((ring) => ring.map((point) => transform([point[0], point[1], base]))),
         );
-        const z0 = polygons[0][0][0][2];
+        // (a record may hold parts without points: no height to stand on, nothing to draw)
+        const z0 = polygons.flat(2)[0]?.[2];
+        if (z0 === undefined) {
+          summary.empty++;
+          continue;
+        }
         if (hidden) {
           for (const rings of polygons)
             markFootprint(hidden, rings, z0, z0 + building.height, grid);

@@ -148,6 +148,10 @@ export async function openShapefileBuildings(file, options = {}) {
         }
         if (next.done) return;
         const { geometry, properties } = next.value;
+        if (!properties)
+          throw new InputError(
+            `${dbf}: record ${record} has no attributes: the .dbf holds fewer records than the .shp (truncated?); restore the .dbf`,
+          );
         if (!geometry) {
           skip('null shapes');
           continue;
