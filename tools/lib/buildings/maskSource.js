@@ -4,6 +4,7 @@
 // changes, merged along runs, so the mesh is compact (not one box per voxel). Coordinates are in
 // the grid's own frame (metres from its origin).
 import { readDatasetJson, readFrameCodes } from '../datasetReader.js';
+import { Worker } from 'node:worker_threads';
 import { InputError } from '../InputError.js';
 import { levelFaces } from '../../../src/shared/levels.js';
 
@@ -171,8 +172,11 @@ export function blocksFromHeights(heights, nx, ny, spacing) {
   return blocks.map(({ id, height, surfaces }) => ({ id, height, surfaces, oriented: true }));
 }
 
-/** The mask source for `--buildings mask` on a dataset folder. */
-export async function openMaskBuildings(folder) {
+/**
+ * What the mask source is made of, read and computed from a dataset folder: the first
+ * variable's frame 0, its column heights and the blocks (run in a worker by openMaskBuildings).
+ */
+export function maskBlocks(folder) {
   const dataset = readDatasetJson(folder);
   const [name, variable] = Object.entries(dataset.variables ?? {})[0] ?? [];
   if (!name)
@@ -186,13 +190,33 @@ export async function openMaskBuildings(folder) {
     variable.kind === 'vector' ? 3 : 1,
   );
   const [nx, ny] = dataset.grid.dimensions;
+  // uneven layers: roofs at the layers' top faces, in metres
+  const { levels, spacing } = dataset.grid;
+  const faces = Array.isArray(levels) ? levelFaces(levels) : null;
+  const blocks = faces
+    ? blocksFromHeights(
+        Float64Array.from(heights, (layers) => faces[layers]),
+        nx,
+        ny,
+        [spacing[0], spacing[1], 1],
+      )
+    : blocksFromHeights(heights, nx, ny, spacing);
+  return { name, crs: dataset.grid.crs, nx, ny, heights, floating, blocks };
+}
+
+/**
+ * The mask source for `--buildings mask` on a dataset folder. The frame is decoded and the
+ * blocks made in a worker thread, so that Ctrl-C and SIGTERM act meanwhile on a large grid.
+ */
+export async function openMaskBuildings(folder) {
+  const { name, crs, nx, ny, heights, floating, blocks } = await inWorker(folder);
   const skipped =
     floating > 0
       ? { [`missing voxels not standing on the ground (not taken as buildings)`]: floating }
       : {};
   return {
     format: `mask of ${name}`,
-    crs: dataset.grid.crs,
+    crs,
     gridFrame: true,
     extent: null,
     skipped,
@@ -203,14 +227,20 @@ export async function openMaskBuildings(folder) {
         for (let k = 0; k < heights[column]; k++) cells[column + nx * ny * k] = 1;
     },
     async *buildings() {
-      // uneven layers: roofs at the layers' top faces, in metres
-      const { levels, spacing } = dataset.grid;
-      if (!Array.isArray(levels)) yield* blocksFromHeights(heights, nx, ny, spacing);
-      else {
-        const faces = levelFaces(levels);
-        const metres = Float64Array.from(heights, (layers) => faces[layers]);
-        yield* blocksFromHeights(metres, nx, ny, [spacing[0], spacing[1], 1]);
-      }
+      yield* blocks;
     },
   };
+}
+
+function inWorker(folder) {
+  return new Promise((resolve, reject) => {
+    const worker = new Worker(new URL('./maskWorker.js', import.meta.url), { workerData: folder });
+    worker.once('message', ({ result, error }) => {
+      worker.terminate();
+      if (!error) resolve(result);
+      else if (error.name === 'InputError') reject(new InputError(error.message));
+      else reject(Object.assign(new Error(error.message), { stack: error.stack }));
+    });
+    worker.once('error', reject);
+  });
 }
