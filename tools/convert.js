@@ -39,7 +39,9 @@ Options
   --wind U,V[,W]         these variables form the wind vector "wind" (rgb8, symmetric range)
   --units NAME=UNITS     units of a variable (NetCDF files carry their own)
   --missing VALUE        value marking missing points (default -1e34); anything <= -1e30,
-                         NaN or a CF _FillValue / missing_value is missing as well
+                         NaN or a CF _FillValue / missing_value is missing as well; so
+                         are values that are not finite (Inf, 1E+999, or beyond float32's
+                         ±3.4e38), which are counted in a warning per frame
   --dt SECONDS           time between frames (default 30, or the NetCDF time axis)
   --crs EPSG:CODE        coordinate reference system of the grid
   --origin X,Y,Z         south-west-bottom corner of cell (0,0,0) (default: from the source)
@@ -65,11 +67,13 @@ Streamlines (one X3D line set per frame of the wind, coloured by speed, into str
 with the volume, or alone for the wind already in --out)
   --streamlines          write them
   --seeding KIND         plane (default: a horizontal plane, see --seed-height), grid or random
-  --seed-count N         about how many seeds (default 400)
+  --seed-count N         about how many seeds (default 400, at most 100000)
   --seed-height M        height of the seeding plane in metres (default 2, pedestrian level)
-  --separation V         least distance between lines in voxels (default 6; Jobard–Lefer)
-  --step V               integration step in voxels (default 0.5, RK4)
-  --max-length V         longest line each way in voxels (default 600)
+  --separation V         least distance between lines in voxels (default 6; Jobard–Lefer;
+                         0.1 to 1000)
+  --step V               integration step in voxels (default 0.5, RK4; 0.01 to 10)
+  --max-length V         longest line each way in voxels (default 600, at most 100000, and
+                         at most 100000 steps: --max-length / --step)
   --direction D          forward, backward or both (default both)
 
   --threads N            worker threads (default: one per core)
