@@ -104,10 +104,13 @@ export function describeWrfVariable(files, name, options = {}) {
     notes.push(
       `${source.file}: ${name} derived from ${derived.inputs.join(', ')}: ${derived.longName}`,
     );
-  const place = wrfPlace(source, first.grid.dimensions);
-  notes.push(...place.notes);
+  // each file placed on its own (the series refuses files of different domains), the levels
+  // the mean of them all
+  const places = files.map((nc) => wrfPlace(nc, first.grid.dimensions));
+  notes.push(...places[0].notes);
   const vertical = verticalOf(files, source, first, notes);
-  for (const part of parts) {
+  parts.forEach((part, n) => {
+    const place = places[n];
     const grid = { ...part.grid, spacing: [...part.grid.spacing], origin: [...part.grid.origin] };
     if (place.crs) {
       grid.crs = place.crs;
@@ -121,7 +124,7 @@ export function describeWrfVariable(files, name, options = {}) {
     } else if (vertical?.eta && !grid.levels) grid.levels = vertical.eta;
     part.grid = grid;
     for (const input of part.wrf.inputs ?? []) input.grid = grid;
-  }
+  });
   return { parts, notes };
 }
 

@@ -237,7 +237,7 @@ test('followTerrain: linear in height, the lowest and top layers held, above the
 });
 
 /** A small WRF-like NetCDF-3 file: T on 3 eta levels, XLAT/XLONG from a projection, no PH/PHB. */
-function syntheticWrf(name, attributes, definition) {
+function syntheticWrf(name, attributes, definition, { time, faces, terrain } = {}) {
   const [nx, ny, nz, dx] = [4, 3, 3, 12000];
   const inverse = proj4(definition).inverse;
   const lon = [];
@@ -258,10 +258,41 @@ function syntheticWrf(name, attributes, definition) {
         : key === 'MAP_PROJ'
           ? { type: 'int', values: [value] }
           : float(value);
+  // optionally its time, and its full levels' heights above the ground (the same in every
+  // column) over a terrain of one height per column, as PH + PHB
+  const extra = [];
+  if (time)
+    extra.push({
+      name: 'Times',
+      dimensions: ['Time', 'DateStrLen'],
+      type: 'char',
+      data: Array.from(time),
+    });
+  if (faces) {
+    const grid = ['Time', 'bottom_top_stag', 'south_north', 'west_east'];
+    const phb = faces.flatMap((face) => terrain.map((ground) => 9.81 * (ground + face)));
+    extra.push(
+      { name: 'PH', dimensions: grid, type: 'float', data: phb.map(() => 0) },
+      { name: 'PHB', dimensions: grid, type: 'double', data: phb },
+      {
+        name: 'HGT',
+        dimensions: ['Time', 'south_north', 'west_east'],
+        type: 'float',
+        data: terrain,
+      },
+    );
+  }
   fs.writeFileSync(
     file,
     writeNetcdf3({
-      dimensions: { Time: 1, bottom_top: nz, south_north: ny, west_east: nx },
+      dimensions: {
+        Time: 1,
+        bottom_top: nz,
+        bottom_top_stag: nz + 1,
+        south_north: ny,
+        west_east: nx,
+        DateStrLen: 19,
+      },
       record: 'Time',
       attributes: globals,
       variables: [
@@ -283,8 +314,11 @@ function syntheticWrf(name, attributes, definition) {
           dimensions: ['Time', 'bottom_top', 'south_north', 'west_east'],
           type: 'float',
           attributes: { units: 'K', description: 'perturbation potential temperature (theta-t0)' },
-          data: Array.from({ length: nx * ny * nz }, (_, n) => n / 10),
+          data: Array.from({ length: nx * ny * nz }, (_, n) =>
+            faces ? Math.floor(n / (nx * ny)) : n / 10,
+          ),
         },
+        ...extra,
       ],
     }),
   );
@@ -397,3 +431,38 @@ test(
     assert.deepEqual([z0, z1], [0, 30]);
   },
 );
+
+test('WRF hourly files: one set of levels, the mean of all files, and each file interpolated onto it', async () => {
+  const lcc = `+proj=lcc +lat_1=45 +lat_2=55 +lat_0=50 +lon_0=10 ${R}`;
+  const attributes = { MAP_PROJ: 1, TRUELAT1: 45, TRUELAT2: 55, STAND_LON: 10, MOAD_CEN_LAT: 50 };
+  const terrain = [0, 100, 250, 0, 0, 30, 0, 0, 0, 0, 500, 0];
+  // T = 0, 1, 2 K by layer; the full levels at 0, 40, 100, 200 m above the ground at 10:00 and at
+  // 0, 60, 140, 240 m at 11:00: the mean faces 0, 50, 120, 220, the centres 25, 85, 170
+  const files = [
+    ['wrfout_d01_2018-07-19_11:00:00', '2018-07-19_11:00:00', [0, 60, 140, 240]],
+    ['wrfout_d01_2018-07-19_10:00:00', '2018-07-19_10:00:00', [0, 40, 100, 200]],
+  ].map(
+    ([name, time, faces]) => syntheticWrf(name, attributes, lcc, { time, faces, terrain }).file,
+  );
+  const opened = await netcdf.open(files);
+  const meta = netcdf.metadata(opened, 'T', {});
+  netcdf.close(opened);
+  assert.deepEqual(meta.grid.levels, [25, 85, 170]);
+  assert.ok(Math.abs(meta.grid.spacing[2] - 220 / 3) < 1e-9);
+  assert.deepEqual(meta.times, [0, 3600]);
+  assert.equal(meta.frames.length, 2);
+  // 10:00 (centres 20, 70, 150) and 11:00 (30, 100, 190), every column alike whatever its ground
+  const expected = [
+    [300 + 5 / 50, 301 + 15 / 80, 302],
+    [300, 300 + 55 / 70, 301 + 70 / 90],
+  ];
+  for (const [t, layers] of expected.entries()) {
+    const { values } = await netcdf.readFrame(meta.frames[t]);
+    for (let k = 0; k < 3; k++)
+      for (let c = 0; c < 12; c++)
+        assert.ok(
+          Math.abs(values[c + 12 * k] - layers[k]) < 1e-4,
+          `t ${t} layer ${k}: ${values[c + 12 * k]}`,
+        );
+  }
+});
