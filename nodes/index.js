@@ -5,6 +5,7 @@ import { defineImageTextureAtlas } from './ImageTextureAtlas.js';
 import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
 import { defineVolumeData } from './VolumeData.js';
 import { defineStreamLineFlowStyle } from './StreamLineFlowStyle.js';
+import { defineProjectionVolumeStyle } from './ProjectionVolumeStyle.js';
 
 export { VOLUMES } from './VolumeData.js';
 
@@ -14,6 +15,11 @@ export function registerCanyonNodes(x3dom) {
     'OpacityMapVolumeStyle',
     'VolumeRendering',
     defineOpacityMapVolumeStyle(x3dom),
+  );
+  x3dom.registerNodeType(
+    'ProjectionVolumeStyle',
+    'VolumeRendering',
+    defineProjectionVolumeStyle(x3dom),
   );
   x3dom.registerNodeType(
     'StreamLineFlowStyle',

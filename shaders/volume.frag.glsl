@@ -1,8 +1,9 @@
 // The hybrid ray caster: one ray per pixel through a VolumeData's box, entering and leaving it
 // analytically (perspective or orthographic, camera inside or out), ending at the opaque scene
-// depth (a building hit point), stepping a fixed number of voxels (the last step partial) through
-// a table classified and opacity-corrected for that step, compositing front to back with
-// premultiplied alpha and stopping early once nearly opaque. Missing voxels are a mask.
+// depth (a building hit point), stepping a fixed number of voxels (the last step partial). What a
+// ray makes of its samples is the render style's chunk (<style>: the opacity map composites a
+// classified table front to back and stops once nearly opaque; projections take the maximum …).
+// Missing voxels are a mask.
 // Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
 // into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values);
 // MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
@@ -17,7 +18,6 @@ uniform sampler2D u_atlasNext;
 uniform sampler3D u_volume;
 uniform sampler3D u_volumeNext;
 uniform float u_frameBlend;
-uniform sampler2D u_transferFunction;
 uniform sampler2D u_sceneDepth;
 uniform vec2 u_viewportSize;
 uniform mat4 u_clipToModel;
@@ -26,7 +26,6 @@ uniform vec2 u_tilePixels;
 uniform vec3 u_atlasSlices;
 uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
-uniform vec4 u_toEntry;
 uniform sampler2D u_levelMap;
 uniform float u_levelMapSize;
 
@@ -37,6 +36,8 @@ out vec4 fragColor;
 #include <sampleAtlas>
 #include <transferFunction>
 #include <composite>
+// the render style (src/render/styles): what a ray makes of its samples
+#include <style>
 
 #ifdef LEVELS
 // the slice coordinate (0..1) of a height in the box (0..1), linear between the table's entries
@@ -76,15 +77,6 @@ vec2 sampleFrame(vec3 position, vec3 voxels) {
   return value;
 }
 
-// the classified step at a point: the table's colour of the valid neighbours' mean code, or
-// nothing where fewer than half of the neighbours are valid (a missing, building voxel); without
-// branches, which cost more per sample than the table read they would save
-vec4 classifiedSample(vec3 position, vec3 voxels) {
-  vec2 value = sampleFrame(position, voxels);
-  vec4 colour = classify(u_transferFunction, value.x / max(value.y, 0.01), u_toEntry);
-  return colour * step(0.5, value.y);
-}
-
 void main() {
   vec2 screen = gl_FragCoord.xy / u_viewportSize;
   vec2 ndc = screen * 2.0 - 1.0;
@@ -112,15 +104,15 @@ void main() {
   float rest = max(lengthVoxels - steps * u_sampleDistanceVoxels, 0.0) / u_sampleDistanceVoxels;
   vec3 stepTC = span * (u_sampleDistanceVoxels / lengthVoxels);
   vec3 position = start + 0.5 * stepTC;
-  vec4 accumulated = vec4(0.0);
+  RayState state = styleBegin();
   for (int n = 0; n < MAX_STEPS; n++) {
-    if (float(n) >= steps || accumulated.a >= 0.99) break;
-    accumulated = compositeFrontToBack(accumulated, classifiedSample(position, voxels));
+    if (float(n) >= steps || styleDone(state)) break;
+    styleSample(state, sampleFrame(position, voxels));
     position += stepTC;
   }
-  if (rest > 1e-3 && accumulated.a < 0.99) {
+  if (rest > 1e-3 && !styleDone(state)) {
     vec3 last = start + (steps + 0.5 * rest) * stepTC;
-    accumulated = compositeFrontToBack(accumulated, partialStep(classifiedSample(last, voxels), rest));
+    styleSampleLast(state, sampleFrame(last, voxels), rest);
   }
-  fragColor = accumulated;
+  fragColor = styleEnd(state);
 }

@@ -9,7 +9,7 @@ import { VolumeTextures } from './volumeTextures.js';
 import { forgetX3domGl } from './contextRestore.js';
 import { StreamlineLayer } from './streamlineLayer.js';
 import { VOLUMES } from '../../nodes/index.js';
-import { codeToTableEntry } from '../shared/transferFunctions.js';
+import { RENDER_STYLES } from './styles/index.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
 
@@ -181,12 +181,14 @@ export class HybridRenderer {
     });
   }
 
-  program(name, defines, vertexName = 'fullscreenVertex') {
-    const key = `${name}|${vertexName}|${definesKey(defines)}`;
+  /** A program, built once per shader, defines and render style chunk (the `<style>` include). */
+  program(name, defines, vertexName = 'fullscreenVertex', styleChunk = null) {
+    const key = `${name}|${vertexName}|${styleChunk}|${definesKey(defines)}`;
     if (!this.programs.has(key)) {
       // a program that fails to build is remembered as failed, not rebuilt every frame
       try {
-        const fragment = assembleShader(SHADERS[name], CHUNKS, defines);
+        const chunks = styleChunk ? { ...CHUNKS, style: CHUNKS[styleChunk] } : CHUNKS;
+        const fragment = assembleShader(SHADERS[name], chunks, defines);
         const vertex = assembleShader(SHADERS[vertexName], CHUNKS);
         this.programs.set(key, compileProgram(this.gl, vertex, fragment));
       } catch (error) {
@@ -375,6 +377,17 @@ export class HybridRenderer {
     return array;
   }
 
+  /** The render style of a description; an unknown one is reported and drawn as the default. */
+  renderStyle(description) {
+    const style = RENDER_STYLES[description.kind];
+    if (style) return style;
+    showError(
+      this.x3dElem,
+      `a VolumeData's render style "${description.kind}" is not drawn by Canyon (it draws ${Object.keys(RENDER_STYLES).join(', ')}); it is shown as an opacity map`,
+    );
+    return RENDER_STYLES.opacityMap;
+  }
+
   /** The level map of a volume with uneven levels, or null (a wrong count is reported). */
   levels(description, layout) {
     const { levels } = description;
@@ -404,9 +417,9 @@ export class HybridRenderer {
         ? this.textures.atlas(description.nextUrl)
         : atlas;
     for (const url of description.prefetch) this.textures.atlas(url);
-    const transferFunction = this.textures.transferFunction(description.style);
-    if (atlas.state !== 'ready' || next.state !== 'ready' || transferFunction.state !== 'ready')
-      return;
+    const style = this.renderStyle(description.style);
+    const prepared = style.prepare(this.textures, description.style, description.sampleDistance);
+    if (atlas.state !== 'ready' || next.state !== 'ready' || !prepared) return;
     const layout = resolveLayout(description.atlas, atlas);
     if (typeof layout === 'string') throw new Error(`${description.url}: ${layout}`);
     const gl = this.gl;
@@ -438,8 +451,10 @@ export class HybridRenderer {
         TEXTURE_3D: texture3D,
         MASK_MISSING: mask,
         LEVELS: Boolean(levels),
+        ...style.defines(description.style),
       },
       'boxVertex',
+      style.chunk,
     );
     gl.useProgram(program);
     if (levels) {
@@ -459,12 +474,11 @@ export class HybridRenderer {
       this.bindTexture(0, atlas.texture, uniforms.u_atlas);
       this.bindTexture(1, next.texture, uniforms.u_atlasNext);
     }
-    const table = this.textures.classified(
-      transferFunction,
+    style.bind(
+      { gl, uniforms, bindTexture: (...args) => this.bindTexture(...args) },
+      prepared,
       description.style,
-      description.sampleDistance,
     );
-    this.bindTexture(2, table.texture, uniforms.u_transferFunction);
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
@@ -480,16 +494,6 @@ export class HybridRenderer {
     );
     gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
     gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
-    // positions in the table's entries, as texture coordinates
-    const toEntry = codeToTableEntry(...description.style.window, table.entries, table.factor);
-    const width = table.entries * table.factor;
-    gl.uniform4f(
-      uniforms.u_toEntry,
-      toEntry.scale / width,
-      toEntry.offset / width,
-      toEntry.min / width,
-      toEntry.max / width,
-    );
     // the box's back faces: each covered pixel once, camera inside or out
     gl.bindVertexArray(this.boxArray(program));
     gl.enable(gl.CULL_FACE);

@@ -8,6 +8,16 @@ import depthReconstruction from '../../shaders/chunks/depthReconstruction.glsl?r
 import sampleAtlas from '../../shaders/chunks/sampleAtlas.glsl?raw';
 import transferFunction from '../../shaders/chunks/transferFunction.glsl?raw';
 import composite from '../../shaders/chunks/composite.glsl?raw';
+import opacityMapStyle from '../../shaders/styles/opacityMap.glsl?raw';
+import projectionStyle from '../../shaders/styles/projection.glsl?raw';
 
 export const SHADERS = { fullscreenVertex, boxVertex, volumeFragment, presentFragment };
-export const CHUNKS = { rayBox, depthReconstruction, sampleAtlas, transferFunction, composite };
+export const CHUNKS = {
+  rayBox,
+  depthReconstruction,
+  sampleAtlas,
+  transferFunction,
+  composite,
+  opacityMapStyle,
+  projectionStyle,
+};

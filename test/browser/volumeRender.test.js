@@ -174,6 +174,28 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       assert.match(message, /levels must be 8 increasing heights .* not 2/);
     });
 
+    await t.test(
+      'projections: the maximum, minimum and average along the ray, stopped by geometry',
+      async () => {
+        // codes rising with height, 50 at the bottom slice to 190 at the top
+        const ramp = atlas('ramp', (i, j, k) => 50 + 20 * k);
+        const grey = (value) => [value, value, value];
+        const shot = (query) =>
+          centrePixel(browser, vite.origin, { atlas: ramp, style: 'projection', ...query });
+        near((await shot({ type: 'MAX' })).centre, grey(190), 'MAX');
+        near((await shot({ type: 'MIN' })).centre, grey(50), 'MIN');
+        // the mean of the ramp over the box, its clamped ends included
+        near((await shot({ type: 'AVERAGE' })).centre, grey(120), 'AVERAGE');
+        // the slab at mid-height ends the ray: its minimum is the value of its last sample, at
+        // the middle of the last half-voxel step above the slab (4.25 voxels up: 50 + 20 × 3.75),
+        // and the slab is hidden
+        const slab = await shot({ type: 'MIN', box: '1' });
+        near(slab.centre, grey(125), 'MIN down to the slab');
+        near(slab.edge, grey(50), 'MIN beside the slab, the whole ray');
+        near(slab.corner, [0, 0, 0], 'outside the box');
+      },
+    );
+
     await t.test('two volumes, one behind the other, composite in depth order', async () => {
       const { centre } = await centrePixel(browser, vite.origin, { atlas: constant, second: '1' });
       near(centre, [255 * (1 - (1 - ALPHA) ** 16), 0, 0], 'both paths of 8 voxels');
