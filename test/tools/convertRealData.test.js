@@ -144,11 +144,14 @@ test(
     await h5wasm.ready;
     const h5 = new h5wasm.File(wrf.file, 'r');
     const raw = (name) => h5.get(name).value;
+    // T is θ − 300 K: θ, interpolated per column onto the mean heights, stays within T + 300
     const t = raw('T');
-    assert.deepEqual(dataset.variables.theta.range, [
-      t.reduce((a, b) => Math.min(a, b)),
-      t.reduce((a, b) => Math.max(a, b)),
-    ]);
+    const [low, high] = dataset.variables.theta.range;
+    assert.ok(low >= t.reduce((a, b) => Math.min(a, b)) + 300 - 1e-3, `${low}`);
+    assert.ok(high <= t.reduce((a, b) => Math.max(a, b)) + 300 + 1e-3, `${high}`);
+    assert.ok(low > 290, `${low}: θ in K, not the perturbation`);
+    assert.equal(dataset.grid.levels.length, 14);
+    assert.match(dataset.grid.crs, /^\+proj=merc /);
     const destaggeredExtent = (name, [nt, nzs, nys, nxs], axis) => {
       const data = raw(name);
       let extent = 0;
@@ -169,10 +172,9 @@ test(
       destaggeredExtent('V', [4, 14, 49, 48], 'y'),
       destaggeredExtent('W', [4, 15, 48, 48], 'z'),
     );
-    assert.ok(
-      Math.abs(dataset.variables.wind.range[1] - extent) < 1e-4,
-      `${dataset.variables.wind.range} vs ${extent}`,
-    );
+    // interpolated in height, each column's values blend its own: never beyond the extent
+    const [, top] = dataset.variables.wind.range;
+    assert.ok(top <= extent + 1e-4 && top > 0.9 * extent, `${top} vs ${extent}`);
     h5.close();
   },
 );

@@ -76,7 +76,11 @@ function gridLines(metadata) {
   const lines = [
     `  grid: ${dimensions.join('×')} cells of ${spacing.map((v) => v ?? '?').join('×')}` +
       `, origin ${origin.map((v) => v ?? '?').join(',')}, crs ${crs ?? 'none'}` +
-      (levels ? `, ${levels.values.length} levels (${levels.units || 'no units'})` : ''),
+      (Array.isArray(levels)
+        ? `, ${levels.length} layers at ${levels[0]} … ${levels.at(-1)} m`
+        : levels
+          ? `, ${levels.values.length} levels (${levels.units || 'no units'})`
+          : ''),
   ];
   const times = metadata.times;
   lines.push(

@@ -48,7 +48,11 @@ test(
   () => {
     const { code, stdout } = runTool('tools/convert.js', ['--inspect', wrf.file]);
     assert.equal(code, 0);
-    assert.match(stdout, /grid: 48×48×14 cells of 10000×10000×\?/);
+    // dz the mean thickness of the layers from PH+PHB, the origin in the WRF Mercator projection
+    assert.match(
+      stdout,
+      /grid: 48×48×14 cells of 10000×10000×433\.9\d*, origin -299998\.\d+,2479829\.\d+,0, crs \+proj=merc .*, 14 layers at 30\.305 … 5575\.332 m/,
+    );
     assert.match(
       stdout,
       /U\(Time, bottom_top, south_north, west_east_stag\) m s-1: no fill value; staggered \(x on west_east_stag\), averaged onto the cells\n/,
