@@ -42,6 +42,8 @@ Options
                          NaN or a CF _FillValue / missing_value is missing as well; so
                          are values that are not finite (Inf, 1E+999, or beyond float32's
                          ±3.4e38), which are counted in a warning per frame
+  --axis NAME=x|y|z|t    which axis a NetCDF dimension is, for files no convention covers
+                         (an ERA "month" axis: --axis month=t); repeat for several
   --dt SECONDS           time between frames (default 30, or the NetCDF time axis)
   --crs EPSG:CODE        coordinate reference system of the grid
   --origin X,Y,Z         south-west-bottom corner of cell (0,0,0) (default: from the source)
@@ -105,6 +107,7 @@ const OPTIONS = {
   'height-unit': { type: 'string' },
   'storey-height': { type: 'string' },
   'mask-buildings': { type: 'boolean', default: false },
+  axis: { type: 'string', multiple: true, default: [] },
   streamlines: { type: 'boolean', default: false },
   seeding: { type: 'string' },
   'seed-count': { type: 'string' },
@@ -174,6 +177,7 @@ export function parseConvertArguments(argv) {
         ? undefined
         : number('storey-height', values['storey-height'], (v) => v > 0),
     maskBuildings: maskBuildings(values),
+    axes: axisFlags(pairs('axis', values.axis)),
     streamlines: values.streamlines ? streamlineFlags(values) : null,
     threads:
       values.threads === undefined
@@ -196,6 +200,17 @@ function vector(flag, text, valid) {
     throw new InputError(`--${flag} ${text}: expected three numbers X,Y,Z`);
   }
   return parts;
+}
+
+/** --axis NAME=x|y|z|t: which axis a NetCDF dimension is, where no convention says. */
+function axisFlags(pairs) {
+  const axes = {};
+  for (const [dimension, axis] of pairs) {
+    if (!['x', 'y', 'z', 't'].includes(axis))
+      throw new InputError(`--axis ${dimension}=${axis}: the axis is x, y, z or t`);
+    axes[dimension] = axis;
+  }
+  return axes;
 }
 
 /** --mask-buildings needs a volume and buildings from a file (not from the volume's own mask). */

@@ -295,7 +295,9 @@ async function convertVolume(options, output, hooks) {
 
   const sources = [];
   for (const { name, source } of options.variables) {
-    sources.push(await resolveSource(name, source, { missing: options.missing }));
+    sources.push(
+      await resolveSource(name, source, { missing: options.missing, axes: options.axes }),
+    );
   }
   const frameCount = sources[0].frames.length;
   for (const source of sources) {

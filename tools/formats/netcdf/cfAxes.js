@@ -22,8 +22,13 @@ const FACE_NAMES = /^(xu|yv|zw|zw_3d|xm|ym|zm)$|_stag$/i;
 export const PRESSURE_UNITS = /^(pa|hpa|kpa|mbar|millibar|bar|atm)$/i;
 const TOLERANCE = 1e-3;
 
-/** Which axis (t, z, y, x) a dimension is, from its coordinate variable's attributes or its name. */
+/**
+ * Which axis (t, z, y, x) a dimension is: as the user said (--axis NAME=AXIS, kept on the file
+ * as axisOverrides), else from its coordinate variable's attributes or its name.
+ */
 export function axisOfDimension(nc, dimension, recordDimension) {
+  const given = nc.axisOverrides?.[dimension];
+  if (given) return given;
   const coordinate = nc.variables.get(dimension);
   const attributes = coordinate?.attributes ?? {};
   const axis = String(attributes.axis ?? '').toLowerCase();

@@ -1,5 +1,6 @@
 // NetCDF-3 (CDF-1, CDF-2) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways:
 // FILE:VARIABLE, or a glob of files of one run ('wrfout_d01_*:T'), every time step a frame.
+import { InputError } from '../../lib/InputError.js';
 import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
 import { orderSeries } from './series.js';
@@ -28,6 +29,20 @@ export async function open(files) {
   return opened;
 }
 
+/**
+ * --axis NAME=x|y|z|t for dimensions no convention names (an ERA `month` axis): each must be a
+ * dimension of the files; the choice travels with the descriptions the workers read.
+ */
+function applyAxes(files, axes = {}) {
+  for (const [dimension, axis] of Object.entries(axes)) {
+    if (!files[0].dimensions.has(dimension))
+      throw new InputError(
+        `--axis ${dimension}=${axis}: ${files[0].file} has no dimension "${dimension}" (it has ${[...files[0].dimensions.keys()].join(', ')})`,
+      );
+  }
+  for (const nc of files) nc.axisOverrides = axes;
+}
+
 /** Its format and dimensions, for --inspect. */
 export function summary(files) {
   return { format: files[0].format, dimensions: [...files[0].dimensions] };
@@ -54,6 +69,7 @@ export function variables(files) {
 }
 
 export function metadata(files, variable, options) {
+  applyAxes(files, options.axes);
   // WRF output is read its own way (wrf.js), its files together (its levels are their mean)
   const { parts, notes } = isWrf(files[0])
     ? describeWrfVariable(files, variable, options)
