@@ -197,11 +197,16 @@ export function* extrudeFootprintSteps(rings, base, top) {
  * unless most of them face into the building, when the file's convention is taken as reversed
  * (`trustOrientation` skips that test, for geometry made already outward).
  */
-export function surfaceTriangles(surfaces, { trustOrientation = false } = {}) {
+export function surfaceTriangles(surfaces, options) {
+  return runSteps(surfaceTrianglesSteps(surfaces, options));
+}
+
+/** surfaceTriangles as steps (see triangulatePolygonSteps). */
+export function* surfaceTrianglesSteps(surfaces, { trustOrientation = false } = {}) {
   const result = { roof: [], wall: [], ground: [], degenerate: 0, distorted: 0 };
   const faces = [];
   for (const surface of surfaces) {
-    const polygon = triangulatePolygon(surface.rings);
+    const polygon = yield* triangulatePolygonSteps(surface.rings);
     if (polygon.degenerate) {
       result.degenerate++;
       continue;

@@ -5,7 +5,7 @@
 // triangulated and written one at a time.
 import path from 'node:path';
 import { InputError } from '../InputError.js';
-import { extrudeFootprintSteps, runStepsAsync, surfaceTriangles } from './buildingGeometry.js';
+import { extrudeFootprintSteps, runStepsAsync, surfaceTrianglesSteps } from './buildingGeometry.js';
 import { offThreadTriangulator } from './offThreadTriangulator.js';
 import { X3dBuildingsWriter } from './x3dBuildingsWriter.js';
 import { isGeographic, projector, utmZoneCrs } from './crs.js';
@@ -175,7 +175,10 @@ export async function convertBuildings(options, target, hooks = {}) {
           semantic: surface.semantic,
           rings: surface.rings.map((ring) => ring.map(transform)),
         }));
-        triangles = surfaceTriangles(surfaces, { trustOrientation: building.oriented });
+        triangles = await runStepsAsync(
+          surfaceTrianglesSteps(surfaces, { trustOrientation: building.oriented }),
+          triangulator.triangulate,
+        );
         summary.degenerate += triangles.degenerate;
         summary.distorted += triangles.distorted;
       }
