@@ -32,15 +32,21 @@ const pick = (list) => list[Math.floor(random() * list.length)];
  */
 const HDF5_DIAGNOSTICS =
   'NetCDF reader: corrupt or truncated NetCDF-4 prints HDF5-DIAG and a stack trace (netcdfFile.js)';
-const NETCDF_TODO = new Map(
-  [
+const RAW_HEADER_BYTES =
+  'NetCDF-3 reader: a corrupt header is quoted raw, control bytes and all, over several lines (netcdf3File.js)';
+const NETCDF_TODO = new Map([
+  ...[
     'NetCDF-4 (WRF): truncated at 64',
     'NetCDF-4 (WRF): truncated at 324332',
     'NetCDF-4 (WRF): truncated at 810830',
     'NetCDF-4 (WRF): bytes flipped at 784,98,789',
     'NetCDF-4 (WRF): bytes flipped at 605,56,298',
+    'PALM static driver (NetCDF-4 buildings): truncated at 20877',
+    'PALM static driver (NetCDF-4 buildings): bytes flipped at 367,492,133',
+    'PALM static driver (NetCDF-4 buildings): bytes flipped at 125,315,548',
   ].map((name) => [name, HDF5_DIAGNOSTICS]),
-);
+  ['NetCDF-3 (PALM 4.0 chem_3d): bytes flipped at 450,671,35', RAW_HEADER_BYTES],
+]);
 
 // ---- corruptions -------------------------------------------------------------------------
 
@@ -270,6 +276,26 @@ function kinds() {
     (file) => ['--var', `T=${file}:T`],
     true,
   );
+  oneFile(
+    'NetCDF-3 (PALM 4.0 chem_3d)',
+    'palm/chem_3d.nc',
+    'chem.nc',
+    (bytes) => [
+      truncations(bytes)[2],
+      ...flips(bytes, 2, 3, 1024),
+      ...hugeDimensions(bytes).slice(0, 1),
+    ],
+    (file) => ['--var', `pt=${file}:pt`],
+    true,
+  );
+  oneFile(
+    'PALM static driver (NetCDF-4 buildings)',
+    'palm/urban_environment_static',
+    'urban_environment_static',
+    (bytes) => [truncations(bytes)[2], ...flips(bytes, 2, 3, 1024)],
+    (file) => ['--buildings', file],
+    true,
+  );
   return list;
 }
 
@@ -320,37 +346,49 @@ function judge(result, out) {
   assert.doesNotMatch(result.stderr, /[\x00-\x08\x0b-\x1f\x7f]/, 'raw control bytes');
 }
 
+/**
+ * Every variant of every kind, the kinds taking turns, so that a budget spent on a loaded
+ * machine leaves out a few of each kind rather than all of the last ones.
+ */
+function cases() {
+  const perKind = [];
+  const skipped = [];
+  for (const kind of kinds()) {
+    if (kind.skip) {
+      skipped.push(kind);
+      continue;
+    }
+    const files = typeof kind.files === 'function' ? kind.files() : kind.files;
+    perKind.push(kind.variants(files[kind.target]).map((variant) => ({ kind, files, variant })));
+  }
+  const turns = [];
+  for (let n = 0; perKind.some((list) => n < list.length); n++)
+    for (const list of perKind) if (n < list.length) turns.push(list[n]);
+  return { turns, skipped };
+}
+
 test(
   'fuzz: every corrupted input ends in a clear error or a valid dataset',
   { concurrency: 2 },
   async (t) => {
-    let counter = 0;
-    const cases = [];
-    for (const kind of kinds()) {
-      if (kind.skip) {
-        await t.test(kind.kind, { skip: kind.skip }, () => {});
-        continue;
-      }
-      const files = typeof kind.files === 'function' ? kind.files() : kind.files;
-      for (const variant of kind.variants(files[kind.target])) {
-        const name = `${kind.kind}: ${variant.how}`;
-        const dir = path.join(folder, `case${counter++}`);
-        const todo = kind.netcdf ? NETCDF_TODO.get(name) : undefined;
-        cases.push(
-          t.test(name, { todo }, async (c) => {
-            if ((performance.now() - started) / 1000 > BUDGET_SECONDS) {
-              c.skip(`the ${BUDGET_SECONDS} s budget of the fuzz suite is spent`);
-              return;
-            }
-            fs.mkdirSync(dir);
-            for (const [file, bytes] of Object.entries(files))
-              fs.writeFileSync(path.join(dir, file), file === kind.target ? variant.bytes : bytes);
-            const out = path.join(dir, 'out');
-            judge(await convert(['--out', out, ...kind.args(dir)]), out);
-          }),
-        );
-      }
-    }
-    await Promise.all(cases);
+    const { turns, skipped } = cases();
+    for (const kind of skipped) await t.test(kind.kind, { skip: kind.skip }, () => {});
+    const runs = turns.map(({ kind, files, variant }, n) => {
+      const name = `${kind.kind}: ${variant.how}`;
+      const dir = path.join(folder, `case${n}`);
+      const todo = kind.netcdf ? NETCDF_TODO.get(name) : undefined;
+      return t.test(name, { todo }, async (c) => {
+        if ((performance.now() - started) / 1000 > BUDGET_SECONDS) {
+          c.skip(`the ${BUDGET_SECONDS} s budget of the fuzz suite is spent`);
+          return;
+        }
+        fs.mkdirSync(dir);
+        for (const [file, bytes] of Object.entries(files))
+          fs.writeFileSync(path.join(dir, file), file === kind.target ? variant.bytes : bytes);
+        const out = path.join(dir, 'out');
+        judge(await convert(['--out', out, ...kind.args(dir)]), out);
+      });
+    });
+    await Promise.all(runs);
   },
 );
