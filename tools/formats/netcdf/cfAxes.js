@@ -20,6 +20,7 @@ const STANDARD_NAMES = {
 /** Names of face (staggered) axes: they lose a tie for the mass grid. */
 const FACE_NAMES = /^(xu|yv|zw|zw_3d|xm|ym|zm)$|_stag$/i;
 export const PRESSURE_UNITS = /^(pa|hpa|kpa|mbar|millibar|bar|atm)$/i;
+const METRES = /^(m|meters?|metres?)$/i;
 const TOLERANCE = 1e-3;
 
 /**
@@ -123,8 +124,15 @@ export function axisCells(nc, dimension, axis) {
     cells.spacing = fit.spacing;
     cells.origin = fit.first - fit.spacing / 2;
   } else if (axis === 'z') {
-    // irregular or pressure levels: kept as they are, bottom first; voxels are one unit tall
+    // irregular or pressure levels: kept as they are, bottom first
     cells.levels = [...cells.centres].sort((p, q) => (down ? q - p : p - q));
+    if (!down && METRES.test(units)) {
+      // heights in metres (a stretched grid): layer centres above the bottom face, which is the
+      // ghost level's (PALM), the lowest face of a face axis, else 0; drawn at their heights
+      const bottom = lattice.ghost ?? lowestFace(nc, dimension) ?? 0;
+      cells.origin = bottom;
+      cells.heights = cells.levels.map((centre) => centre - bottom);
+    }
   }
   return cells;
 }

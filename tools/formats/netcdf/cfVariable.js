@@ -4,6 +4,7 @@
 // and the time axis in seconds. A description is plain data, so worker threads can read frames
 // from it.
 import { InputError } from '../../lib/InputError.js';
+import { levelFaces } from '../../../src/shared/levels.js';
 import { axisOfDimension, axisSampling, massDimensions, recordDimensionOf } from './cfAxes.js';
 import { georeference } from './cfGeoreference.js';
 import { timeAxisSeconds } from './cfTime.js';
@@ -143,7 +144,13 @@ function gridOfAxes(nc, variable, axes) {
   const dy = Number(nc.attributes.DY);
   if (spacing[0] === null && Number.isFinite(dx) && dx > 0) [spacing[0], origin[0]] = [dx, 0];
   if (spacing[1] === null && Number.isFinite(dy) && dy > 0) [spacing[1], origin[1]] = [dy, 0];
-  const levels = z?.levels ? { values: z.levels, units: z.units } : null;
+  // heights in metres are drawn at their heights (the box the top face tall, dz its mean);
+  // other levels (pressure, eta) are kept for reference, drawn evenly
+  let levels = z?.levels ? { values: z.levels, units: z.units } : null;
+  if (z?.heights && z.heights[0] > 0) {
+    levels = z.heights;
+    spacing[2] = levelFaces(levels).at(-1) / levels.length;
+  }
   return { grid: { dimensions, spacing, origin, crs, levels }, notes };
 }
 

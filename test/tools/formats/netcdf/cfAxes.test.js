@@ -288,7 +288,11 @@ test('a stretched PALM axis: the ghost level told by zw_3d, levels at the centre
   const nc = await openNetcdf(file);
   const theta = describeCfVariable(nc, 'theta');
   assert.deepEqual(theta.grid.dimensions, [2, 2, 4]);
-  assert.deepEqual(theta.grid.levels, { values: [1, 3, 5.5, 9], units: 'meters' });
+  // heights in metres: centres above the bottom face (the ghost level at 0), drawn at their
+  // heights; dz the mean of the layers 2, 2, 3 and 4 m thick
+  assert.deepEqual(theta.grid.levels, [1, 3, 5.5, 9]);
+  assert.equal(theta.grid.spacing[2], 11 / 4);
+  assert.equal(theta.grid.origin[2], 0);
   assert.match(theta.notes.join('\n'), /zu_3d level 0 meters .*dropped, 4 levels kept/);
   const w = describeCfVariable(nc, 'w');
   assert.deepEqual(w.grid, theta.grid);
