@@ -92,9 +92,9 @@ export async function convertDataset(options, hooks = {}) {
     } else {
       dataset = newDataset(options.name ?? path.basename(path.resolve(options.out)));
     }
-    if (options.buildings && !dataset.buildings)
-      await addBuildings(dataset, options, output, hooks);
-    else if (options.buildings) finishBuildings(dataset, output, masked);
+    // (buildings made with the volume for --mask-buildings are in place already)
+    if (options.buildings && masked) finishBuildings(dataset, output, masked);
+    else if (options.buildings) await addBuildings(dataset, options, output, hooks);
     if (options.streamlines) writeStreamlines(dataset, output, options.streamlines, log);
     fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
     output.commit();

@@ -12,6 +12,7 @@ import { REPOSITORY } from '../../helpers/sharedData.js';
 import { writeEulagDump } from '../../../tools/lib/eulagWriter.js';
 import { OutputFolder } from '../../../tools/lib/OutputFolder.js';
 import { readDatasetJson } from '../../../tools/lib/datasetReader.js';
+import { asciiStl, boxTriangles } from '../../helpers/stlWriter.js';
 
 const folder = temporaryFolder();
 const grid = { dimensions: [6, 5, 3], spacing: [2, 2, 2] };
@@ -235,3 +236,14 @@ for (const [signal, exitCode] of [
     assert.deepEqual(leftovers(), []);
   });
 }
+
+test('buildings added twice to a buildings-only dataset replace the first', () => {
+  const out = path.join(folder, 'buildings-twice');
+  const stl = path.join(folder, 'twice.stl');
+  fs.writeFileSync(stl, asciiStl(boxTriangles([0, 0, 0, 4, 4, 6])));
+  for (let n = 0; n < 2; n++) {
+    const { code, stderr } = convert('--out', out, '--buildings', stl);
+    assert.equal(code, 0, stderr);
+  }
+  assert.deepEqual(readDatasetJson(out).buildingsExtent, [0, 0, 0, 4, 4, 6]);
+});

@@ -76,6 +76,8 @@ export async function convertBuildings(options, target, hooks = {}) {
     sourceCrs = source.crs ?? options.crs ?? null;
     if (source.gridFrame) {
       transform = (point) => point;
+      // geometry in a grid's frame with no grid yet (an STL alone): its own frame is the grid's
+      grid ??= { dimensions: null, spacing: null, origin: [0, 0, 0], crs: sourceCrs };
     } else if (grid) {
       if (!sourceCrs && grid.crs) {
         throw new InputError(
