@@ -314,6 +314,8 @@ async function convertVolume(options, output, hooks) {
     pool = new WorkerPool(
       WORKER,
       Math.min(options.threads ?? Infinity, frameCount * sources.length, defaultThreads()),
+      // (the workers' warnings, non-finite values counted, clear the progress bar as others do)
+      { warn },
     );
     const rawFolder = output.path('.raw');
     fs.mkdirSync(rawFolder, { recursive: true });
