@@ -1,17 +1,19 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
-// default, one JSON line per part with --json. Parts: convert, buildings, render, streamlines
-// (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1 --frames
-// --rounds).
+// default, one JSON line per part with --json. Parts: convert, convert-netcdf, buildings, render,
+// streamlines (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1
+// --frames --rounds).
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
+import { convertNetcdfBench } from './bench/convertNetcdfBench.js';
 import { buildingsBench } from './bench/buildingsBench.js';
 import { renderBench } from './bench/renderBench.js';
 import { streamlinesBench } from './bench/streamlinesBench.js';
 
 const PARTS = {
   convert: convertBench,
+  'convert-netcdf': convertNetcdfBench,
   buildings: buildingsBench,
   render: renderBench,
   streamlines: streamlinesBench,

@@ -3,6 +3,7 @@
 // hyperslab asked for (one time step of a record variable is one run of bytes) into a typed array
 // of the variable's type. Memory is that of the values read, never that of the file or of a whole
 // variable. The format: https://docs.unidata.ucar.edu/netcdf-c/current/file_format_specifications.html
+import { constants } from 'node:buffer';
 import fs from 'node:fs';
 import os from 'node:os';
 import { InputError } from '../../lib/InputError.js';
@@ -346,9 +347,11 @@ function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
   let runs = 1;
   for (let axis = 0; axis < outer; axis++) runs *= counts[axis];
   const total = runs * run;
-  if (total > fs.constants.MAX_LENGTH || total > 2 ** 32)
+  if (total > constants.MAX_LENGTH)
     throw new InputError(
-      `${file}: ${variable.name}: ${total} bytes asked for at once, more than a buffer holds`,
+      `${file}: ${variable.name}: ${total} bytes asked for at once, more than one buffer holds ` +
+        `(${constants.MAX_LENGTH}); Canyon reads a time step at a time: split the variable into ` +
+        'time steps (ncks -d) or smaller files',
     );
   const out = Buffer.allocUnsafeSlow(total);
   if (total === 0) return out;

@@ -9,6 +9,8 @@ import { openNetcdf3 } from './netcdf3File.js';
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46];
 /** Attributes that belong to the HDF5 encoding of NetCDF-4, not to the data. */
+/** The most a NetCDF-4 read takes through the WebAssembly heap at once. */
+const SLAB_BYTES = 16 * 2 ** 20;
 const INTERNAL_ATTRIBUTES = /^(_Netcdf4|_nc3_strict|DIMENSION_LIST|REFERENCE_LIST|CLASS|NAME)/;
 
 /**
@@ -90,11 +92,10 @@ async function openHdf5(file) {
     attributes,
     read(name, fixed = {}) {
       const variable = variables.get(name);
-      const ranges = variable.shape.map((_, axis) =>
-        axis in fixed ? [fixed[axis], fixed[axis] + 1] : [],
-      );
       const data =
-        variable.shape.length === 0 ? variable.dataset.value : variable.dataset.slice(ranges);
+        variable.shape.length === 0
+          ? variable.dataset.value
+          : readSlabs(variable.dataset, variable.shape, fixed);
       if (typeof data === 'string' || Array.isArray(data)) return data;
       if (data instanceof BigInt64Array || data instanceof BigUint64Array)
         return Float64Array.from(data, Number);
@@ -104,6 +105,34 @@ async function openHdf5(file) {
       h5.close();
     },
   };
+}
+
+/**
+ * A hyperslab of a dataset (the axes in `fixed` held at one index), read in slabs along its
+ * first axis taken whole: h5wasm copies what it reads through the WebAssembly heap, which never
+ * shrinks, so a frame read at once would keep a frame's worth of memory there. A compressed
+ * dataset is cut at its chunks' edges, so that no chunk is decompressed twice.
+ */
+function readSlabs(dataset, shape, fixed) {
+  const ranges = shape.map((size, axis) =>
+    axis in fixed ? [fixed[axis], fixed[axis] + 1] : [0, size],
+  );
+  const axis = shape.findIndex((size, n) => !(n in fixed) && size > 1);
+  const { size: bytes, chunks } = dataset.metadata;
+  const values = shape.reduce((product, size, n) => product * (n in fixed ? 1 : size), 1);
+  if (axis < 0 || values * bytes <= SLAB_BYTES) return dataset.slice(ranges);
+  const perIndex = values / shape[axis];
+  const along = dataset.filters.length > 0 && chunks ? chunks[axis] : 1;
+  const step = Math.max(1, Math.floor(SLAB_BYTES / (perIndex * bytes * along))) * along;
+  let out = null;
+  for (let start = 0; start < shape[axis]; start += step) {
+    ranges[axis] = [start, Math.min(start + step, shape[axis])];
+    const slab = dataset.slice(ranges);
+    if (!ArrayBuffer.isView(slab)) return dataset.slice(ranges.with(axis, [0, shape[axis]]));
+    out ??= new slab.constructor(values);
+    out.set(slab, start * perIndex);
+  }
+  return out;
 }
 
 function plainValue(value) {
