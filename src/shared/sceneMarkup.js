@@ -5,6 +5,7 @@
 // `style`, `view`, `buildings`.
 import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
 import { gridHeight } from './levels.js';
+import { fromGridFrame } from './gridRotation.js';
 
 /** Text safe inside a double-quoted XML/HTML attribute. */
 export function attribute(value) {
@@ -30,6 +31,24 @@ function numbers(values) {
 /** The atlas attributes of an <ImageTextureAtlas> for a dataset's layout. */
 function atlasAttributes(atlas) {
   return `numberOfSlices="${number(atlas.numberOfSlices)}" slicesOverX="${number(atlas.slicesOverX)}" slicesOverY="${number(atlas.slicesOverY)}"`;
+}
+
+/**
+ * The map-frame box (east, north, up from the grid origin) the dataset's grid covers: the grid
+ * itself, or for a grid turned on the map (grid.rotation) the box around its turned corners.
+ */
+export function sceneBox(dataset) {
+  const size = gridSize(dataset);
+  const rotation = dataset.grid.rotation ?? 0;
+  const corners = [
+    [0, 0],
+    [size[0], 0],
+    [0, size[1]],
+    [size[0], size[1]],
+  ].map((corner) => fromGridFrame(corner, rotation));
+  const min = [0, 1].map((a) => Math.min(...corners.map((corner) => corner[a])));
+  const max = [0, 1].map((a) => Math.max(...corners.map((corner) => corner[a])));
+  return { min: [...min, 0], max: [...max, size[2]] };
 }
 
 /** The box of a dataset's grid in metres (east, north, up). */
@@ -73,7 +92,8 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
       `${base}dataset.json has no variable "${variable}" (it has: ${Object.keys(dataset.variables).join(', ')})`,
     );
   const size = gridSize(dataset);
-  const overview = overviewViewpoint([0, 0, 0], size, width / height);
+  const box = sceneBox(dataset);
+  const overview = overviewViewpoint(box.min, box.max, width / height);
   const view = camera
     ? {
         ...overview,
@@ -94,13 +114,13 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <background skyColor="${numbers(background)}"></background>
 <directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
 <viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.distance / 50)}" zFar="${number(view.distance * 3)}"></viewpoint>
-<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}">
+<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
 ${buildingsInline}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
 <opacitymapvolumestyle id="style"></opacitymapvolumestyle>
-</volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></scene>`;
+</volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></transform></scene>`;
 }
 
 function windMarkup(dataset, wind, url, size, atlas) {

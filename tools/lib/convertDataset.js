@@ -541,7 +541,7 @@ function reconcileGrids(sources, summaries, options, log) {
   // the origins too: grids that differ only there (a staggered one) must not read the same
   const origins = (a, b) =>
     `(origin ${a.origin?.join(',') ?? 'none'} against ${b.origin?.join(',') ?? 'none'})`;
-  // what the sources noted about their grids (a dropped ghost level, an unapplied rotation), once
+  // what the sources noted about their grids (a dropped ghost level, a rotation), once
   const notes = new Set(sources.flatMap((source) => source.metadata?.notes ?? []));
   for (const note of notes) log(note);
   sources.forEach((source, s) => {
@@ -583,6 +583,7 @@ function reconcileGrids(sources, summaries, options, log) {
     crs: options.crs ?? known?.grid.crs ?? null,
   };
   if (known?.grid.levels && !options.spacing) grid.levels = known.grid.levels;
+  if (known?.grid.rotation) grid.rotation = known.grid.rotation;
   // uneven layers at their heights (the box as tall as nz mean thicknesses), or levels for reference
   const metres = (value) => Math.round(value * 1000) / 1000;
   const layers = Array.isArray(grid.levels)

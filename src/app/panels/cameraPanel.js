@@ -1,14 +1,14 @@
 // The camera: x3dom's mouse navigation plus the buttons (zoom, pan, reset to the overview, top
 // view with north up), framed on the dataset's box.
 import { Navigation } from '../navigation.js';
-import { gridSize } from '../../shared/sceneMarkup.js';
+import { sceneBox } from '../../shared/sceneMarkup.js';
 import { overviewViewpoint, geographicToWorld } from '../../shared/viewpoint.js';
 
 /** @returns {Navigation} */
 export function cameraPanel({ x3dElement, dataset, aspect, onChange }) {
-  const size = gridSize(dataset);
-  const overview = overviewViewpoint([0, 0, 0], size, aspect);
-  const corners = [geographicToWorld([0, 0, 0]), geographicToWorld(size)];
+  const box = sceneBox(dataset);
+  const overview = overviewViewpoint(box.min, box.max, aspect);
+  const corners = [geographicToWorld(box.min), geographicToWorld(box.max)];
   const navigation = new Navigation(x3dElement, {
     home: { eye: overview.position, target: overview.centre, up: [0, 1, 0] },
     box: {

@@ -135,6 +135,14 @@ function validateGrid(check, grid) {
   check.vector(origin, 'grid.origin', 3, Number.isFinite, 'finite numbers');
   check.optional(grid, 'crs', (value, key) => check.string(value, `grid.${key}`), true);
   check.optional(grid, 'levels', (value) => validateLevels(check, value, dimensions[2]), true);
+  check.optional(grid, 'rotation', (value) =>
+    check.that(
+      Number.isFinite(value) && Math.abs(value) < 360,
+      'grid.rotation',
+      'degrees clockwise from north, between -360 and 360',
+      value,
+    ),
+  );
 }
 
 /**

@@ -6,8 +6,9 @@ const EPSG_ATTRIBUTES = ['epsg_code', 'EPSG_code', 'epsg', 'EPSG'];
 const WKT_ATTRIBUTES = ['crs_wkt', 'spatial_ref', 'esri_pe_string'];
 
 /**
- * @returns {{ offset: number[], crs: string | null, notes: string[] }} offset: added to the
- *   origin of the x, y, z axes whose coordinates are metres from the model's origin
+ * @returns {{ offset: number[], crs: string | null, rotation: number | null, notes: string[] }}
+ *   offset: added to the origin of the x, y, z axes whose coordinates are metres from the model's
+ *   origin; rotation: degrees clockwise from north of the grid's y axis, about its origin
  */
 export function georeference(nc, variable, cells) {
   const notes = [];
@@ -18,14 +19,17 @@ export function georeference(nc, variable, cells) {
     const metres = axis?.centres && /^(m|meters?|metres?)$/i.test(axis.units);
     return metres && Number.isFinite(value) ? value : 0;
   });
-  const rotation = Number(global.rotation_angle);
-  if (Number.isFinite(rotation) && rotation !== 0) {
+  // PALM's rotation_angle: the model's y axis points that many degrees clockwise from north
+  const angle = Number(global.rotation_angle);
+  const rotation = Number.isFinite(angle) && angle % 360 !== 0 ? angle : null;
+  if (rotation !== null) {
     notes.push(
-      `warning: ${nc.file}: rotation_angle ${rotation}° is not applied yet; the grid is drawn ` +
-        'unrotated, north along y (buildings from other sources will not line up)',
+      `grid: ${nc.file}: rotation_angle ${rotation}°: the grid's y axis points ${rotation}° ` +
+        'clockwise from north; buildings from other sources are turned into its frame, and the ' +
+        'viewer turns the grid so that north is up',
     );
   }
-  return { offset, crs: gridMappingCrs(nc, variable), notes };
+  return { offset, crs: gridMappingCrs(nc, variable), rotation, notes };
 }
 
 /** "EPSG:n" from the variable's grid_mapping (or a lone crs variable), else null. */

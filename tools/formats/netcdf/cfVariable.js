@@ -117,7 +117,7 @@ function packingOf(attributes, options) {
 
 /**
  * Grid dimensions, spacing and origin from the axes' cells (or WRF's DX/DY), PALM's origin added,
- * the CRS; and what the log should say about it (a dropped ghost level, an unapplied rotation).
+ * the CRS and PALM's rotation; and what the log should say about it (a dropped ghost level).
  */
 function gridOfAxes(nc, variable, axes) {
   const cells = ['x', 'y', 'z'].map((axis) => axes[axis].cells);
@@ -151,7 +151,9 @@ function gridOfAxes(nc, variable, axes) {
     levels = z.heights;
     spacing[2] = levelFaces(levels).at(-1) / levels.length;
   }
-  return { grid: { dimensions, spacing, origin, crs, levels }, notes };
+  const grid = { dimensions, spacing, origin, crs, levels };
+  if (place.rotation !== null) grid.rotation = place.rotation;
+  return { grid, notes };
 }
 
 /**

@@ -16,6 +16,7 @@ import { openMaskBuildings } from './maskSource.js';
 import { isPalmStaticDriver, openPalmStaticBuildings } from './palmStaticSource.js';
 import { isStl, openStlBuildings } from './stlSource.js';
 import { footprintColumns } from './footprintColumns.js';
+import { toGridFrame } from '../../../src/shared/gridRotation.js';
 import { layerCentre } from '../../../src/shared/levels.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
@@ -91,9 +92,12 @@ export async function convertBuildings(options, target, hooks = {}) {
       }
       const project = projector(sourceCrs, grid.crs);
       const [ox, oy, oz] = grid.origin;
+      // a grid turned on the map (PALM's rotation_angle): map offsets turned into its frame
+      const rotation = grid.rotation ?? 0;
       transform = (point) => {
         const [x, y] = project(point);
-        return [x - ox, y - oy, (point[2] ?? 0) - oz];
+        const [gx, gy] = rotation ? toGridFrame([x - ox, y - oy], rotation) : [x - ox, y - oy];
+        return [gx, gy, (point[2] ?? 0) - oz];
       };
       if (sourceCrs && sourceCrs !== grid.crs)
         log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${grid.crs}`);
@@ -146,12 +150,15 @@ export async function convertBuildings(options, target, hooks = {}) {
       if (!writer) setUp(building);
       let triangles;
       if (building.footprint) {
+        // base null: the footprint stands on the ground, the grid's bottom face, whatever the
+        // grid's origin height (PALM's origin_z is its terrain's); else an elevation on the map
         const { base } = building.footprint;
         const polygons = building.footprint.polygons.map((rings) =>
-          rings.map((ring) => ring.map((point) => transform([point[0], point[1], base]))),
+          rings.map((ring) => ring.map((point) => transform([point[0], point[1], base ?? 0]))),
         );
         // (a record may hold parts without points: no height to stand on, nothing to draw)
-        const z0 = polygons.flat(2)[0]?.[2];
+        const first = polygons.flat(2)[0];
+        const z0 = first && (base === null ? 0 : first[2]);
         if (z0 === undefined) {
           summary.empty++;
           continue;

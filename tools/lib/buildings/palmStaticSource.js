@@ -8,6 +8,7 @@ import { InputError } from '../InputError.js';
 import { openNetcdf } from '../../formats/netcdf/netcdfFile.js';
 import { gridMappingCrs } from '../../formats/netcdf/cfGeoreference.js';
 import { blocksFromHeights } from './maskSource.js';
+import { fromGridFrame } from '../../../src/shared/gridRotation.js';
 
 /** Whether a file is a PALM static driver: NetCDF with buildings_2d or buildings_3d. */
 export async function isPalmStaticDriver(file) {
@@ -41,25 +42,33 @@ export async function openPalmStaticBuildings(file) {
       ] = 1;
     if (overhangs > 0)
       skipped['building cells above open air (overhangs), not drawn yet'] = overhangs;
-    if (rotation) skipped[`rotation_angle ${rotation}° of the driver, not applied`] = 1;
-    // the model places x = 0 at the driver's first cell face, and z = 0 on its lowest terrain
-    // (as its output's origin_z says)
-    const offset = [
-      origin[0] + x.first - x.spacing / 2,
-      origin[1] + y.first - y.spacing / 2,
-      origin[2] + terrain.low,
-    ];
+
+    // the model's frame: x = 0 at the driver's first cell face, z = 0 on its lowest terrain (as
+    // its output's origin_z says), turned by its rotation_angle about the origin onto the map
+    const first = [x.first - x.spacing / 2, y.first - y.spacing / 2];
+    const place = ([px, py, pz]) => {
+      const local = [px + first[0], py + first[1]];
+      const [east, north] = rotation ? fromGridFrame(local, rotation) : local;
+      return [east + origin[0], north + origin[1], pz + origin[2] + terrain.low];
+    };
+    const corners = [
+      [0, 0, 0],
+      [x.count * x.spacing, 0, 0],
+      [0, y.count * y.spacing, 0],
+      [x.count * x.spacing, y.count * y.spacing, 0],
+    ].map(place);
+    const extremes = (axis, pick) => pick(...corners.map((corner) => corner[axis]));
     return {
       format: 'PALM static driver',
       crs: gridMappingCrs(nc, nc.variables.get(source)) ?? null,
       gridFrame: false,
       extent: [
-        offset[0],
-        offset[1],
-        offset[2],
-        offset[0] + x.count * x.spacing,
-        offset[1] + y.count * y.spacing,
-        offset[2],
+        extremes(0, Math.min),
+        extremes(1, Math.min),
+        corners[0][2],
+        extremes(0, Math.max),
+        extremes(1, Math.max),
+        corners[0][2],
       ],
       skipped,
       choice: `blocks from ${source} on ${x.count}×${y.count} cells of ${x.spacing}×${y.spacing} m`,
@@ -70,9 +79,7 @@ export async function openPalmStaticBuildings(file) {
           1,
         ])) {
           for (const surface of block.surfaces)
-            surface.rings = surface.rings.map((ring) =>
-              ring.map((point) => point.map((v, a) => v + offset[a])),
-            );
+            surface.rings = surface.rings.map((ring) => ring.map(place));
           yield block;
         }
       },

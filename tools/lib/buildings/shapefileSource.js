@@ -175,7 +175,8 @@ export async function openShapefileBuildings(file, options = {}) {
               ? String(properties[idField.name])
               : String(record),
           height,
-          footprint: { polygons, base: 0 },
+          // a shapefile's footprints stand on the ground
+          footprint: { polygons, base: null },
           record,
         };
       }

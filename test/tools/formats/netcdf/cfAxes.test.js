@@ -8,6 +8,8 @@ import path from 'node:path';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import { describeCfVariable, readCfFrame } from '../../../../tools/formats/netcdf/cfVariable.js';
 import { coordinateLattice } from '../../../../tools/lib/regularAxis.js';
+import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
+import { fromGridFrame } from '../../../../src/shared/gridRotation.js';
 import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { runTool } from '../../../helpers/runTool.js';
@@ -246,11 +248,58 @@ test('DALES names: xm/ym/zm faces destaggered onto xt/yt/zt, spacing 2, 2, 1, ti
   assert.deepEqual(readDatasetJson(out).grid.spacing, [2, 2, 1]);
 });
 
-test('a PALM rotation_angle is warned about, not applied', async () => {
+test('a PALM rotation_angle turns the grid on the map: buildings from a map file land in its frame', async () => {
   const nc = await openNetcdf(palmFixture({ rotation: 30 }));
   const theta = describeCfVariable(nc, 'theta');
-  assert.match(theta.notes.join('\n'), /warning: .*rotation_angle 30° is not applied yet/);
+  assert.match(
+    theta.notes.join('\n'),
+    /rotation_angle 30°: the grid's y axis points 30° clockwise from north/,
+  );
+  assert.equal(theta.grid.rotation, 30);
   assert.deepEqual(theta.grid.origin, [1000, 2000, 4]);
+  nc.close();
+  // a 2 m square building 5 m up the grid's y axis: on the map, 30° clockwise from north
+  const [cx, cy] = fromGridFrame([4, 5], 30);
+  const square = [
+    [-1, -1],
+    [1, -1],
+    [1, 1],
+    [-1, 1],
+    [-1, -1],
+  ].map(([dx, dy]) => {
+    const [east, north] = fromGridFrame([4 + dx, 5 + dy], 30);
+    return [1000 + east, 2000 + north];
+  });
+  assert.ok(Math.hypot(cx, cy) > 0);
+  const base = path.join(folder, 'turned');
+  writePolygonShapefile(
+    base,
+    [{ rings: [square], properties: { height: 6 } }],
+    [{ name: 'height', type: 'N', length: 8, decimals: 1 }],
+  );
+  const out = path.join(folder, 'turned-out');
+  const result = runTool('tools/convert.js', [
+    '--quiet',
+    '--out',
+    out,
+    '--var',
+    `theta=${palmFixture({ rotation: 30 })}:theta`,
+    '--buildings',
+    `${base}.shp`,
+  ]);
+  assert.equal(result.code, 0, result.stderr);
+  const dataset = readDatasetJson(out);
+  assert.equal(dataset.grid.rotation, 30);
+  // in the grid's frame the building is square again, around (4, 5)
+  const [x0, y0, , x1, y1, z1] = dataset.buildingsExtent;
+  for (const [actual, expected] of [
+    [x0, 3],
+    [y0, 4],
+    [x1, 5],
+    [y1, 6],
+    [z1, 6],
+  ])
+    assert.ok(Math.abs(actual - expected) < 0.02, `${dataset.buildingsExtent}`);
 });
 
 test('a stretched PALM axis: the ghost level told by zw_3d, levels at the centres, w averaged onto them', async () => {

@@ -1,0 +1,19 @@
+// A grid turned on the map (PALM's rotation_angle): its y axis points `rotation` degrees
+// clockwise from north, about its origin. These turn offsets from the origin between the map
+// (east, north) and the grid's frame (x, y); heights are the same in both.
+
+const RADIANS = Math.PI / 180;
+
+/** Map offsets [east, north] from the grid origin as grid-frame [x, y]. */
+export function toGridFrame([east, north], rotation) {
+  const c = Math.cos(rotation * RADIANS);
+  const s = Math.sin(rotation * RADIANS);
+  return [east * c - north * s, east * s + north * c];
+}
+
+/** Grid-frame offsets [x, y] from the grid origin as map [east, north]. */
+export function fromGridFrame([x, y], rotation) {
+  const c = Math.cos(rotation * RADIANS);
+  const s = Math.sin(rotation * RADIANS);
+  return [x * c + y * s, -x * s + y * c];
+}
