@@ -7,6 +7,7 @@ import { constants } from 'node:buffer';
 import fs from 'node:fs';
 import os from 'node:os';
 import { InputError } from '../../lib/InputError.js';
+import { printable } from '../../lib/printable.js';
 
 const TAG = { dimension: 10, variable: 11, attribute: 12 };
 const STREAMING = 0xffffffff;
@@ -139,12 +140,13 @@ function readHeader(fd, file, fileSize) {
     const length = list(TAG.attribute, `attributes of ${what}`, 12);
     for (let n = 0; n < length; n++) {
       const key = name('attribute');
-      const code = reader.uint32(`the type of attribute ${key}`);
-      const type = typeOf(code, wide, () => corrupt(reader, `attribute ${key} has type ${code}`));
-      const values = count(`the length of attribute ${key}`);
+      const shown = printable(key);
+      const code = reader.uint32(`the type of attribute ${shown}`);
+      const type = typeOf(code, wide, () => corrupt(reader, `attribute ${shown} has type ${code}`));
+      const values = count(`the length of attribute ${shown}`);
       if (values * type.size > reader.remaining())
-        corrupt(reader, `attribute ${key} of ${values} values`);
-      out[key] = attributeValue(type, reader.bytes(values * type.size, `attribute ${key}`));
+        corrupt(reader, `attribute ${shown} of ${values} values`);
+      out[key] = attributeValue(type, reader.bytes(values * type.size, `attribute ${shown}`));
     }
     return out;
   };
@@ -153,27 +155,29 @@ function readHeader(fd, file, fileSize) {
   const dimensionCount = list(TAG.dimension, 'dimensions', 8);
   for (let n = 0; n < dimensionCount; n++) {
     const dimensionName = name('dimension');
-    dimensions.push({ name: dimensionName, length: count(`the length of ${dimensionName}`) });
+    dimensions.push({
+      name: dimensionName,
+      length: count(`the length of ${printable(dimensionName)}`),
+    });
   }
   const globalAttributes = attributes('the file');
   const variables = [];
   const variableCount = list(TAG.variable, 'variables', 16);
   for (let n = 0; n < variableCount; n++) {
     const variableName = name('variable');
-    const rank = count(`the rank of ${variableName}`);
-    if (rank * 4 > reader.remaining()) corrupt(reader, `variable ${variableName} of rank ${rank}`);
-    const ids = Array.from({ length: rank }, () => count(`a dimension of ${variableName}`));
+    const shown = printable(variableName);
+    const rank = count(`the rank of ${shown}`);
+    if (rank * 4 > reader.remaining()) corrupt(reader, `variable ${shown} of rank ${rank}`);
+    const ids = Array.from({ length: rank }, () => count(`a dimension of ${shown}`));
     for (const id of ids) {
       if (id >= dimensions.length)
-        corrupt(reader, `variable ${variableName} on dimension ${id}, of ${dimensions.length}`);
+        corrupt(reader, `variable ${shown} on dimension ${id}, of ${dimensions.length}`);
     }
     const variableAttributes = attributes(variableName);
-    const code = reader.uint32(`the type of ${variableName}`);
-    const type = typeOf(code, wide, () =>
-      corrupt(reader, `variable ${variableName} of type ${code}`),
-    );
-    count(`the size of ${variableName}`); // vsize: recomputed from the shape (it saturates at 4 GiB)
-    const begin = offset(`the offset of ${variableName}`);
+    const code = reader.uint32(`the type of ${shown}`);
+    const type = typeOf(code, wide, () => corrupt(reader, `variable ${shown} of type ${code}`));
+    count(`the size of ${shown}`); // vsize: recomputed from the shape (it saturates at 4 GiB)
+    const begin = offset(`the offset of ${shown}`);
     variables.push({ name: variableName, ids, attributes: variableAttributes, type, begin });
   }
   return {
@@ -230,7 +234,9 @@ function dataLayout(header, file, fileSize) {
     for (const length of inner) values *= length;
     const bytes = values * variable.type.size;
     if (!Number.isSafeInteger(bytes))
-      fail(`variable ${variable.name} declares ${inner.join(' × ')} values, more than can exist`);
+      fail(
+        `variable ${printable(variable.name)} declares ${inner.join(' × ')} values, more than can exist`,
+      );
     // a variable's space is padded to 4 bytes (a lone record variable's records are not)
     return { ...variable, record, bytes, padded: bytes + ((4 - (bytes % 4)) % 4) };
   });
@@ -248,12 +254,15 @@ function dataLayout(header, file, fileSize) {
       ? variable.begin + (numrecs - 1) * recordSize + variable.bytes
       : variable.begin + variable.bytes;
     if (variable.record && numrecs === 0) continue;
-    if (!Number.isSafeInteger(end)) fail(`variable ${variable.name} would end past 2^53 bytes`);
+    if (!Number.isSafeInteger(end))
+      fail(`variable ${printable(variable.name)} would end past 2^53 bytes`);
     if (variable.begin < header.headerEnd)
-      fail(`variable ${variable.name} starts at byte ${variable.begin}, inside the header`);
+      fail(
+        `variable ${printable(variable.name)} starts at byte ${variable.begin}, inside the header`,
+      );
     if (end > fileSize) {
       throw new InputError(
-        `${file}: variable ${variable.name} has its data up to byte ${end}` +
+        `${file}: variable ${printable(variable.name)} has its data up to byte ${end}` +
           (variable.record ? ` (${numrecs} records)` : '') +
           `, past the end of the file at ${fileSize}; the file is truncated (a copy cut short or ` +
           'a run that stopped while writing): copy or write it again',
@@ -324,7 +333,9 @@ function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
   const rank = shape.length;
   for (const [axis, index] of Object.entries(fixed)) {
     if (!(Number(axis) < rank) || !(index >= 0 && index < shape[axis]))
-      throw new Error(`${file}: ${variable.name}: index ${index} on axis ${axis} is outside`);
+      throw new Error(
+        `${file}: ${printable(variable.name)}: index ${index} on axis ${axis} is outside`,
+      );
   }
   // byte strides: within a record (or the variable), and from record to record on axis 0
   const strides = new Array(rank);
@@ -349,7 +360,7 @@ function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
   const total = runs * run;
   if (total > constants.MAX_LENGTH)
     throw new InputError(
-      `${file}: ${variable.name}: ${total} bytes asked for at once, more than one buffer holds ` +
+      `${file}: ${printable(variable.name)}: ${total} bytes asked for at once, more than one buffer holds ` +
         `(${constants.MAX_LENGTH}); Canyon reads a time step at a time: split the variable into ` +
         'time steps (ncks -d) or smaller files',
     );
@@ -371,7 +382,7 @@ function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
   const span = positions.at(-1) + run - first;
   const short = () => {
     throw new InputError(
-      `${file}: ${variable.name}: the file ends before its data (it was cut short while being ` +
+      `${file}: ${printable(variable.name)}: the file ends before its data (it was cut short while being ` +
         'read?); copy or write it again',
     );
   };

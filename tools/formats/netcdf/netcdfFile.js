@@ -6,6 +6,7 @@
 import fs from 'node:fs';
 import { InputError } from '../../lib/InputError.js';
 import { openNetcdf3 } from './netcdf3File.js';
+import { printable } from '../../lib/printable.js';
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46];
 /** Attributes that belong to the HDF5 encoding of NetCDF-4, not to the data. */
@@ -37,13 +38,36 @@ export async function openNetcdf(file) {
 
 async function openHdf5(file) {
   const { default: h5wasm } = await import('h5wasm/node');
-  await h5wasm.ready;
-  let h5;
+  // HDF5's errors as exceptions, not its diagnostics printed on stderr
+  (await h5wasm.ready).activate_throwing_error_handler();
+  let h5 = null;
   try {
     h5 = new h5wasm.File(file, 'r');
+    return hdf5File(file, h5);
   } catch (error) {
-    throw new InputError(`${file}: cannot read as NetCDF-4/HDF5 (${error.message})`);
+    h5?.close();
+    throw hdf5Error(file, error);
   }
+}
+
+/**
+ * An error of HDF5 said in one line: its innermost cause (HDF5 lists the calls that failed,
+ * outermost first), naming the file.
+ */
+function hdf5Error(file, error, variable = null) {
+  if (error.name === 'InputError') return error;
+  const causes = String(error.message)
+    .split('\n')
+    .map((line) => /#\d+: .* in [\w.]+\(\): (.*)$/.exec(line)?.[1])
+    .filter(Boolean);
+  const cause = printable(causes.at(-1) ?? String(error.message).split('\n')[0], 120);
+  return new InputError(
+    `${file}: cannot read ${variable ? `variable "${printable(variable)}" ` : ''}as ` +
+      `NetCDF-4/HDF5 (${cause}); the file is corrupt or truncated: copy or write it again`,
+  );
+}
+
+function hdf5File(file, h5) {
   const dimensions = new Map();
   const variables = new Map();
   for (const name of h5.keys()) {
@@ -92,10 +116,15 @@ async function openHdf5(file) {
     attributes,
     read(name, fixed = {}) {
       const variable = variables.get(name);
-      const data =
-        variable.shape.length === 0
-          ? variable.dataset.value
-          : readSlabs(variable.dataset, variable.shape, fixed);
+      let data;
+      try {
+        data =
+          variable.shape.length === 0
+            ? variable.dataset.value
+            : readSlabs(variable.dataset, variable.shape, fixed);
+      } catch (error) {
+        throw hdf5Error(file, error, name);
+      }
       if (typeof data === 'string' || Array.isArray(data)) return data;
       if (data instanceof BigInt64Array || data instanceof BigUint64Array)
         return Float64Array.from(data, Number);

@@ -405,6 +405,18 @@ test('corrupt headers: absurd sizes, wrong tags, unknown types, offsets past the
   );
 });
 
+test('names in a corrupt header are quoted with their control bytes escaped', async () => {
+  const bytes = writeNetcdf3({
+    dimensions: { x: 2 },
+    variables: [{ name: 'a\nb\x07', dimensions: ['x'], type: 'short', data: [1, 2] }],
+  });
+  const type = bytes.indexOf(Buffer.from('a\nb\x07')) + 4 + 4 + 4 + 8;
+  bytes.writeUInt32BE(77, type);
+  const file = path.join(folder, 'control.nc');
+  fs.writeFileSync(file, bytes);
+  await assertRefused(file, /variable a\\x0ab\\x07 of type 77/);
+});
+
 test('the converter says what is wrong with a truncated NetCDF-3 file, without a stack', () => {
   const whole = writeNetcdf3(recordSpec(1));
   const file = path.join(folder, 'cut.nc');

@@ -1,9 +1,11 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
+import { runTool } from '../../../helpers/runTool.js';
 
 const folder = temporaryFolder();
 const palm = sharedData('palm/canyon_urban_nc4_3d.000.nc');
@@ -94,3 +96,30 @@ test(
     }
   },
 );
+
+test('a truncated NetCDF-4 file: one error line naming the file and the cause, no HDF5 diagnostics', async () => {
+  const { file } = await largeFile('whole.nc');
+  const cut = path.join(folder, 'cut.nc');
+  const bytes = fs.readFileSync(file);
+  for (const length of [64, 4096, Math.floor(bytes.length / 2)]) {
+    fs.writeFileSync(cut, bytes.subarray(0, length));
+    await assert.rejects(openNetcdf(cut), (error) => {
+      assert.equal(error.name, 'InputError');
+      assert.match(
+        error.message,
+        new RegExp(`^${cut}: cannot read as NetCDF-4/HDF5 \\(.+\\); .*copy`),
+      );
+      assert.doesNotMatch(error.message, /\n|HDF5-DIAG/);
+      return true;
+    });
+  }
+  const { code, stderr } = runTool('tools/convert.js', [
+    '--out',
+    path.join(folder, 'out'),
+    '--var',
+    `v=${cut}:v`,
+  ]);
+  assert.equal(code, 1);
+  assert.equal(stderr.trim().split('\n').length, 1, stderr);
+  assert.match(stderr, /^error: .*truncated file: eof = \d+/);
+});
