@@ -24,30 +24,6 @@ const started = performance.now();
 const random = seededRandom(15);
 const pick = (list) => list[Math.floor(random() * list.length)];
 
-/**
- * NetCDF variants that fail in the NetCDF reader (tools/formats/netcdf/netcdfFile.js over
- * h5wasm), not in the converter's own checks: they run, and are reported, as todo. Each prints
- * HDF5-DIAG diagnostics (about 40 lines) and "error: Error: error - name not defined!" with a
- * stack trace from File.keys in openHdf5.
- */
-const HDF5_DIAGNOSTICS =
-  'NetCDF reader: corrupt or truncated NetCDF-4 prints HDF5-DIAG and a stack trace (netcdfFile.js)';
-const RAW_HEADER_BYTES =
-  'NetCDF-3 reader: a corrupt header is quoted raw, control bytes and all, over several lines (netcdf3File.js)';
-const NETCDF_TODO = new Map([
-  ...[
-    'NetCDF-4 (WRF): truncated at 64',
-    'NetCDF-4 (WRF): truncated at 324332',
-    'NetCDF-4 (WRF): truncated at 810830',
-    'NetCDF-4 (WRF): bytes flipped at 784,98,789',
-    'NetCDF-4 (WRF): bytes flipped at 605,56,298',
-    'PALM static driver (NetCDF-4 buildings): truncated at 20877',
-    'PALM static driver (NetCDF-4 buildings): bytes flipped at 367,492,133',
-    'PALM static driver (NetCDF-4 buildings): bytes flipped at 125,315,548',
-  ].map((name) => [name, HDF5_DIAGNOSTICS]),
-  ['NetCDF-3 (PALM 4.0 chem_3d): bytes flipped at 450,671,35', RAW_HEADER_BYTES],
-]);
-
 // ---- corruptions -------------------------------------------------------------------------
 
 /** Cuts at the start, inside the header, in the middle and one byte short of the end. */
@@ -376,8 +352,7 @@ test(
     const runs = turns.map(({ kind, files, variant }, n) => {
       const name = `${kind.kind}: ${variant.how}`;
       const dir = path.join(folder, `case${n}`);
-      const todo = kind.netcdf ? NETCDF_TODO.get(name) : undefined;
-      return t.test(name, { todo }, async (c) => {
+      return t.test(name, async (c) => {
         if ((performance.now() - started) / 1000 > BUDGET_SECONDS) {
           c.skip(`the ${BUDGET_SECONDS} s budget of the fuzz suite is spent`);
           return;
