@@ -1,4 +1,4 @@
-// NetCDF-3 (CDF-1, CDF-2) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways:
+// NetCDF-3 (CDF-1, CDF-2, CDF-5) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways:
 // FILE:VARIABLE, or a glob of files of one run ('wrfout_d01_*:T'), every time step a frame.
 import { InputError } from '../../lib/InputError.js';
 import { openNetcdf } from './netcdfFile.js';
@@ -17,7 +17,7 @@ export function detect(head) {
   return HDF5.every((byte, n) => head[n] === byte) ? 'bytes' : null;
 }
 
-/** The files, opened one after the other (a NetCDF-3 file is read whole to open it). */
+/** The files, opened one after the other (their headers only: frames are read by offset). */
 export async function open(files) {
   const opened = [];
   try {
