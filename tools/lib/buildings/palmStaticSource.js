@@ -30,9 +30,10 @@ export async function openPalmStaticBuildings(file) {
     const origin = ['origin_x', 'origin_y', 'origin_z'].map(
       (key) => Number(nc.attributes[key] ?? 0) || 0,
     );
-    const { heights, overhangs, source } = nc.variables.has('buildings_3d')
+    const columns = nc.variables.has('buildings_3d')
       ? heightsFrom3d(nc, file, x.count * y.count)
       : heightsFrom2d(nc, x.count * y.count);
+    const { heights, overhangs, source } = columns;
     const rotation = Number(nc.attributes.rotation_angle ?? 0);
     const terrain = terrainRange(nc);
     const skipped = {};
@@ -40,8 +41,6 @@ export async function openPalmStaticBuildings(file) {
       skipped[
         `columns on terrain zt from ${terrain.low} to ${terrain.high} m drawn on the lowest (terrain not drawn yet)`
       ] = 1;
-    if (overhangs > 0)
-      skipped['building cells above open air (overhangs), not drawn yet'] = overhangs;
 
     // the model's frame: x = 0 at the driver's first cell face, z = 0 on its lowest terrain (as
     // its output's origin_z says), turned by its rotation_angle about the origin onto the map
@@ -71,13 +70,14 @@ export async function openPalmStaticBuildings(file) {
         corners[0][2],
       ],
       skipped,
-      choice: `blocks from ${source} on ${x.count}×${y.count} cells of ${x.spacing}×${y.spacing} m`,
+      choice:
+        `blocks from ${source} on ${x.count}×${y.count} cells of ${x.spacing}×${y.spacing} m` +
+        (overhangs > 0 ? `, with ${overhangs} cells above open air (overhangs)` : ''),
       async *buildings() {
-        for (const block of blocksFromHeights(heights, x.count, y.count, [
-          x.spacing,
-          y.spacing,
-          1,
-        ])) {
+        const spacing = [x.spacing, y.spacing, 1];
+        const blocks = blocksFromHeights(heights, x.count, y.count, spacing);
+        if (overhangs > 0) blocks.push(overhangFaces(columns, x.count, y.count, spacing));
+        for (const block of blocks) {
           for (const surface of block.surfaces)
             surface.rings = surface.rings.map((ring) => ring.map(place));
           yield block;
@@ -140,15 +140,122 @@ function heightsFrom3d(nc, file, cells) {
   if (flags.length !== z.length * cells)
     throw new InputError(`${file}: buildings_3d is not on (z, y, x) of the driver's grid`);
   const first = z[0] <= 0 ? 1 : 0;
+  // layer k spans halfway to its neighbours' centres (the top one as far above as below)
   const top = (k) => (k + 1 < z.length ? (z[k] + z[k + 1]) / 2 : z[k] + (z[k] - z[k - 1]) / 2);
+  const bottom = (k) => (k > first ? top(k - 1) : 0);
   const heights = new Float64Array(cells);
-  let overhangs = 0;
+  const solid = new Uint8Array(flags.length);
+  const overhangCells = [];
   for (let n = 0; n < cells; n++) {
     let k = first;
-    while (k < z.length && flags[n + cells * k] === 1) k++;
+    while (k < z.length && flags[n + cells * k] === 1) solid[n + cells * k++] = 1;
     heights[n] = k > first ? top(k - 1) : 0;
     for (let above = k + 1; above < z.length; above++)
-      if (flags[n + cells * above] === 1) overhangs++;
+      if (flags[n + cells * above] === 1) {
+        solid[n + cells * above] = 1;
+        overhangCells.push([n, above]);
+      }
   }
-  return { heights, overhangs, source: 'buildings_3d' };
+  return {
+    heights,
+    overhangs: overhangCells.length,
+    overhangCells,
+    solid,
+    layers: { top, bottom, count: z.length },
+    source: 'buildings_3d',
+  };
+}
+
+/**
+ * The building cells above open air (overhangs, bridges, arcades) as one building of cell faces:
+ * each face of such a cell that borders no other building cell, wound outward (roof up, ground
+ * down, walls aside).
+ */
+export function overhangFaces({ overhangCells, solid, layers }, nx, ny, [dx, dy]) {
+  const cells = nx * ny;
+  const isSolid = (i, j, k) =>
+    i >= 0 &&
+    j >= 0 &&
+    i < nx &&
+    j < ny &&
+    k >= 0 &&
+    k < layers.count &&
+    solid[i + nx * j + cells * k] === 1;
+  const surfaces = [];
+  for (const [n, k] of overhangCells) {
+    const i = n % nx;
+    const j = (n - i) / nx;
+    const [x0, x1, y0, y1] = [i * dx, (i + 1) * dx, j * dy, (j + 1) * dy];
+    const [z0, z1] = [layers.bottom(k), layers.top(k)];
+    const faces = [
+      [
+        isSolid(i, j, k + 1),
+        'roof',
+        [
+          [x0, y0, z1],
+          [x1, y0, z1],
+          [x1, y1, z1],
+          [x0, y1, z1],
+        ],
+      ],
+      [
+        isSolid(i, j, k - 1),
+        'ground',
+        [
+          [x0, y0, z0],
+          [x0, y1, z0],
+          [x1, y1, z0],
+          [x1, y0, z0],
+        ],
+      ],
+      [
+        isSolid(i + 1, j, k),
+        'wall',
+        [
+          [x1, y0, z0],
+          [x1, y1, z0],
+          [x1, y1, z1],
+          [x1, y0, z1],
+        ],
+      ],
+      [
+        isSolid(i - 1, j, k),
+        'wall',
+        [
+          [x0, y0, z0],
+          [x0, y0, z1],
+          [x0, y1, z1],
+          [x0, y1, z0],
+        ],
+      ],
+      [
+        isSolid(i, j + 1, k),
+        'wall',
+        [
+          [x0, y1, z0],
+          [x0, y1, z1],
+          [x1, y1, z1],
+          [x1, y1, z0],
+        ],
+      ],
+      [
+        isSolid(i, j - 1, k),
+        'wall',
+        [
+          [x0, y0, z0],
+          [x1, y0, z0],
+          [x1, y0, z1],
+          [x0, y0, z1],
+        ],
+      ],
+    ];
+    for (const [covered, semantic, ring] of faces)
+      if (!covered) surfaces.push({ semantic, rings: [ring] });
+  }
+  return {
+    id: 'overhangs',
+    height: Math.max(...overhangCells.map(([, k]) => layers.top(k))),
+    surfaces,
+    oriented: true,
+  };
 }

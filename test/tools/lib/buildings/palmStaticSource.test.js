@@ -3,7 +3,9 @@
 // above the ground, as the output's own fill gives them (--buildings mask).
 import test from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
+import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
 import { runTool } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
@@ -73,4 +75,53 @@ test('the driver alone makes a buildings-only dataset at its origin', { skip: dr
   // origin_x, origin_y; z on the lowest terrain (zt = 4 m)
   assert.deepEqual(dataset.grid.origin, [3455249, 5424815, 4]);
   assert.deepEqual(dataset.buildingsExtent, [0, 0, 0, 40, 40, 40]);
+});
+
+test('buildings_3d overhangs: a bridge cell above open air is drawn with its underside', () => {
+  // a 2 m tower at (0, 0) up to 8 m, and beside it a bridge cell from 6 to 8 m
+  const [nx, ny, z] = [3, 2, [0, 1, 3, 5, 7]];
+  const flags = new Array(z.length * ny * nx).fill(0);
+  const at = (i, j, k) => i + nx * (j + ny * k);
+  for (let k = 1; k <= 4; k++) flags[at(0, 0, k)] = 1;
+  flags[at(1, 0, 4)] = 1;
+  const file = path.join(folder, 'bridge_static');
+  fs.writeFileSync(
+    file,
+    writeNetcdf3({
+      dimensions: { x: nx, y: ny, z: z.length },
+      variables: [
+        { name: 'x', dimensions: ['x'], type: 'float', data: [1, 3, 5] },
+        { name: 'y', dimensions: ['y'], type: 'float', data: [1, 3] },
+        { name: 'z', dimensions: ['z'], type: 'float', data: z },
+        { name: 'buildings_3d', dimensions: ['z', 'y', 'x'], type: 'byte', data: flags },
+      ],
+    }),
+  );
+  const out = path.join(folder, 'bridge');
+  const { code, stderr } = runTool('tools/convert.js', [
+    '--quiet',
+    '--out',
+    out,
+    '--buildings',
+    file,
+  ]);
+  assert.equal(code, 0, stderr);
+  const buildings = readBuildingsX3d(path.join(out, 'buildings.x3d'));
+  assert.deepEqual(
+    [...buildings.heights.values()].sort((a, b) => a - b),
+    [8, 8],
+  );
+  // the bridge's underside: a floor at 6 m over x 2..4
+  const floors = buildings.shapes
+    .filter((shape) => shape.semantic === 'ground')
+    .flatMap(shapeTriangles)
+    .filter((triangle) => triangle.every((p) => Math.abs(p[2] - 6) < 1e-6));
+  assert.ok(floors.length >= 2, 'the underside is drawn');
+  assert.ok(floors.flat().every((p) => p[0] >= 2 - 1e-6 && p[0] <= 4 + 1e-6));
+  // its far side, x = 4, is a wall from 6 to 8 m
+  const farWall = buildings.shapes
+    .filter((shape) => shape.semantic === 'wall')
+    .flatMap(shapeTriangles)
+    .filter((t) => t.every((p) => Math.abs(p[0] - 4) < 1e-6 && p[2] >= 6 - 1e-6));
+  assert.ok(farWall.length >= 2, 'the bridge has its far wall');
 });
