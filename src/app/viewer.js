@@ -15,6 +15,7 @@ import { timePanel } from './panels/timePanel.js';
 import { windPanel } from './panels/windPanel.js';
 import { layersPanel, variablePicker } from './panels/layersPanel.js';
 import { cameraPanel } from './panels/cameraPanel.js';
+import { probePanel } from './panels/probePanel.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -151,10 +152,19 @@ async function main() {
     },
   });
   current.camera = state.camera;
+  const probe = probePanel({
+    x3dElement,
+    dataset,
+    variable,
+    frameUrls: entry.frames.map(url),
+    time,
+    editor,
+    opacity: () => current.opacity,
+  });
 
   const count = entry.frames.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
-  window.canyonViewer = { editor, time, navigation, style, volume, frames, state: current };
+  window.canyonViewer = { editor, time, navigation, style, volume, frames, probe, state: current };
 }
 
 main().catch((error) => {

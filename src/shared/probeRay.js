@@ -1,0 +1,75 @@
+// The probe: where a ray through a volume first becomes visible, computed from the data (the
+// voxel codes and the transfer function's opacity), not from pixels, so the value it reports is
+// the voxel's own whatever the colours. The ray is marched in the grid's frame (metres east,
+// north, up from the grid origin) in short steps; at each step the voxel it is in adds the
+// opacity the transfer function gives its code over that length, and the probe is the first
+// voxel at which the accumulated opacity passes the threshold (0.5: half-way to opaque, where a
+// feature starts to dominate the pixel). Uneven layers are found by their heights.
+import { heightToLayer, gridHeight } from './levels.js';
+
+export const PROBE_THRESHOLD = 0.5;
+
+/**
+ * @param {Uint8Array} codes one code per voxel, i + nx (j + ny k); 0 is missing (never visible)
+ * @param {{ dimensions: number[], spacing: number[], levels?: number[] }} grid
+ * @param {number[]} start the ray's start, grid metres
+ * @param {number[]} direction its direction (any length)
+ * @param {(code: number) => number} opacity the opacity of one voxel's length of a code (0..1)
+ * @param {{ threshold?: number, stepVoxels?: number, maxMetres?: number }} [options] maxMetres:
+ *   where the ray ends (a building in front), from the start along the unit direction
+ * @returns {{ voxel: number[], position: number[], code: number, distance: number } | null}
+ */
+export function probeRay(codes, grid, start, direction, opacity, options = {}) {
+  const { threshold = PROBE_THRESHOLD, stepVoxels = 0.25, maxMetres = Infinity } = options;
+  const [nx, ny, nz] = grid.dimensions;
+  const size = [nx * grid.spacing[0], ny * grid.spacing[1], gridHeight(grid)];
+  const length = Math.hypot(...direction);
+  const unit = direction.map((value) => value / length);
+  const [enter, leave] = boxSpan(start, unit, size);
+  if (!(leave > enter)) return null;
+  const step = stepVoxels * Math.min(...grid.spacing);
+  const levels = Array.isArray(grid.levels) ? grid.levels : null;
+  const layer = (z) => (levels ? heightToLayer(levels, z) : z / grid.spacing[2]);
+  let transparent = 1;
+  for (let distance = enter + step / 2; distance < Math.min(leave, maxMetres); distance += step) {
+    const position = start.map((value, axis) => value + unit[axis] * distance);
+    const voxel = [
+      Math.min(nx - 1, Math.floor(position[0] / grid.spacing[0])),
+      Math.min(ny - 1, Math.floor(position[1] / grid.spacing[1])),
+      Math.min(nz - 1, Math.floor(layer(position[2]))),
+    ];
+    if (voxel.some((value) => value < 0)) continue;
+    const code = codes[voxel[0] + nx * (voxel[1] + ny * voxel[2])];
+    if (code === 0) continue;
+    // this step's share of a voxel's length, in voxels of the cell it crosses
+    const alpha = opacity(code);
+    transparent *= Math.pow(1 - Math.min(1, alpha), step / cellLength(grid, unit));
+    if (1 - transparent >= threshold) return { voxel, position, code, distance };
+  }
+  return null;
+}
+
+/** The entry and exit distances of a ray (unit direction) through the box [0, size]. */
+function boxSpan(start, unit, size) {
+  let enter = 0;
+  let leave = Infinity;
+  for (let axis = 0; axis < 3; axis++) {
+    if (Math.abs(unit[axis]) < 1e-12) {
+      if (start[axis] < 0 || start[axis] > size[axis]) return [1, 0];
+      continue;
+    }
+    const a = (0 - start[axis]) / unit[axis];
+    const b = (size[axis] - start[axis]) / unit[axis];
+    enter = Math.max(enter, Math.min(a, b));
+    leave = Math.min(leave, Math.max(a, b));
+  }
+  return [enter, leave];
+}
+
+/**
+ * The length of a voxel along the ray's direction (metres), as the ray caster measures its steps
+ * (in voxels of the grid's spacing; uneven layers by their mean thickness, as it does).
+ */
+function cellLength(grid, unit) {
+  return 1 / Math.hypot(...unit.map((value, axis) => value / grid.spacing[axis]));
+}
