@@ -16,6 +16,7 @@ import { windPanel } from './panels/windPanel.js';
 import { layersPanel, variablePicker } from './panels/layersPanel.js';
 import { cameraPanel } from './panels/cameraPanel.js';
 import { probePanel } from './panels/probePanel.js';
+import { plotsPanel } from './panels/plotsPanel.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -107,6 +108,8 @@ async function main() {
     },
   });
   const wind = byId('wind');
+  // (made once the time exists; the time's changes reach it from then on)
+  let plots = null;
   const { time, frames } = timePanel({
     frameUrls: entry.frames.map(url),
     atlas: dataset.atlas,
@@ -118,6 +121,7 @@ async function main() {
     editor,
     onChange: (position, playing) => {
       current.time = position;
+      plots?.frameChanged();
       if (!playing) share();
     },
   });
@@ -152,6 +156,7 @@ async function main() {
     },
   });
   current.camera = state.camera;
+  plots = plotsPanel({ dataset, variable, frameUrls: entry.frames.map(url), time });
   const probe = probePanel({
     x3dElement,
     dataset,
@@ -160,11 +165,22 @@ async function main() {
     time,
     editor,
     opacity: () => current.opacity,
+    onProbe: (result) => plots.show(result),
   });
 
   const count = entry.frames.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
-  window.canyonViewer = { editor, time, navigation, style, volume, frames, probe, state: current };
+  window.canyonViewer = {
+    editor,
+    time,
+    navigation,
+    style,
+    volume,
+    frames,
+    probe,
+    plots,
+    state: current,
+  };
 }
 
 main().catch((error) => {

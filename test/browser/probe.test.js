@@ -18,17 +18,20 @@ const folder = path.join(REPOSITORY, `public/datasets/.probe-${process.pid}`);
 const grid = { dimensions: [10, 8, 5], spacing: [4, 4, 4] };
 const [nx, ny, nz] = grid.dimensions;
 const building = (i, j, k) => i >= 6 && i < 8 && j >= 1 && j < 3 && k < 3;
-const value = (i, j, k) => 300 + 0.5 * k + 0.1 * i + 0.03 * j;
+const FRAMES = 3;
+const value = (i, j, k, t = 0) => 300 + 0.5 * k + 0.1 * i + 0.03 * j + 0.7 * t;
 
 function writeDataset() {
   fs.mkdirSync(folder, { recursive: true });
   process.on('exit', () => fs.rmSync(folder, { recursive: true, force: true }));
-  const values = new Float32Array(nx * ny * nz);
-  for (let k = 0; k < nz; k++)
-    for (let j = 0; j < ny; j++)
-      for (let i = 0; i < nx; i++)
-        values[i + nx * (j + ny * k)] = building(i, j, k) ? NaN : value(i, j, k);
-  writeEulagDump(path.join(folder, 'T_0.txt'), values, grid);
+  for (let t = 0; t < FRAMES; t++) {
+    const values = new Float32Array(nx * ny * nz);
+    for (let k = 0; k < nz; k++)
+      for (let j = 0; j < ny; j++)
+        for (let i = 0; i < nx; i++)
+          values[i + nx * (j + ny * k)] = building(i, j, k) ? NaN : value(i, j, k, t);
+    writeEulagDump(path.join(folder, `T_${t}.txt`), values, grid);
+  }
   const out = path.join(folder, 'dataset');
   const { code, stderr } = runTool('tools/convert.js', [
     '--quiet',
@@ -107,6 +110,44 @@ test(
         assert.match(text, /temperature = 30\d\.\d+ K/);
         assert.match(text, /voxel 2, 3, 4/);
         assert.match(text, /m above the ground/);
+        assert.deepEqual(errors, []);
+        await page.close();
+      });
+
+      await t.test('time series and profile at the probe, pinned, and as CSV', async () => {
+        // beside the building: its column has the building's gap at the bottom (cell 6, 1)
+        const { page, errors, centre } = await open([6.5 * 4, 1.5 * 4]);
+        await page.mouse.click(...centre);
+        await page.waitForFunction(() => window.canyonViewer.plots.current !== null, {
+          timeout: 30000,
+        });
+        const { series, columns, voxel } = await page.evaluate(
+          () => window.canyonViewer.plots.current,
+        );
+        const { range } = dataset.variables.temperature;
+        const near = (actual, expected, what) =>
+          assert.ok(
+            Math.abs(actual - expected) <= quantisationError(range) + 1e-9,
+            `${what}: ${actual} vs ${expected}`,
+          );
+        assert.deepEqual(voxel, [6, 1, nz - 1]);
+        assert.equal(series.length, FRAMES);
+        series.forEach((v, t) => near(v, value(6, 1, nz - 1, t), `frame ${t}`));
+        // the profile of frame 0: every level, the building's three missing
+        assert.equal(columns[0].length, nz);
+        columns[0].forEach((v, k) =>
+          k < 3 ? assert.equal(v, null, `level ${k}`) : near(v, value(6, 1, k), `level ${k}`),
+        );
+        await page.click('#probe-pin');
+        assert.equal(await page.evaluate(() => window.canyonViewer.plots.probes.length), 1);
+        const csv = await page.evaluate(() => window.canyonViewer.plots.csv());
+        const lines = csv.trim().split('\n');
+        assert.equal(lines[0], 'time (s),probe 1 (6 1 4)');
+        assert.equal(lines.length, 1 + FRAMES + 1 + 1 + nz);
+        near(Number(lines[1].split(',')[1]), value(6, 1, nz - 1, 0), 'CSV frame 0');
+        assert.equal(lines[FRAMES + 3].split(',')[1], '', 'CSV gap at the building');
+        const drawn = await page.evaluate(() => document.querySelectorAll('#plots canvas').length);
+        assert.equal(drawn, 2);
         assert.deepEqual(errors, []);
         await page.close();
       });

@@ -22,10 +22,20 @@ function worldToGrid([x, y, z], rotation) {
 
 /**
  * @param {object} options x3dElement, dataset, variable (its name), frameUrls, time (the
- *   TimeControls), editor (the transfer function), opacity() (the global opacity factor)
+ *   TimeControls), editor (the transfer function), opacity() (the global opacity factor),
+ *   onProbe(result) (after each probe)
  * @returns {{ probeAt(x: number, y: number): Promise<object|null>, last: object|null }}
  */
-export function probePanel({ x3dElement, dataset, variable, frameUrls, time, editor, opacity }) {
+export function probePanel({
+  x3dElement,
+  dataset,
+  variable,
+  frameUrls,
+  time,
+  editor,
+  opacity,
+  onProbe = () => {},
+}) {
   const entry = dataset.variables[variable];
   const rotation = dataset.grid.rotation ?? 0;
   let cached = { url: null, codes: null };
@@ -72,6 +82,7 @@ export function probePanel({ x3dElement, dataset, variable, frameUrls, time, edi
             : null;
       panel.last = result;
       show(result, dataset, rotation);
+      await onProbe(result);
       return result;
     },
   };

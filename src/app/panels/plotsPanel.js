@@ -1,0 +1,174 @@
+// Time series and vertical profile at the probe (uPlot): the value of the probed voxel in every
+// frame, the current time marked, and the values of its column in the frame shown against the
+// height above the ground, with gaps where voxels are missing (buildings). Probes can be pinned
+// (numbered, up to eight) to compare them on the same axes; the numbers go out as CSV.
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import { unpackAtlas } from '../../shared/atlasLayout.js';
+import { decodeValue } from '../../shared/valueEncoding.js';
+import { layerCentre } from '../../shared/levels.js';
+import { imagePixels } from '../../render/imagePixels.js';
+
+const byId = (id) => document.getElementById(id);
+const MAX_PINS = 8;
+// light axes on the dark panel, the value axis wide enough for '1013.25'
+const AXES = [
+  { stroke: '#bbb', grid: { stroke: '#333' } },
+  { stroke: '#bbb', grid: { stroke: '#333' }, size: 64 },
+];
+const COLOURS = [
+  '#f2c14e',
+  '#5fa8d3',
+  '#e4572e',
+  '#76b041',
+  '#c879ff',
+  '#ffffff',
+  '#17bebb',
+  '#f78764',
+];
+
+/**
+ * @param {object} options dataset, variable (its name), frameUrls, time (the TimeControls)
+ * @returns {{ show(probe): Promise<void>, pin(): void, probes: object[], csv(): string }}
+ */
+export function plotsPanel({ dataset, variable, frameUrls, time }) {
+  const entry = dataset.variables[variable];
+  const [nx, ny, nz] = dataset.grid.dimensions;
+  const heights = Array.from({ length: nz }, (_, k) => layerCentre(dataset.grid, k));
+  // every frame's codes are needed once per probe: decoded one at a time, kept small
+  const columnsOf = async (url, voxels) => {
+    const image = await imagePixels(await (await fetch(url)).blob());
+    const codes = unpackAtlas(image.data, dataset.atlas, 4, 1);
+    return voxels.map(([i, j]) =>
+      heights.map((_, k) => decodeValue(codes[i + nx * (j + ny * k)], entry.range)),
+    );
+  };
+  const panel = {
+    probes: [],
+    current: null,
+    /** Computes and draws the series of a probe result (a voxel of the volume). */
+    async show(probe) {
+      if (probe?.kind !== 'volume') return;
+      const [i, j, k] = probe.voxel;
+      const columns = [];
+      for (const url of frameUrls) columns.push((await columnsOf(url, [[i, j]]))[0]);
+      panel.current = {
+        voxel: [i, j, k],
+        series: columns.map((column) => column[k]),
+        columns,
+      };
+      draw();
+    },
+    /** Keeps the current probe on the plots, numbered. */
+    pin() {
+      if (!panel.current || panel.probes.length >= MAX_PINS) return;
+      panel.probes.push(panel.current);
+      panel.current = null;
+      draw();
+    },
+    /** The numbers of the plots: per frame its time and each probe's value; then each profile. */
+    csv() {
+      const shown = all();
+      const name = (probe, n) => `probe ${n + 1} (${probe.voxel.join(' ')})`;
+      const rows = [['time (s)', ...shown.map(name)].join(',')];
+      dataset.times.forEach((seconds, t) =>
+        rows.push([seconds, ...shown.map((probe) => csvNumber(probe.series[t]))].join(',')),
+      );
+      const frame = frameIndex();
+      rows.push('', [`height (m), frame ${frame}`, ...shown.map(name)].join(','));
+      heights.forEach((height, k) =>
+        rows.push([height, ...shown.map((probe) => csvNumber(probe.columns[frame][k]))].join(',')),
+      );
+      return `${rows.join('\n')}\n`;
+    },
+  };
+  const all = () => [...panel.probes, ...(panel.current ? [panel.current] : [])];
+  const frameIndex = () => Math.min(frameUrls.length - 1, Math.floor(time.position));
+  let charts = [];
+  const draw = () => {
+    for (const chart of charts) chart.destroy();
+    const shown = all();
+    byId('plots').hidden = shown.length === 0;
+    if (shown.length === 0) return;
+    const units = entry.units ? ` (${entry.units})` : '';
+    const series = shown.map((probe, n) => ({
+      label: `${n + 1}: ${probe.voxel.join(', ')}`,
+      stroke: COLOURS[n % COLOURS.length],
+      spanGaps: false,
+    }));
+    const width = byId('plots').clientWidth || 360;
+    const frame = frameIndex();
+    charts = [
+      new uPlot(
+        {
+          width,
+          height: 160,
+          title: `${variable}${units} over time`,
+          scales: { x: { time: false }, y: { range: padded } },
+          axes: AXES,
+          series: [{ label: 't (s)' }, ...series],
+          hooks: { draw: [(chart) => markTime(chart, dataset.times[frame])] },
+        },
+        [dataset.times, ...shown.map((probe) => probe.series)],
+        byId('plot-time'),
+      ),
+      new uPlot(
+        {
+          width,
+          height: 160,
+          title: `${variable}${units} against height (m), frame ${frame}`,
+          scales: { x: { time: false }, y: { range: padded } },
+          axes: AXES,
+          series: [{ label: 'z (m)' }, ...series],
+        },
+        [heights, ...shown.map((probe) => probe.columns[frame].map(gap))],
+        byId('plot-profile'),
+      ),
+    ];
+  };
+  byId('probe-pin').addEventListener('click', () => panel.pin());
+  byId('probe-csv').addEventListener('click', () => {
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(new Blob([panel.csv()], { type: 'text/csv' }));
+    link.download = `${variable}-probes.csv`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  });
+  // the frame shown moved: its mark and profile follow
+  let drawnFrame = frameIndex();
+  panel.frameChanged = () => {
+    if (frameIndex() === drawnFrame) return;
+    drawnFrame = frameIndex();
+    draw();
+  };
+  return panel;
+}
+
+/** The values' own range, a little wider (a steady value is not drawn against zero). */
+function padded(chart, min, max) {
+  const pad = (max - min) * 0.1 || Math.abs(max) * 1e-4 || 1;
+  return [min - pad, max + pad];
+}
+
+/** NaN (missing) as a gap in the plot. */
+function gap(value) {
+  return Number.isNaN(value) ? null : value;
+}
+
+function csvNumber(value) {
+  return Number.isNaN(value) ? '' : String(value);
+}
+
+/** A vertical line at the current time. */
+function markTime(chart, seconds) {
+  const x = chart.valToPos(seconds, 'x', true);
+  const { ctx, bbox } = chart;
+  ctx.save();
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.6)';
+  ctx.setLineDash([4, 4]);
+  ctx.beginPath();
+  ctx.moveTo(x, bbox.top);
+  ctx.lineTo(x, bbox.top + bbox.height);
+  ctx.stroke();
+  ctx.restore();
+}
