@@ -77,6 +77,12 @@ export function validateDataset(dataset, source = DATASET_FILE) {
   for (const name of names) validateVariable(check, name, variables[name], times.length);
   validateBuildings(check, dataset);
   validateStreamlines(check, dataset, times.length);
+  check.optional(dataset, 'difference', (value, key) => {
+    check.that(isObject(value), key, 'an object { a, b } naming the two datasets', value);
+    check.string(value.a, `${key}.a`);
+    check.string(value.b, `${key}.b`);
+    check.optional(value, 'buildingsB', (file) => check.path(file, `${key}.buildingsB`));
+  });
   check.optional(dataset, 'sources', (value, key) => {
     check.that(isObject(value), key, 'an object of texts', value);
     for (const [name, text] of Object.entries(value)) check.string(text, `${key}.${name}`);
@@ -90,6 +96,7 @@ export function datasetFiles(dataset) {
   for (const variable of Object.values(dataset.variables ?? {})) files.push(...variable.frames);
   if (dataset.buildings) files.push(dataset.buildings);
   files.push(...(dataset.streamlines ?? []));
+  if (dataset.difference?.buildingsB) files.push(dataset.difference.buildingsB);
   return files;
 }
 
