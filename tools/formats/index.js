@@ -14,6 +14,12 @@
 //                             worker reads
 //   readFrame(frame, options) in a worker: { values (voxel order, NaN missing), grid, points,
 //                             bytes, min, max, missing }
+//   readFrameBands(frame, options, onBand)
+//                             optional, in a worker: the frame in bands of levels, reading only
+//                             those: onBand(values, k0, k1) gets levels k0 … k1 - 1 (voxel order,
+//                             NaN missing; the array may be reused), in order, and the call
+//                             resolves to { grid, points, bytes }. Formats without it are read
+//                             whole through readFrame
 //   close(handle)
 //   summary(handle)           optional, for --inspect: { format (its version), dimensions }
 // Adding a format is a folder and a line below.

@@ -161,21 +161,61 @@ function gridOfAxes(nc, variable, axes) {
  * destaggered and flipped, with NaN for missing values.
  */
 export function readCfFrame(nc, description, t) {
+  return readCfLevels(nc, description, t, 0, description.grid.dimensions[2]);
+}
+
+/**
+ * Calls `onBand(values, k0, k1)` for the levels of time step `t` in bands of about `bandBytes`
+ * (float32): values are levels k0 … k1 - 1 as readCfFrame gives them, read from the file alone
+ * (with the faces a staggered level needs). A band's array is reused by the next band.
+ */
+export function readCfBands(nc, description, t, onBand, bandBytes = 8 * 2 ** 20) {
+  const [nx, ny, nz] = description.grid.dimensions;
+  const { positions } = description;
+  // a compressed axis is read a chunk at a time: bands that cut chunks would inflate them twice
+  const chunk =
+    positions.z === null ? 1 : (nc.chunkLength?.(description.variable, positions.z) ?? 1);
+  const levels = Math.max(1, Math.floor(bandBytes / (4 * nx * ny)));
+  const step = chunk > 1 ? Math.max(1, Math.round(levels / chunk)) * chunk : levels;
+  for (let k0 = 0; k0 < nz; k0 += step) {
+    const k1 = Math.min(nz, k0 + step);
+    onBand(readCfLevels(nc, description, t, k0, k1), k0, k1);
+  }
+}
+
+/** Levels k0 … k1 - 1 of time step `t`, as readCfFrame reads them, from those levels' bytes. */
+export function readCfLevels(nc, description, t, k0, k1) {
   const { positions, shape, staggered, samples, packing, squeezed } = description;
   const fixed = {};
   if (positions.t !== null) fixed[positions.t] = t;
   for (const position of squeezed) fixed[position] = 0;
-  const raw = nc.read(description.variable, fixed);
-  // the remaining axes in file order, with their C-order strides
+  // the file's z indices these levels take (a flipped axis runs down, a staggered one has faces)
+  const ranges = {};
+  const zSamples = { lower: samples.z.lower.slice(k0, k1), upper: samples.z.upper.slice(k0, k1) };
+  let zFirst = 0;
+  if (positions.z !== null) {
+    const used = [...zSamples.lower, ...zSamples.upper].filter((index) => index >= 0);
+    zFirst = used.length > 0 ? Math.min(...used) : 0;
+    const zEnd = used.length > 0 ? Math.max(...used) + 1 : 1;
+    ranges[positions.z] = [zFirst, zEnd];
+    const shift = (index) => (index >= 0 ? index - zFirst : index);
+    zSamples.lower = zSamples.lower.map(shift);
+    zSamples.upper = zSamples.upper.map(shift);
+  }
+  const raw = nc.read(description.variable, fixed, ranges);
+  // the remaining axes in file order, with their C-order strides (z cut to its range)
+  const length = (position) =>
+    position in ranges ? ranges[position][1] - ranges[position][0] : shape[position];
   const kept = shape.map((_, position) => position).filter((position) => !(position in fixed));
   const stride = {};
   let step = 1;
   for (let n = kept.length - 1; n >= 0; n--) {
     stride[kept[n]] = step;
-    step *= shape[kept[n]];
+    step *= length(kept[n]);
   }
   const axisStride = (axis) => (positions[axis] === null ? 0 : stride[positions[axis]]);
-  const [nx, ny, nz] = description.grid.dimensions;
+  const [nx, ny] = description.grid.dimensions;
+  const nz = k1 - k0;
   const out = new Float32Array(nx * ny * nz);
   const { scale, offset, fills, validMin, validMax, missing } = packing;
   const unpack = (value) => {
@@ -184,7 +224,9 @@ export function readCfFrame(nc, description, t) {
     const physical = value * scale + offset;
     return physical <= -1e30 || physical === missing ? NaN : physical;
   };
-  const [xs, ys, zs] = ['x', 'y', 'z'].map((axis) => faceOffsets(samples[axis], axisStride(axis)));
+  const xs = faceOffsets(samples.x, axisStride('x'));
+  const ys = faceOffsets(samples.y, axisStride('y'));
+  const zs = faceOffsets(zSamples, axisStride('z'));
   const destagger = staggered.x || staggered.y || staggered.z;
   for (let k = 0; k < nz; k++) {
     for (let j = 0; j < ny; j++) {

@@ -2,7 +2,7 @@
 // FILE:VARIABLE, or a glob of files of one run ('wrfout_d01_*:T'), every time step a frame.
 import { InputError } from '../../lib/InputError.js';
 import { openNetcdf } from './netcdfFile.js';
-import { describeCfVariable, readCfFrame } from './cfVariable.js';
+import { describeCfVariable, readCfBands, readCfFrame } from './cfVariable.js';
 import { orderSeries } from './series.js';
 import { derivedVariables, describeWrfVariable, isWrf, readWrfFrame } from './wrf.js';
 
@@ -97,14 +97,20 @@ export function metadata(files, variable, options) {
 
 const openFiles = new Map();
 
-/** One time step; the file stays open in this worker for its next frames. */
-export async function readFrame(frame) {
-  const { description, t } = frame;
+/** The file of a frame, kept open in this worker for its next frames. */
+async function openedFile(description) {
   let nc = openFiles.get(description.file);
   if (!nc) {
     nc = await openNetcdf(description.file);
     openFiles.set(description.file, nc);
   }
+  return nc;
+}
+
+/** One time step; the file stays open in this worker for its next frames. */
+export async function readFrame(frame) {
+  const { description, t } = frame;
+  const nc = await openedFile(description);
   const values = description.wrf
     ? readWrfFrame(nc, description, t)
     : readCfFrame(nc, description, t);
@@ -119,15 +125,28 @@ export async function readFrame(frame) {
       if (value > max) max = value;
     }
   }
+  return { values, ...frameGrid(description), min, max, missing };
+}
+
+/**
+ * One time step in bands of levels (see tools/formats/index.js): only those levels are read,
+ * so a worker holds a band, not a frame. WRF frames (small, interpolated per column) come whole.
+ */
+export async function readFrameBands(frame, options, onBand) {
+  const { description, t } = frame;
+  const nc = await openedFile(description);
+  if (description.wrf) onBand(readWrfFrame(nc, description, t), 0, description.grid.dimensions[2]);
+  else readCfBands(nc, description, t, onBand);
+  return frameGrid(description);
+}
+
+function frameGrid(description) {
   const { dimensions, spacing, origin } = description.grid;
+  const points = dimensions[0] * dimensions[1] * dimensions[2];
   return {
-    values,
     grid: { dimensions, spacing, origin, coordinates: 'netcdf' },
-    points: values.length,
-    bytes: values.length * 4,
-    min,
-    max,
-    missing,
+    points,
+    bytes: points * 4,
   };
 }
 

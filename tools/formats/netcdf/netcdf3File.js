@@ -303,14 +303,23 @@ function classicFile(fd, file, header, layout) {
     attributes: header.attributes,
     /**
      * The values of a variable with the axes in `fixed` (axis → index) held at one index and
-     * dropped, the others whole, in C order; text (char) as one string per row of its last axis.
+     * dropped, those in `ranges` (axis → [start, end)) cut to that range, the others whole, in C
+     * order; text (char) as one string per row of its last axis.
      */
-    read(name, fixed = {}) {
+    read(name, fixed = {}, ranges = {}) {
       if (!open) throw new Error(`${file}: read after close`);
       const variable = variables.get(name);
       if (!variable) throw new InputError(`${file}: no variable "${name}"`);
       const where = placement.get(name);
-      const buffer = readHyperslab(fd, file, where, variable.shape, fixed, layout.recordSize);
+      const buffer = readHyperslab(
+        fd,
+        file,
+        where,
+        variable.shape,
+        fixed,
+        ranges,
+        layout.recordSize,
+      );
       if (where.type.name === 'char') return textRows(buffer, variable.shape, fixed);
       const values = decode(where.type, buffer);
       return where.type.size === 8 && !(values instanceof Float64Array)
@@ -328,13 +337,23 @@ function classicFile(fd, file, header, layout) {
  * The bytes of a hyperslab, in C order: the trailing axes that are taken whole (and the first one
  * that is not) make runs of contiguous bytes; the axes before them are stepped through.
  */
-function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
+function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
   const size = variable.type.size;
   const rank = shape.length;
   for (const [axis, index] of Object.entries(fixed)) {
     if (!(Number(axis) < rank) || !(index >= 0 && index < shape[axis]))
       throw new Error(
         `${file}: ${printable(variable.name)}: index ${index} on axis ${axis} is outside`,
+      );
+  }
+  for (const [axis, [start, end]] of Object.entries(ranges)) {
+    if (
+      !(Number(axis) < rank) ||
+      axis in fixed ||
+      !(start >= 0 && start < end && end <= shape[axis])
+    )
+      throw new Error(
+        `${file}: ${printable(variable.name)}: range ${start}…${end} on axis ${axis} is outside`,
       );
   }
   // byte strides: within a record (or the variable), and from record to record on axis 0
@@ -344,8 +363,12 @@ function readHyperslab(fd, file, variable, shape, fixed, recordSize) {
     strides[axis] = variable.record && axis === 0 ? recordSize : step;
     step *= shape[axis];
   }
-  const starts = shape.map((_, axis) => (axis in fixed ? fixed[axis] : 0));
-  const counts = shape.map((length, axis) => (axis in fixed ? 1 : length));
+  const starts = shape.map((_, axis) =>
+    axis in fixed ? fixed[axis] : axis in ranges ? ranges[axis][0] : 0,
+  );
+  const counts = shape.map((length, axis) =>
+    axis in fixed ? 1 : axis in ranges ? ranges[axis][1] - ranges[axis][0] : length,
+  );
   // the run: trailing whole axes, then one more (a record variable's records are apart)
   let run = size;
   let outer = rank;

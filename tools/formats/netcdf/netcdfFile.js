@@ -17,7 +17,8 @@ const INTERNAL_ATTRIBUTES = /^(_Netcdf4|_nc3_strict|DIMENSION_LIST|REFERENCE_LIS
 /**
  * @typedef {{ name: string, dimensions: string[], shape: number[], attributes: Record<string, any>, type: string }} NetcdfVariable
  * @typedef {{ format: string, file: string, dimensions: Map<string, number>, variables: Map<string, NetcdfVariable>,
- *   attributes: Record<string, any>, read(name: string, fixed?: Record<number, number>): ArrayLike<any>, close(): void }} NetcdfFile
+ *   attributes: Record<string, any>, read(name: string, fixed?: Record<number, number>, ranges?: Record<number, [number, number]>): ArrayLike<any>,
+ *   chunkLength?(name: string, axis: number): number, close(): void }} NetcdfFile
  */
 
 /** @returns {Promise<NetcdfFile>} */
@@ -114,14 +115,14 @@ function hdf5File(file, h5) {
     dimensions,
     variables,
     attributes,
-    read(name, fixed = {}) {
+    read(name, fixed = {}, ranges = {}) {
       const variable = variables.get(name);
       let data;
       try {
         data =
           variable.shape.length === 0
             ? variable.dataset.value
-            : readSlabs(variable.dataset, variable.shape, fixed);
+            : readSlabs(variable.dataset, variable.shape, fixed, ranges);
       } catch (error) {
         throw hdf5Error(file, error, name);
       }
@@ -130,6 +131,12 @@ function hdf5File(file, h5) {
         return Float64Array.from(data, Number);
       return data;
     },
+    /** The run of indices along `axis` that is decompressed at once (1 when uncompressed). */
+    chunkLength(name, axis) {
+      const { dataset } = variables.get(name);
+      const { chunks } = dataset.metadata;
+      return dataset.filters.length > 0 && chunks ? chunks[axis] : 1;
+    },
     close() {
       h5.close();
     },
@@ -137,29 +144,32 @@ function hdf5File(file, h5) {
 }
 
 /**
- * A hyperslab of a dataset (the axes in `fixed` held at one index), read in slabs along its
- * first axis taken whole: h5wasm copies what it reads through the WebAssembly heap, which never
+ * A hyperslab of a dataset (the axes in `fixed` held at one index, those in `ranges` cut to
+ * [start, end)), read in slabs along its first axis taken whole: h5wasm copies what it reads through the WebAssembly heap, which never
  * shrinks, so a frame read at once would keep a frame's worth of memory there. A compressed
  * dataset is cut at its chunks' edges, so that no chunk is decompressed twice.
  */
-function readSlabs(dataset, shape, fixed) {
+function readSlabs(dataset, shape, fixed, cut = {}) {
   const ranges = shape.map((size, axis) =>
-    axis in fixed ? [fixed[axis], fixed[axis] + 1] : [0, size],
+    axis in fixed ? [fixed[axis], fixed[axis] + 1] : (cut[axis] ?? [0, size]),
   );
-  const axis = shape.findIndex((size, n) => !(n in fixed) && size > 1);
+  const counts = ranges.map(([start, end]) => end - start);
+  const axis = counts.findIndex((count, n) => !(n in fixed) && count > 1);
   const { size: bytes, chunks } = dataset.metadata;
-  const values = shape.reduce((product, size, n) => product * (n in fixed ? 1 : size), 1);
+  const values = counts.reduce((product, count) => product * count, 1);
   if (axis < 0 || values * bytes <= SLAB_BYTES) return dataset.slice(ranges);
-  const perIndex = values / shape[axis];
+  const perIndex = values / counts[axis];
   const along = dataset.filters.length > 0 && chunks ? chunks[axis] : 1;
   const step = Math.max(1, Math.floor(SLAB_BYTES / (perIndex * bytes * along))) * along;
+  const [first, last] = ranges[axis];
   let out = null;
-  for (let start = 0; start < shape[axis]; start += step) {
-    ranges[axis] = [start, Math.min(start + step, shape[axis])];
+  // (slabs start at multiples of the step, so that a chunked axis is cut at its chunks' edges)
+  for (let start = first; start < last; start = (Math.floor(start / step) + 1) * step) {
+    ranges[axis] = [start, Math.min((Math.floor(start / step) + 1) * step, last)];
     const slab = dataset.slice(ranges);
-    if (!ArrayBuffer.isView(slab)) return dataset.slice(ranges.with(axis, [0, shape[axis]]));
+    if (!ArrayBuffer.isView(slab)) return dataset.slice(ranges.with(axis, [first, last]));
     out ??= new slab.constructor(values);
-    out.set(slab, start * perIndex);
+    out.set(slab, (start - first) * perIndex);
   }
   return out;
 }
