@@ -1,36 +1,44 @@
 // Worker thread of the converter. "read": parse one frame of one variable and spill its values
-// (float32, voxel order) to a raw file; non-finite values become missing there, whatever the
-// format, and are counted in a warning. "encode": turn the raw files of one frame into codes,
-// pack the atlas and write its PNG. Buffers are kept from task to task, so a worker's memory
-// stays flat however many frames it converts.
+// (float32, voxel order) to a raw file, in bands of levels where the format reads so
+// (readFrameBands, tools/formats/index.js), else whole; non-finite values become missing there,
+// whatever the format, and are counted in a warning. "encode": turn the raw files of one frame
+// into codes and its atlas PNG a band of image rows at a time (atlasEncoder.js), so a worker
+// holds a band, not a frame.
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
-import { readFrame } from './sources.js';
-import {
-  encodeScalarField,
-  encodeVectorField,
-  finiteSummary,
-} from '../../src/shared/valueEncoding.js';
-import { packAtlas } from '../../src/shared/atlasLayout.js';
-import { writePng } from './pngFile.js';
+import { formatNamed } from '../formats/index.js';
+import { finiteSummary } from '../../src/shared/valueEncoding.js';
+import { encodeAtlasPng } from './atlasEncoder.js';
 import { collectGarbage } from './collectGarbage.js';
 
-const reused = new Map();
-/** A typed array of `length` kept under `key` for the next task that needs the same. */
-function scratch(key, Type, length) {
-  let array = reused.get(key);
-  if (array?.length !== length) {
-    array = new Type(length);
-    reused.set(key, array);
-  }
-  return array;
-}
-
 async function read({ frame, options, rawFile }) {
-  const { values, ...summary } = await readFrame(frame, options);
-  // the range is taken from the values as spilled: a double beyond ±3.4e38 is Infinity there
-  const counts = finiteSummary(values);
-  fs.writeFileSync(rawFile, values);
+  const format = formatNamed(frame.kind);
+  const counts = { min: Infinity, max: -Infinity, missing: 0, nonFinite: 0 };
+  const fd = fs.openSync(rawFile, 'w');
+  let summary;
+  try {
+    let position = 0;
+    const spill = (values) => {
+      // the range is taken from the values as spilled: a double beyond ±3.4e38 is Infinity there
+      const band = finiteSummary(values);
+      if (band.min < counts.min) counts.min = band.min;
+      if (band.max > counts.max) counts.max = band.max;
+      counts.missing += band.missing;
+      counts.nonFinite += band.nonFinite;
+      const bytes = new Uint8Array(values.buffer, values.byteOffset, values.byteLength);
+      for (let done = 0; done < bytes.length;)
+        done += fs.writeSync(fd, bytes, done, bytes.length - done, position + done);
+      position += bytes.length;
+    };
+    if (format.readFrameBands) summary = await format.readFrameBands(frame, options, spill);
+    else {
+      const { values, ...rest } = await format.readFrame(frame, options);
+      spill(values);
+      summary = rest;
+    }
+  } finally {
+    fs.closeSync(fd);
+  }
   const warnings =
     counts.nonFinite > 0
       ? [
@@ -47,45 +55,20 @@ function frameLabel(frame) {
   return `${frame.description.file}:${frame.description.variable} time step ${frame.t}`;
 }
 
-function readRaw(file, slot) {
-  const fd = fs.openSync(file, 'r');
-  try {
-    const values = scratch(`raw${slot}`, Float32Array, fs.fstatSync(fd).size / 4);
-    fs.readSync(fd, values, 0, values.byteLength, 0);
-    return values;
-  } finally {
-    fs.closeSync(fd);
-  }
-}
-
-function encode({ rawFiles, kind, range, layout, pngFile, variable }) {
-  const channels = kind === 'vector' ? 3 : 1;
-  const fields = rawFiles.map(readRaw);
-  const codes = scratch(`codes${channels}`, Uint8Array, fields[0].length * channels);
-  const encoded =
-    kind === 'vector'
-      ? encodeVectorField(fields, range, codes)
-      : encodeScalarField(fields[0], range, codes);
-  // slices fill whole tiles, so only tiles past the last slice keep the zeros of a new image
-  const image = packAtlas(
-    codes,
-    layout,
-    channels,
-    scratch(`image${channels}`, Uint8Array, layout.width * layout.height * channels),
-  );
+async function encode({ rawFiles, kind, range, layout, pngFile, variable }) {
   // the layout travels in the PNG too, for markup that names only the image (Figure 2)
-  const bytes = writePng(pngFile, image, layout.width, layout.height, channels, {
+  const text = {
     'canyon:atlas': JSON.stringify(layout),
     'canyon:variable': JSON.stringify(variable),
-  });
-  return { below: encoded.below, above: encoded.above, missing: encoded.missing, bytes };
+  };
+  return encodeAtlasPng({ rawFiles, kind, range, layout, pngFile, text });
 }
 
 parentPort.on('message', async (task) => {
   try {
     const { result, warnings } =
-      task.type === 'read' ? await read(task) : { result: encode(task), warnings: [] };
-    // a frame's PNG buffers would otherwise linger: collecting keeps the worker's peak flat
+      task.type === 'read' ? await read(task) : { result: await encode(task), warnings: [] };
+    // a frame's band buffers would otherwise linger: collecting keeps the worker's peak flat
     if (task.type === 'encode') collectGarbage();
     parentPort.postMessage({ result, warnings });
   } catch (error) {

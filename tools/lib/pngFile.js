@@ -8,7 +8,7 @@ import { InputError } from './InputError.js';
 const COLOR_TYPES = { 1: 0, 3: 2, 4: 6 };
 
 /** A tEXt chunk: keyword, NUL, text (latin-1), with its CRC. */
-function textChunk(keyword, text) {
+export function textChunk(keyword, text) {
   const body = Buffer.concat([
     Buffer.from(keyword, 'latin1'),
     Buffer.from([0]),
