@@ -17,6 +17,7 @@ import { layersPanel, variablePicker } from './panels/layersPanel.js';
 import { cameraPanel } from './panels/cameraPanel.js';
 import { probePanel } from './panels/probePanel.js';
 import { plotsPanel } from './panels/plotsPanel.js';
+import { exportPanel } from './panels/exportPanel.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -168,6 +169,13 @@ async function main() {
     onProbe: (result) => plots.show(result),
   });
 
+  const figure = exportPanel({
+    x3dElement,
+    volume,
+    title: () =>
+      `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}`,
+    subtitle: () => byId('time-label').textContent,
+  });
   const count = entry.frames.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
   window.canyonViewer = {
@@ -179,6 +187,7 @@ async function main() {
     frames,
     probe,
     plots,
+    figure,
     state: current,
   };
 }

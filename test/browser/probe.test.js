@@ -152,6 +152,49 @@ test(
         await page.close();
       });
 
+      await t.test(
+        'Save image renders the view at twice its pixels, with title and legend',
+        async () => {
+          const { page, errors } = await open([5 * 4, 4 * 4]);
+          const figure = await page.evaluate(async () => {
+            const view = document.getElementById('view');
+            const canvas = await window.canyonViewer.figure.render(2);
+            const context = canvas.getContext('2d');
+            // the legend's corner (bottom left) and the title's band hold drawn pixels
+            const drawn = (x, y, w, h) => {
+              const { data } = context.getImageData(x, y, w, h);
+              let count = 0;
+              for (let p = 0; p < data.length; p += 4)
+                if (
+                  Math.abs(data[p] - 18) + Math.abs(data[p + 1] - 20) + Math.abs(data[p + 2] - 22) >
+                  60
+                )
+                  count++;
+              return count;
+            };
+            return {
+              size: [canvas.width, canvas.height],
+              view: [view.clientWidth, view.clientHeight],
+              legend: drawn(32, canvas.height - 120, 600, 100),
+              title: drawn(0, 0, 600, 80),
+              after: await (async () => {
+                for (let n = 0; n < 60; n++) {
+                  await new Promise((resolve) => requestAnimationFrame(resolve));
+                  if (document.querySelector('#scene canvas').width === view.clientWidth) break;
+                }
+                return document.querySelector('#scene canvas').width;
+              })(),
+            };
+          });
+          assert.deepEqual(figure.size, [2 * figure.view[0], 2 * figure.view[1] + 88]);
+          assert.ok(figure.legend > 2000, `legend pixels: ${figure.legend}`);
+          assert.ok(figure.title > 200, `title pixels: ${figure.title}`);
+          assert.equal(figure.after, figure.view[0], 'the view is back to its size');
+          assert.deepEqual(errors, []);
+          await page.close();
+        },
+      );
+
       await t.test('over a building it names the building and its height', async () => {
         // the building's roof: cells 6..7 × 1..2, 12 m high
         // a clear volume: the ray goes on to the roof
