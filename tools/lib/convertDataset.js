@@ -181,27 +181,37 @@ function maskRawFrames(sources, summaries, hidden, rawFile, log) {
     throw new InputError(
       '--mask-buildings: no cell of the grid lies inside the buildings; check their frame',
     );
+  // a band of values at a time, read and written back in place: never a whole frame
+  const band = new Float32Array(Math.min(hidden.length, 2 ** 20));
+  const bytes = new Uint8Array(band.buffer);
   sources.forEach((source, s) =>
     summaries[s].forEach((summary, t) => {
-      const file = rawFile(source.name, t);
-      // (a small file's Buffer is a view into a shared pool: copy out just its bytes)
-      const bytes = fs.readFileSync(file);
-      const values = new Float32Array(
-        bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength),
-      );
+      const fd = fs.openSync(rawFile(source.name, t), 'r+');
       let min = Infinity;
       let max = -Infinity;
       let missing = 0;
-      for (let n = 0; n < values.length; n++) {
-        if (hidden[n]) values[n] = NaN;
-        const value = values[n];
-        if (value !== value) missing++;
-        else {
-          if (value < min) min = value;
-          if (value > max) max = value;
+      try {
+        const count = fs.fstatSync(fd).size / 4;
+        for (let first = 0; first < count; first += band.length) {
+          const length = Math.min(band.length, count - first);
+          const size = 4 * length;
+          for (let done = 0, got = 1; done < size && got > 0; done += got)
+            got = fs.readSync(fd, bytes, done, size - done, 4 * first + done);
+          for (let n = 0; n < length; n++) {
+            if (hidden[first + n]) band[n] = NaN;
+            const value = band[n];
+            if (value !== value) missing++;
+            else {
+              if (value < min) min = value;
+              if (value > max) max = value;
+            }
+          }
+          for (let done = 0; done < size;)
+            done += fs.writeSync(fd, bytes, done, size - done, 4 * first + done);
         }
+      } finally {
+        fs.closeSync(fd);
       }
-      fs.writeFileSync(file, values);
       Object.assign(summary, { min, max, missing });
     }),
   );
