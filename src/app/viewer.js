@@ -18,6 +18,7 @@ import { cameraPanel } from './panels/cameraPanel.js';
 import { probePanel } from './panels/probePanel.js';
 import { plotsPanel } from './panels/plotsPanel.js';
 import { exportPanel } from './panels/exportPanel.js';
+import { recordPanel } from './panels/recordPanel.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -176,6 +177,14 @@ async function main() {
       `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}`,
     subtitle: () => byId('time-label').textContent,
   });
+  const movie = recordPanel({
+    x3dElement,
+    volume,
+    wind,
+    frames: entry.frames.length,
+    show: (position) => time.seek(position),
+    name: () => `${dataset.name ?? 'Canyon'}-${variable}`,
+  });
   const count = entry.frames.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
   window.canyonViewer = {
@@ -188,6 +197,7 @@ async function main() {
     probe,
     plots,
     figure,
+    movie,
     state: current,
   };
 }

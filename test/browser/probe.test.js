@@ -13,6 +13,7 @@ import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
 import { readDatasetJson } from '../../tools/lib/datasetReader.js';
 import { geographicToWorld } from '../../src/shared/viewpoint.js';
 import { quantisationError } from '../../src/shared/valueEncoding.js';
+import { readWebm } from '../helpers/webm.js';
 
 const folder = path.join(REPOSITORY, `public/datasets/.probe-${process.pid}`);
 const grid = { dimensions: [10, 8, 5], spacing: [4, 4, 4] };
@@ -194,6 +195,25 @@ test(
           await page.close();
         },
       );
+
+      await t.test('Record renders every step of the playback into a WebM movie', async () => {
+        const { page, errors } = await open([5 * 4, 4 * 4]);
+        const movie = await page.evaluate(async () => {
+          const blob = await window.canyonViewer.movie.record(2);
+          const canvas = document.querySelector('#scene canvas');
+          return {
+            bytes: Array.from(new Uint8Array(await blob.arrayBuffer())),
+            size: [canvas.width & ~1, canvas.height & ~1],
+          };
+        });
+        const facts = readWebm(Buffer.from(movie.bytes));
+        assert.ok(facts.ebml, 'an EBML (WebM) file');
+        // three frames, two pictures each between them, and the last: 5
+        assert.equal(facts.frames, 2 * (FRAMES - 1) + 1);
+        assert.deepEqual([facts.width, facts.height], movie.size);
+        assert.deepEqual(errors, []);
+        await page.close();
+      });
 
       await t.test('over a building it names the building and its height', async () => {
         // the building's roof: cells 6..7 × 1..2, 12 m high
