@@ -8,7 +8,7 @@ import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
-import { runTool } from '../helpers/runTool.js';
+import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
 import { readDatasetJson } from '../../tools/lib/datasetReader.js';
 import { geographicToWorld } from '../../src/shared/viewpoint.js';
@@ -34,9 +34,7 @@ function writeDataset() {
     writeEulagDump(path.join(folder, `T_${t}.txt`), values, grid);
   }
   const out = path.join(folder, 'dataset');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
+  convertOk(
     out,
     '--var',
     `temperature=${folder}/T_*.txt`,
@@ -44,8 +42,7 @@ function writeDataset() {
     'temperature=K',
     '--buildings',
     'mask',
-  ]);
-  assert.equal(code, 0, stderr);
+  );
   return readDatasetJson(out);
 }
 

@@ -8,7 +8,7 @@ import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
-import { runTool } from '../helpers/runTool.js';
+import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
 
 // under public/datasets (git-ignored), so that the dev server serves it from the page's origin
@@ -29,9 +29,7 @@ function writeDataset() {
     field((n) => 5 + (n % 5) / 10),
     grid,
   );
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
+  convertOk(
     path.join(folder, 'dataset'),
     '--var',
     `temperature=${folder}/T_*.txt`,
@@ -41,8 +39,7 @@ function writeDataset() {
     'temperature=K',
     '--units',
     'humidity=g/kg',
-  ]);
-  assert.equal(code, 0, stderr);
+  );
 }
 
 test(

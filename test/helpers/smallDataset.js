@@ -1,10 +1,9 @@
 // A small real dataset, converted from EULAG dumps as a user would (8×6×3 cells, `frames` frames
 // of temperature), and variants of it with dataset.json edited or files added or removed, for
 // the browser tests of bad and hostile data.
-import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { runTool } from './runTool.js';
+import { convertOk } from './runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
 
 /**
@@ -22,14 +21,7 @@ export function smallDatasetVariants(folder, frames = 1) {
       grid,
     );
   const good = path.join(folder, 'good');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    good,
-    '--var',
-    `temperature=${folder}/T_*.txt`,
-  ]);
-  assert.equal(code, 0, stderr);
+  convertOk(good, '--var', `temperature=${folder}/T_*.txt`);
   return (name, edit, files = {}) => {
     const out = path.join(folder, name);
     fs.cpSync(good, out, { recursive: true });

@@ -13,7 +13,7 @@ import {
   writeEnvimetRun,
 } from '../../helpers/envimetRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
-import { runTool } from '../../helpers/runTool.js';
+import { convertOk } from '../../helpers/runTool.js';
 import * as envimet from '../../../tools/formats/envimet/index.js';
 import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReader.js';
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
@@ -77,14 +77,7 @@ test('a truncated EDT body is refused naming both files', { skip: header.skip },
 test('ENVI-met output converts with each layer at its height', { skip: header.skip }, () => {
   const edx = writeRun('convert');
   const out = path.join(folder, 'dataset');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    out,
-    '--var',
-    `temperature=${edx}:Air Temperature`,
-  ]);
-  assert.equal(code, 0, stderr);
+  convertOk(out, '--var', `temperature=${edx}:Air Temperature`);
   const dataset = readDatasetJson(out);
   assert.deepEqual(dataset.grid.dimensions, [NX, NY, NZ]);
   assert.equal(dataset.grid.levels.length, NZ);
@@ -121,14 +114,7 @@ test(
     );
     fs.copyFileSync(first.replace(/\.EDX$/, '.EDT'), later.replace(/\.EDX$/, '.EDT'));
     const out = path.join(folder, 'series-dataset');
-    const { code, stderr } = runTool('tools/convert.js', [
-      '--quiet',
-      '--out',
-      out,
-      '--var',
-      `wind_u=${run}/*.EDX:Flow u`,
-    ]);
-    assert.equal(code, 0, stderr);
+    convertOk(out, '--var', `wind_u=${run}/*.EDX:Flow u`);
     const dataset = readDatasetJson(out);
     assert.deepEqual(dataset.times, [0, 3600]);
     assert.equal(dataset.variables.wind_u.units, 'm/s');
@@ -141,16 +127,7 @@ test(
   () => {
     const edx = writeRun('mask');
     const out = path.join(folder, 'mask-dataset');
-    const { code, stderr } = runTool('tools/convert.js', [
-      '--quiet',
-      '--out',
-      out,
-      '--var',
-      `temperature=${edx}:Air Temperature`,
-      '--buildings',
-      'mask',
-    ]);
-    assert.equal(code, 0, stderr);
+    convertOk(out, '--var', `temperature=${edx}:Air Temperature`, '--buildings', 'mask');
     const dataset = readDatasetJson(out);
     // the -999 building fills layers 0..5: 1 + 1 + 1.2 + 1.44 + 1.728 + 2.0736 m
     const top = 1 + 1 + 1.2 + 1.44 + 1.728 + 2.0736;

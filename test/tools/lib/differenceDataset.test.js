@@ -5,7 +5,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { runTool } from '../../helpers/runTool.js';
+import { convertOk, runTool } from '../../helpers/runTool.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { writeEulagDump } from '../../../tools/lib/eulagWriter.js';
 import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReader.js';
@@ -29,16 +29,7 @@ function dataset(name, f, frames = 2, dimensions = grid.dimensions) {
       { ...grid, dimensions },
     );
   const out = path.join(folder, name);
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    out,
-    '--var',
-    `temperature=${run}/T_*.txt`,
-    '--units',
-    'temperature=K',
-  ]);
-  assert.equal(code, 0, stderr);
+  convertOk(out, '--var', `temperature=${run}/T_*.txt`, '--units', 'temperature=K');
   return out;
 }
 

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
-import { runTool } from '../../../helpers/runTool.js';
+import { convertOk } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
 import { readBuildingsX3d, shapeTriangles } from '../../../helpers/x3dBuildings.js';
@@ -31,16 +31,7 @@ function roofs(file) {
 test('a PALM static driver gives the four buildings of its run, in the run frame', { skip }, () => {
   const convert = (name, buildings) => {
     const out = path.join(folder, name);
-    const { code, stderr } = runTool('tools/convert.js', [
-      '--quiet',
-      '--out',
-      out,
-      '--var',
-      `theta=${output.file}:theta`,
-      '--buildings',
-      buildings,
-    ]);
-    assert.equal(code, 0, stderr);
+    convertOk(out, '--var', `theta=${output.file}:theta`, '--buildings', buildings);
     return out;
   };
   const fromDriver = convert('driver', driver.file);
@@ -63,14 +54,7 @@ test('a PALM static driver gives the four buildings of its run, in the run frame
 
 test('the driver alone makes a buildings-only dataset at its origin', { skip: driver.skip }, () => {
   const out = path.join(folder, 'alone');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    out,
-    '--buildings',
-    driver.file,
-  ]);
-  assert.equal(code, 0, stderr);
+  convertOk(out, '--buildings', driver.file);
   const dataset = readDatasetJson(out);
   // origin_x, origin_y; z on the lowest terrain (zt = 4 m)
   assert.deepEqual(dataset.grid.origin, [3455249, 5424815, 4]);
@@ -98,14 +82,7 @@ test('buildings_3d overhangs: a bridge cell above open air is drawn with its und
     }),
   );
   const out = path.join(folder, 'bridge');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    out,
-    '--buildings',
-    file,
-  ]);
-  assert.equal(code, 0, stderr);
+  convertOk(out, '--buildings', file);
   const buildings = readBuildingsX3d(path.join(out, 'buildings.x3d'));
   assert.deepEqual(
     [...buildings.heights.values()].sort((a, b) => a - b),
