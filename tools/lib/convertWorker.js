@@ -11,6 +11,9 @@ import { finiteSummary } from '../../src/shared/valueEncoding.js';
 import { encodeAtlasPng } from './atlasEncoder.js';
 import { collectGarbage } from './collectGarbage.js';
 
+/** Bytes spilled between two collections of the read buffers left behind. */
+const GARBAGE_BYTES = 32 * 2 ** 20;
+
 async function read({ frame, options, rawFile }) {
   const format = formatNamed(frame.kind);
   const counts = { min: Infinity, max: -Infinity, missing: 0, nonFinite: 0 };
@@ -18,6 +21,7 @@ async function read({ frame, options, rawFile }) {
   let summary;
   try {
     let position = 0;
+    let collected = 0;
     const spill = (values) => {
       // the range is taken from the values as spilled: a double beyond ±3.4e38 is Infinity there
       const band = finiteSummary(values);
@@ -29,6 +33,11 @@ async function read({ frame, options, rawFile }) {
       for (let done = 0; done < bytes.length;)
         done += fs.writeSync(fd, bytes, done, bytes.length - done, position + done);
       position += bytes.length;
+      // each band's read leaves buffers that V8 frees lazily: collect every few bands
+      if (position - collected >= GARBAGE_BYTES) {
+        collectGarbage();
+        collected = position;
+      }
     };
     if (format.readFrameBands) summary = await format.readFrameBands(frame, options, spill);
     else {
@@ -69,7 +78,7 @@ parentPort.on('message', async (task) => {
     const { result, warnings } =
       task.type === 'read' ? await read(task) : { result: await encode(task), warnings: [] };
     // a frame's band buffers would otherwise linger: collecting keeps the worker's peak flat
-    if (task.type === 'encode') collectGarbage();
+    collectGarbage();
     parentPort.postMessage({ result, warnings });
   } catch (error) {
     parentPort.postMessage({

@@ -167,7 +167,8 @@ export function readCfFrame(nc, description, t) {
 /**
  * Calls `onBand(values, k0, k1)` for the levels of time step `t` in bands of about `bandBytes`
  * (float32): values are levels k0 … k1 - 1 as readCfFrame gives them, read from the file alone
- * (with the faces a staggered level needs). A band's array is reused by the next band.
+ * (with the faces a staggered level needs). A band's array is reused by the next band of its
+ * size.
  */
 export function readCfBands(nc, description, t, onBand, bandBytes = 8 * 2 ** 20) {
   const [nx, ny, nz] = description.grid.dimensions;
@@ -177,14 +178,19 @@ export function readCfBands(nc, description, t, onBand, bandBytes = 8 * 2 ** 20)
     positions.z === null ? 1 : (nc.chunkLength?.(description.variable, positions.z) ?? 1);
   const levels = Math.max(1, Math.floor(bandBytes / (4 * nx * ny)));
   const step = chunk > 1 ? Math.max(1, Math.round(levels / chunk)) * chunk : levels;
+  let out = null;
   for (let k0 = 0; k0 < nz; k0 += step) {
     const k1 = Math.min(nz, k0 + step);
-    onBand(readCfLevels(nc, description, t, k0, k1), k0, k1);
+    if (out?.length !== nx * ny * (k1 - k0)) out = new Float32Array(nx * ny * (k1 - k0));
+    onBand(readCfLevels(nc, description, t, k0, k1, out), k0, k1);
   }
 }
 
-/** Levels k0 … k1 - 1 of time step `t`, as readCfFrame reads them, from those levels' bytes. */
-export function readCfLevels(nc, description, t, k0, k1) {
+/**
+ * Levels k0 … k1 - 1 of time step `t`, as readCfFrame reads them, from those levels' bytes (into
+ * `out` when given).
+ */
+export function readCfLevels(nc, description, t, k0, k1, out = null) {
   const { positions, shape, staggered, samples, packing, squeezed } = description;
   const fixed = {};
   if (positions.t !== null) fixed[positions.t] = t;
@@ -216,7 +222,7 @@ export function readCfLevels(nc, description, t, k0, k1) {
   const axisStride = (axis) => (positions[axis] === null ? 0 : stride[positions[axis]]);
   const [nx, ny] = description.grid.dimensions;
   const nz = k1 - k0;
-  const out = new Float32Array(nx * ny * nz);
+  out ??= new Float32Array(nx * ny * nz);
   const { scale, offset, fills, validMin, validMax, missing } = packing;
   const unpack = (value) => {
     if (value !== value || fills.includes(value) || value < validMin || value > validMax)
