@@ -1,7 +1,8 @@
 // The viewer's shareable state in the page address, so that a link reopens the same view:
 // dataset, variable, time (frame index plus blend, "t=3.5"), transfer function (18 points as
 // hex RGBA), window, global opacity, light factor, camera (eye, target, up in the world frame)
-// and hidden layers. Defaults are left out of the address. Pure: no DOM.
+// hidden layers, the wind's seeding and the horizontal section's height. Defaults are left out of
+// the address. Pure: no DOM.
 import { DEFAULT_WINDOW, POINT_COUNT } from '../shared/transferPoints.js';
 
 export const DEFAULT_STATE = Object.freeze({
@@ -16,6 +17,8 @@ export const DEFAULT_STATE = Object.freeze({
   hidden: [],
   // the wind's seeding: kind (plane, grid, random), height (m), count, separation (voxels)
   seeding: null,
+  // the horizontal section's height above the ground (m), or null when none is shown
+  section: null,
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
@@ -70,6 +73,8 @@ export function stateToQuery(state) {
     const { kind, height, count, separation } = state.seeding;
     query.set('seeds', [kind, height, count, separation].join(','));
   }
+  if (state.section !== null && state.section !== undefined)
+    query.set('section', String(round(state.section, 2)));
   return query.toString();
 }
 
@@ -146,6 +151,12 @@ export function queryToState(search) {
       problems.push(
         `seeds=${query.get('seeds')} is not "kind,height,count,separation" (kind plane, grid or random); using the default seeding`,
       );
+  }
+  if (query.has('section')) {
+    const height = Number(query.get('section'));
+    if (query.get('section') !== '' && Number.isFinite(height) && height >= 0)
+      state.section = height;
+    else problems.push(`section=${query.get('section')} is not a height in metres ≥ 0; no section`);
   }
   return { state, problems };
 }

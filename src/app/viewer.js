@@ -19,6 +19,7 @@ import { probePanel } from './panels/probePanel.js';
 import { plotsPanel } from './panels/plotsPanel.js';
 import { exportPanel } from './panels/exportPanel.js';
 import { recordPanel } from './panels/recordPanel.js';
+import { sectionPanel } from './panels/sectionPanel.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -112,6 +113,8 @@ async function main() {
   const wind = byId('wind');
   // (made once the time exists; the time's changes reach it from then on)
   let plots = null;
+  let section = null;
+  let sectionFrame = -1;
   const { time, frames } = timePanel({
     frameUrls: entry.frames.map(url),
     atlas: dataset.atlas,
@@ -124,6 +127,10 @@ async function main() {
     onChange: (position, playing) => {
       current.time = position;
       plots?.frameChanged();
+      if (section && Math.floor(position) !== sectionFrame) {
+        sectionFrame = Math.floor(position);
+        section.update();
+      }
       if (!playing) share();
     },
   });
@@ -170,6 +177,19 @@ async function main() {
     onProbe: (result) => plots.show(result),
   });
 
+  section = sectionPanel({
+    dataset,
+    variable,
+    frameUrls: entry.frames.map(url),
+    time,
+    height: state.section,
+    onChange: (height) => {
+      current.section = height;
+      share();
+    },
+  });
+  sectionFrame = Math.floor(time.position);
+  section.update();
   const figure = exportPanel({
     x3dElement,
     volume,
@@ -198,6 +218,7 @@ async function main() {
     plots,
     figure,
     movie,
+    section,
     state: current,
   };
 }

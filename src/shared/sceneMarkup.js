@@ -2,7 +2,8 @@
 // one VolumeData of a variable, under the Transform that turns geographic z-up content y-up, with
 // an oblique overview camera. Pages that open any dataset (the app, the benchmark, the golden
 // images) write this one scene, so they all show the same thing. Ids in the markup: `volume`,
-// `style`, `view`, `buildings`.
+// `style`, `view`, `buildings`, and `grid-frame`, the Transform whose children are in the grid's
+// frame (metres east, north, up from the grid origin).
 import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
 import { gridHeight } from './levels.js';
 import { fromGridFrame } from './gridRotation.js';
@@ -114,7 +115,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <background skyColor="${numbers(background)}"></background>
 <directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
 <viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.distance / 50)}" zFar="${number(view.distance * 3)}"></viewpoint>
-<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
+<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform id="grid-frame" rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
 ${buildingsInline}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>

@@ -58,3 +58,12 @@ test('a link asking for more seeds than the viewer integrates is capped, with a 
     /^seeds: count 1000000000 is beyond the viewer's 1\.\.2000; using 2000$/,
   );
 });
+
+test('the section height round-trips, and a bad one is reported', () => {
+  const { state } = queryToState('?section=2');
+  assert.equal(state.section, 2);
+  assert.equal(stateToQuery({ ...DEFAULT_STATE, section: 1.5 }), 'section=1.5');
+  const bad = queryToState('?section=-3');
+  assert.equal(bad.state.section, null);
+  assert.match(bad.problems[0], /section=-3 is not a height in metres/);
+});

@@ -14,6 +14,7 @@ import { readDatasetJson } from '../../tools/lib/datasetReader.js';
 import { geographicToWorld } from '../../src/shared/viewpoint.js';
 import { quantisationError } from '../../src/shared/valueEncoding.js';
 import { readWebm } from '../helpers/webm.js';
+import { viridis } from '../../src/shared/colorMap.js';
 
 const folder = path.join(REPOSITORY, `public/datasets/.probe-${process.pid}`);
 const grid = { dimensions: [10, 8, 5], spacing: [4, 4, 4] };
@@ -66,12 +67,12 @@ test(
     const dataset = writeDataset();
     const vite = await startVite();
     const browser = await launchBrowser();
-    const open = async (point, alpha) => {
+    const open = async (point, alpha, extra = '') => {
       const page = await browser.newPage();
       const errors = [];
       page.on('pageerror', (error) => errors.push(error.message));
       await page.setViewport({ width: 1200, height: 800 });
-      await page.goto(straightDown(vite.origin, point, alpha));
+      await page.goto(`${straightDown(vite.origin, point, alpha)}${extra}`);
       await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
         timeout: 90000,
       });
@@ -208,6 +209,40 @@ test(
         // three frames, two pictures each between them, and the last: 5
         assert.equal(facts.frames, 2 * (FRAMES - 1) + 1);
         assert.deepEqual([facts.width, facts.height], movie.size);
+        assert.deepEqual(errors, []);
+        await page.close();
+      });
+
+      await t.test("the section at 2 m has the data's colours, the building cut out", async () => {
+        const { page, errors } = await open([5 * 4, 4 * 4], 'ff', '&section=2');
+        await page.waitForFunction(() => window.canyonViewer.section.image !== null, {
+          timeout: 30000,
+        });
+        const section = await page.evaluate(() => ({
+          layer: window.canyonViewer.section.layer,
+          pixels: Array.from(window.canyonViewer.section.image.data),
+          shown: document.getElementById('section').getAttribute('render'),
+        }));
+        assert.equal(section.layer, 0, '2 m lies in the first 4 m layer');
+        assert.equal(section.shown, 'true');
+        const { range } = dataset.variables.temperature;
+        const pixel = (i, j) =>
+          section.pixels.slice(4 * ((ny - 1 - j) * nx + i), 4 * ((ny - 1 - j) * nx + i) + 4);
+        for (const [i, j] of [
+          [0, 0],
+          [3, 5],
+          [9, 7],
+        ]) {
+          const expected = [...viridis((value(i, j, 0) - range[0]) / (range[1] - range[0])), 255];
+          pixel(i, j).forEach((channel, c) =>
+            assert.ok(
+              Math.abs(channel - expected[c]) <= 3,
+              `cell ${i},${j}: ${pixel(i, j)} vs ${expected}`,
+            ),
+          );
+        }
+        assert.deepEqual(pixel(6, 1), [40, 40, 40, 255], 'inside the building');
+        assert.match(page.url(), /[?&]section=2\b/);
         assert.deepEqual(errors, []);
         await page.close();
       });

@@ -81,6 +81,7 @@ function compose(canvas, scale, title, subtitle) {
 function drawLegends(context, scale, bottom) {
   const bars = [
     [byId('legend'), byId('legend-ticks')],
+    [byId('section-legend'), byId('section-legend-ticks')],
     [byId('wind-legend'), byId('wind-legend-ticks')],
   ].filter(([bar]) => bar && !bar.closest('[hidden]'));
   let y = bottom - 12 * scale;
