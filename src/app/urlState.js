@@ -19,6 +19,8 @@ export const DEFAULT_STATE = Object.freeze({
   seeding: null,
   // the horizontal section's height above the ground (m), or null when none is shown
   section: null,
+  // the vertical section: { axis: 'x' | 'y', at: metres from the grid origin }, or null
+  vsection: null,
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
@@ -75,6 +77,8 @@ export function stateToQuery(state) {
   }
   if (state.section !== null && state.section !== undefined)
     query.set('section', String(round(state.section, 2)));
+  if (state.vsection)
+    query.set('vsection', `${state.vsection.axis}:${round(state.vsection.at, 2)}`);
   return query.toString();
 }
 
@@ -157,6 +161,15 @@ export function queryToState(search) {
     if (query.get('section') !== '' && Number.isFinite(height) && height >= 0)
       state.section = height;
     else problems.push(`section=${query.get('section')} is not a height in metres ≥ 0; no section`);
+  }
+  if (query.has('vsection')) {
+    const [axis, at] = query.get('vsection').split(':');
+    if (['x', 'y'].includes(axis) && at !== '' && Number(at) >= 0)
+      state.vsection = { axis, at: Number(at) };
+    else
+      problems.push(
+        `vsection=${query.get('vsection')} is not "x:METRES" or "y:METRES"; no vertical section`,
+      );
   }
   return { state, problems };
 }

@@ -183,8 +183,10 @@ async function main() {
     frameUrls: entry.frames.map(url),
     time,
     height: state.section,
-    onChange: (height) => {
+    vertical: state.vsection,
+    onChange: ({ height, vertical }) => {
       current.section = height;
+      current.vsection = vertical;
       share();
     },
   });

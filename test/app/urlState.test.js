@@ -67,3 +67,14 @@ test('the section height round-trips, and a bad one is reported', () => {
   assert.equal(bad.state.section, null);
   assert.match(bad.problems[0], /section=-3 is not a height in metres/);
 });
+
+test('the vertical section round-trips, and a bad one is reported', () => {
+  assert.deepEqual(queryToState('?vsection=y:120.5').state.vsection, { axis: 'y', at: 120.5 });
+  assert.equal(
+    stateToQuery({ ...DEFAULT_STATE, vsection: { axis: 'x', at: 12 } }),
+    'vsection=x%3A12',
+  );
+  const bad = queryToState('?vsection=z:3');
+  assert.equal(bad.state.vsection, null);
+  assert.match(bad.problems[0], /vsection=z:3 is not "x:METRES" or "y:METRES"/);
+});

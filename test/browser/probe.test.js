@@ -247,6 +247,46 @@ test(
         await page.close();
       });
 
+      await t.test(
+        'the vertical section across x has each layer at its height, the building cut out',
+        async () => {
+          // the plane of constant x = 26 m: cell column 6, which crosses the building
+          const { page, errors } = await open([5 * 4, 4 * 4], 'ff', '&vsection=x:26');
+          await page.waitForFunction(() => window.canyonViewer.section.vertical !== null, {
+            timeout: 30000,
+          });
+          const vertical = await page.evaluate(() => ({
+            size: [
+              window.canyonViewer.section.vertical.width,
+              window.canyonViewer.section.vertical.height,
+            ],
+            pixels: Array.from(window.canyonViewer.section.vertical.data),
+          }));
+          // y across (ny columns), the layers down from the top (nz rows)
+          assert.deepEqual(vertical.size, [ny, nz]);
+          const { range } = dataset.variables.temperature;
+          const pixel = (c, r) => vertical.pixels.slice(4 * (r * ny + c), 4 * (r * ny + c) + 4);
+          for (const [j, k] of [
+            [0, 0],
+            [5, 2],
+            [7, 4],
+          ]) {
+            const expected = [...viridis((value(6, j, k) - range[0]) / (range[1] - range[0])), 255];
+            pixel(j, nz - 1 - k).forEach((channel, c) =>
+              assert.ok(
+                Math.abs(channel - expected[c]) <= 3,
+                `cell 6,${j},${k}: ${pixel(j, nz - 1 - k)}`,
+              ),
+            );
+          }
+          for (const k of [0, 1, 2])
+            assert.deepEqual(pixel(1, nz - 1 - k), [40, 40, 40, 255], `building, layer ${k}`);
+          assert.notDeepEqual(pixel(1, nz - 1 - 3), [40, 40, 40, 255], 'air above the building');
+          assert.deepEqual(errors, []);
+          await page.close();
+        },
+      );
+
       await t.test('over a building it names the building and its height', async () => {
         // the building's roof: cells 6..7 × 1..2, 12 m high
         // a clear volume: the ray goes on to the roof
