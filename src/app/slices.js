@@ -1,10 +1,12 @@
 // The dataset slice view: opens a dataset folder (?dataset=URL, default the sample), shows one
 // horizontal level of one variable at one time step in physical units, with a legend and a
-// probe under the mouse. It reads the atlas PNGs exactly as the contract lays them out.
+// probe under the mouse, isolines and the buildings' outlines. It reads the atlas PNGs exactly as
+// the contract lays them out.
 import { atlasPixel } from '../shared/atlasLayout.js';
 import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
 import { viridis } from '../shared/colorMap.js';
 import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
+import { drawContours } from './sliceContours.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -143,7 +145,10 @@ async function main() {
       }
     }
     slice.getContext('2d').putImageData(image, 0, 0);
-    current = { values, variable, component, shownRange };
+    const svg = $('contours');
+    svg.hidden = !$('show-contours').checked;
+    const contours = svg.hidden ? null : drawContours(svg, values, [nx, ny], shownRange);
+    current = { values, variable, component, shownRange, contours };
     const legend = $('legend').getContext('2d');
     for (let x = 0; x < 300; x++) {
       legend.fillStyle = `rgb(${viridis(x / 299).join(',')})`;
@@ -172,6 +177,7 @@ async function main() {
     rerender();
   });
   for (const id of ['component', 'level', 'frame']) $(id).addEventListener('input', rerender);
+  $('show-contours').addEventListener('change', rerender);
   updateComponents();
   await render();
   document.body.dataset.ready = 'true';

@@ -287,6 +287,41 @@ test(
         },
       );
 
+      await t.test(
+        "the slice view draws isolines and the building's outline at its level",
+        async () => {
+          const page = await browser.newPage();
+          const errors = [];
+          page.on('pageerror', (error) => errors.push(error.message));
+          await page.goto(
+            `${vite.origin}/slices.html?dataset=datasets/${path.basename(folder)}/dataset/`,
+          );
+          await page.waitForFunction(() => document.body.dataset.ready === 'true', {
+            timeout: 60000,
+          });
+          const drawn = await page.evaluate(() => {
+            const outline = document.querySelector('#contours path.footprint');
+            const box = outline?.getBBox();
+            return {
+              isolines: document.querySelectorAll('#contours path.isoline').length,
+              outline: box ? [box.x, box.y, box.width, box.height] : null,
+              viewBox: document.getElementById('contours').getAttribute('viewBox'),
+            };
+          });
+          assert.ok(drawn.isolines >= 1, `${drawn.isolines} isolines`);
+          assert.equal(drawn.viewBox, `0 0 ${nx} ${ny}`);
+          // cells 6..7 × 1..2 of the bottom level, north up: image columns 6..8, rows 5..7
+          const [x, y, w, h] = drawn.outline;
+          assert.ok(x >= 5.4 && x + w <= 8.6 && w >= 1, `outline x ${x}..${x + w}`);
+          assert.ok(
+            y >= ny - 3 - 0.6 && y + h <= ny - 1 + 0.6 && h >= 1,
+            `outline y ${y}..${y + h}`,
+          );
+          assert.deepEqual(errors, []);
+          await page.close();
+        },
+      );
+
       await t.test('over a building it names the building and its height', async () => {
         // the building's roof: cells 6..7 × 1..2, 12 m high
         // a clear volume: the ray goes on to the roof
