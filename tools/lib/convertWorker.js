@@ -12,7 +12,7 @@ import { encodeAtlasPng } from './atlasEncoder.js';
 import { collectGarbage } from './collectGarbage.js';
 
 /** Bytes spilled between two collections of the read buffers left behind. */
-const GARBAGE_BYTES = 32 * 2 ** 20;
+const GARBAGE_BYTES = 16 * 2 ** 20;
 
 async function read({ frame, options, rawFile }) {
   const format = formatNamed(frame.kind);

@@ -170,7 +170,7 @@ export function readCfFrame(nc, description, t) {
  * (with the faces a staggered level needs). A band's array is reused by the next band of its
  * size.
  */
-export function readCfBands(nc, description, t, onBand, bandBytes = 8 * 2 ** 20) {
+export function readCfBands(nc, description, t, onBand, bandBytes = 4 * 2 ** 20) {
   const [nx, ny, nz] = description.grid.dimensions;
   const { positions } = description;
   // a compressed axis is read a chunk at a time: bands that cut chunks would inflate them twice
