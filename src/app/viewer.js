@@ -147,7 +147,12 @@ async function main() {
     },
   });
   layersPanel({
-    layers: { temperature: byId('volume'), buildings: byId('buildings'), wind },
+    layers: {
+      temperature: byId('volume'),
+      buildings: byId('buildings'),
+      'buildings-b': byId('buildings-b'),
+      wind,
+    },
     hidden: state.hidden,
     coverMissing: Boolean(dataset.buildingsCoverMissing),
     onChange: (hidden) => {

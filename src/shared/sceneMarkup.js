@@ -109,6 +109,11 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     buildings && dataset.buildings
       ? `<inline id="buildings" url="${url(dataset.buildings)}"></inline>`
       : '';
+  // a scenario difference carries B's buildings too, hidden until asked for
+  const buildingsB =
+    buildings && dataset.difference?.buildingsB
+      ? `<inline id="buildings-b" render="false" url="${url(dataset.difference.buildingsB)}"></inline>`
+      : '';
   const missing = buildingsInline && dataset.buildingsCoverMissing === true ? 'occluded' : 'mask';
   return `<scene>
 <environment frustumCulling="false"></environment>
@@ -116,7 +121,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
 <viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.distance / 50)}" zFar="${number(view.distance * 3)}"></viewpoint>
 <transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform id="grid-frame" rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
-${buildingsInline}
+${buildingsInline}${buildingsB}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>

@@ -8,6 +8,8 @@ const byId = (id) => document.getElementById(id);
  */
 export function layersPanel({ layers, hidden, coverMissing, onChange }) {
   byId('layer-buildings').disabled = !layers.buildings;
+  // a scenario difference's B buildings: offered only when the dataset has them
+  byId('layer-buildings-b').closest('label').hidden = !layers['buildings-b'];
   byId('layer-wind').disabled = !layers.wind;
   // buildings that hide every missing voxel: while they show, the ray caster may skip its
   // per-sample mask
@@ -18,12 +20,15 @@ export function layersPanel({ layers, hidden, coverMissing, onChange }) {
     );
   for (const [name, element] of Object.entries(layers)) {
     const box = byId(`layer-${name}`);
-    box.checked = Boolean(element) && !hidden.includes(name);
+    // B's buildings (a scenario difference) start hidden: A's are the dataset's
+    box.checked = Boolean(element) && name !== 'buildings-b' && !hidden.includes(name);
     if (element) element.setAttribute('render', String(box.checked));
     box.addEventListener('change', () => {
       element?.setAttribute('render', String(box.checked));
       maskOcclusion();
-      onChange(Object.keys(layers).filter((layer) => !byId(`layer-${layer}`).checked));
+      onChange(
+        Object.keys(layers).filter((layer) => layers[layer] && !byId(`layer-${layer}`).checked),
+      );
     });
   }
   maskOcclusion();
