@@ -5,9 +5,12 @@
 import fs from 'node:fs';
 import { encodeScalarField, encodeVectorField } from '../../src/shared/valueEncoding.js';
 import { writePngStream } from './pngStream.js';
+import { collectGarbage } from './collectGarbage.js';
 
 /** About how many voxels of each component a band holds. */
-export const BAND_VOXELS = 2 ** 20;
+export const BAND_VOXELS = 2 ** 19;
+/** Bands between two collections of the garbage they leave. */
+const GARBAGE_BANDS = 8;
 
 /**
  * The bands of an atlas, top to bottom: { tileRow, slices (the first and past the last slice of
@@ -55,7 +58,9 @@ export async function encodeAtlasPng(
     const codes = new Uint8Array(largest * channels);
     const pixels = new Uint8Array((largest / nx) * width * channels);
     function* rows() {
-      for (const { slices, j0, j1 } of bands) {
+      for (const [n, { slices, j0, j1 }] of bands.entries()) {
+        // the compressed chunks written so far are garbage V8 frees lazily: collect now and then
+        if (n % GARBAGE_BANDS === GARBAGE_BANDS - 1) collectGarbage();
         const bandRows = j1 - j0;
         const slab = bandRows * nx;
         const voxels = (slices[1] - slices[0]) * slab;
