@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { globSync } from 'tinyglobby';
 import { InputError } from './InputError.js';
-import { detectFormat, formatNamed, readHead } from '../formats/index.js';
+import { detectFormat, readHead } from '../formats/index.js';
 
 const naturalOrder = new Intl.Collator('en', { numeric: true, sensitivity: 'base' }).compare;
 
@@ -117,12 +117,4 @@ function formatOfFiles(name, spec, files) {
     }
   }
   return first.format;
-}
-
-/**
- * Reads one frame (in a worker): values in voxel order with NaN for missing, and its grid. The
- * values may live in a buffer reused by the next call.
- */
-export async function readFrame(frame, options) {
-  return formatNamed(frame.kind).readFrame(frame, options);
 }
