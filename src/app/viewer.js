@@ -20,6 +20,7 @@ import { plotsPanel } from './panels/plotsPanel.js';
 import { exportPanel } from './panels/exportPanel.js';
 import { recordPanel } from './panels/recordPanel.js';
 import { sectionPanel } from './panels/sectionPanel.js';
+import { saveFunction, savedFunction } from './savedFunctions.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -92,13 +93,16 @@ async function main() {
       location.search = query ? `?${query}` : '';
     },
   });
+  // a variable opened without a function in the address takes the one it was last shown with
+  const saved = state.points ? null : savedFunction(base.href, variable);
   const editor = transferPanel({
     style,
     name: variable,
     variable: entry,
-    state,
+    state: saved ? { ...state, points: saved.points, window: saved.window ?? state.window } : state,
     onChange: (points, window) => {
       Object.assign(current, { points, window });
+      saveFunction(base.href, variable, points, window);
       share();
     },
   });

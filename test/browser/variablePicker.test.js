@@ -82,6 +82,15 @@ test(
         await page.evaluate(() => document.getElementById('legend-ticks').textContent),
         /g\/kg/,
       );
+      // humidity's function changed, then to temperature and back: each variable comes back
+      // with the function it was left with
+      await page.evaluate(() => window.canyonViewer.editor.setOpacity(9, 17));
+      await Promise.all([page.waitForNavigation(), page.select('#variable', 'temperature')]);
+      await drawn();
+      assert.notEqual(await page.evaluate(() => window.canyonViewer.editor.points[9][3]), 17);
+      await Promise.all([page.waitForNavigation(), page.select('#variable', 'humidity')]);
+      await drawn();
+      assert.equal(await page.evaluate(() => window.canyonViewer.editor.points[9][3]), 17);
       assert.deepEqual(errors, []);
     } finally {
       await browser.close();
