@@ -4,10 +4,10 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { runTool } from '../helpers/runTool.js';
+import { convertOk } from '../helpers/runTool.js';
 import { temporaryFolder } from '../helpers/temporary.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
-import { readDatasetJson, readFrameCodes } from '../../tools/lib/datasetReader.js';
+import { readFrameCodes } from '../../tools/lib/datasetReader.js';
 import { binaryStl, boxTriangles } from '../helpers/stlWriter.js';
 import { insideBoxes } from '../helpers/boxCells.js';
 
@@ -34,18 +34,14 @@ test('--mask-buildings on a frame of more than one band', () => {
   const stl = path.join(folder, 'buildings.stl');
   fs.writeFileSync(stl, binaryStl(BOXES.flatMap(boxTriangles)));
   const out = path.join(folder, 'masked');
-  const { code, stderr } = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
+  const dataset = convertOk(
     out,
     '--var',
     `temperature=${run}/T_*.txt`,
     '--buildings',
     stl,
     '--mask-buildings',
-  ]);
-  assert.equal(code, 0, stderr);
-  const dataset = readDatasetJson(out);
+  );
   const [low, high] = dataset.variables.temperature.range;
   // the 250 K inside the buildings is gone from the range, which is that of the rest
   assert.ok(

@@ -5,13 +5,14 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { runTool } from '../../../helpers/runTool.js';
+import { convertOk, runTool } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { readBuildingsX3d } from '../../../helpers/x3dBuildings.js';
 import { writeEulagDump } from '../../../../tools/lib/eulagWriter.js';
-import { readDatasetJson, readFrameCodes } from '../../../../tools/lib/datasetReader.js';
+import { readFrameCodes } from '../../../../tools/lib/datasetReader.js';
 import { isStl, readStlTriangles } from '../../../../tools/lib/buildings/stlSource.js';
 import { asciiStl, binaryStl, boxTriangles } from '../../../helpers/stlWriter.js';
+import { insideBoxes } from '../../../helpers/boxCells.js';
 
 const folder = temporaryFolder();
 const grid = { dimensions: [16, 12, 8], spacing: [2, 2, 2] };
@@ -25,16 +26,8 @@ const BOXES = [
 const writeAsciiStl = (file, triangles) => fs.writeFileSync(file, asciiStl(triangles));
 const writeBinaryStl = (file, triangles) => fs.writeFileSync(file, binaryStl(triangles));
 
-const inside = (i, j, k) =>
-  BOXES.some(
-    ([x0, y0, z0, x1, y1, z1]) =>
-      (i + 0.5) * 2 > x0 &&
-      (i + 0.5) * 2 < x1 &&
-      (j + 0.5) * 2 > y0 &&
-      (j + 0.5) * 2 < y1 &&
-      (k + 0.5) * 2 > z0 &&
-      (k + 0.5) * 2 < z1,
-  );
+// (the cells whose centres lie inside the boxes)
+const inside = insideBoxes(BOXES, grid.spacing);
 
 test('STL, ASCII and binary, gives the same triangles', () => {
   const triangles = BOXES.flatMap(boxTriangles);
@@ -66,18 +59,14 @@ test('--mask-buildings: an immersed-boundary run with STL buildings', () => {
     const stl = path.join(folder, `${kind}.stl`);
     write(stl, BOXES.flatMap(boxTriangles));
     const out = path.join(folder, `masked-${kind}`);
-    const { code, stderr } = runTool('tools/convert.js', [
-      '--quiet',
-      '--out',
+    const dataset = convertOk(
       out,
       '--var',
       `temperature=${run}/T_*.txt`,
       '--buildings',
       stl,
       '--mask-buildings',
-    ]);
-    assert.equal(code, 0, stderr);
-    const dataset = readDatasetJson(out);
+    );
     // the 250 K inside the buildings is gone from the range
     assert.ok(
       dataset.variables.temperature.range[0] >= 300,
