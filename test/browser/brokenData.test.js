@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
 import { writePng } from '../../tools/lib/pngFile.js';
@@ -28,13 +29,10 @@ test(
     const vite = await startVite();
     const browser = await launchBrowser();
     const open = async (name) => {
-      const page = await browser.newPage();
-      const errors = [];
-      page.on('pageerror', (error) => errors.push(error.message));
-      await page.goto(`${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/`);
-      await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-        timeout: 90000,
-      });
+      const { page, errors } = await openViewer(
+        browser,
+        `${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/`,
+      );
       return { page, errors };
     };
     const bannerLines = (page) =>

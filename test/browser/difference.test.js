@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk, runTool } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
@@ -39,13 +40,10 @@ test(
     const vite = await startVite();
     const browser = await launchBrowser();
     try {
-      const page = await browser.newPage();
-      const errors = [];
-      page.on('pageerror', (error) => errors.push(error.message));
-      await page.goto(`${vite.origin}/?dataset=datasets/${path.basename(folder)}/a-minus-b/`);
-      await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-        timeout: 120000,
-      });
+      const { page, errors } = await openViewer(
+        browser,
+        `${vite.origin}/?dataset=datasets/${path.basename(folder)}/a-minus-b/`,
+      );
       const before = await page.evaluate(() => ({
         offered: !document.getElementById('layer-buildings-b').closest('label').hidden,
         checked: document.getElementById('layer-buildings-b').checked,

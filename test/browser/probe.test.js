@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
@@ -68,14 +69,11 @@ test(
     const vite = await startVite();
     const browser = await launchBrowser();
     const open = async (point, alpha, extra = '') => {
-      const page = await browser.newPage();
-      const errors = [];
-      page.on('pageerror', (error) => errors.push(error.message));
-      await page.setViewport({ width: 1200, height: 800 });
-      await page.goto(`${straightDown(vite.origin, point, alpha)}${extra}`);
-      await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-        timeout: 90000,
-      });
+      const { page, errors } = await openViewer(
+        browser,
+        `${straightDown(vite.origin, point, alpha)}${extra}`,
+        { width: 1200, height: 800 },
+      );
       // the canvas centre is the camera's target
       const centre = await page.evaluate(() => {
         const canvas = document.querySelector('#scene canvas');

@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { viewerDrawn } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
@@ -53,10 +54,7 @@ test(
       const page = await browser.newPage();
       const errors = [];
       page.on('pageerror', (error) => errors.push(error.message));
-      const drawn = () =>
-        page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-          timeout: 90000,
-        });
+      const drawn = () => viewerDrawn(page);
       await page.goto(`${vite.origin}/?dataset=datasets/${path.basename(folder)}/dataset/`);
       await drawn();
       const options = await page.evaluate(() =>
