@@ -3,24 +3,31 @@
 // and brightened by lightFactor, over the window of codes windowRange (default 0 255). With no
 // transfer function: a linear ramp, the voxel value as both grey and opacity (the X3D rule).
 // A table set from script (setTransferFunction) replaces the image.
+import { defineVolumeStyle, textureUrl } from './volumeStyleNode.js';
+
 export function defineOpacityMapVolumeStyle(x3dom) {
-  return defineClass(
-    x3dom.nodeTypes.X3DNode,
-    function OpacityMapVolumeStyle(context) {
-      x3dom.nodeTypes.OpacityMapVolumeStyle.superClass.call(this, context);
-      this.addField_SFNode('transferFunction', x3dom.nodeTypes.X3DTextureNode);
-      this.addField_SFFloat(context, 'opacityFactor', 1);
-      this.addField_SFFloat(context, 'lightFactor', 1);
-      this.addField_SFVec2f(context, 'windowRange', 0, 255);
-      this.addField_SFBool(context, 'enabled', true);
-      this._table = null;
+  return defineVolumeStyle(x3dom, {
+    kind: 'opacityMap',
+    fields(node, context) {
+      node.addField_SFNode('transferFunction', x3dom.nodeTypes.X3DTextureNode);
+      node.addField_SFFloat(context, 'opacityFactor', 1);
+      node.addField_SFFloat(context, 'lightFactor', 1);
+      node.addField_SFVec2f(context, 'windowRange', 0, 255);
+      node._table = null;
       // counts tables set from script, so the renderer uploads each once (and no more)
-      this._tableRevision = 0;
+      node._tableRevision = 0;
     },
-    {
-      fieldChanged() {
-        if (this._nameSpace?.doc) this._nameSpace.doc.needRender = true;
-      },
+    describe(node) {
+      return {
+        transferFunctionUrl: node._table ? null : textureUrl(node._cf.transferFunction),
+        table: node._table,
+        opacityFactor: node._vf.opacityFactor,
+        lightFactor: node._vf.lightFactor,
+        window: [node._vf.windowRange.x, node._vf.windowRange.y],
+        revision: node._tableRevision,
+      };
+    },
+    methods: {
       /** Sets the transfer function from 256 RGBA entries (bytes), shown in the next frame. */
       setTransferFunction(table) {
         if (!(table instanceof Uint8Array) || table.length !== 1024)
@@ -48,20 +55,6 @@ export function defineOpacityMapVolumeStyle(x3dom) {
         this._vf.windowRange = new x3dom.fields.SFVec2f(low, high);
         this.fieldChanged('windowRange');
       },
-      /** The style as plain data for the renderer. */
-      describeStyle() {
-        const texture = this._cf.transferFunction.node;
-        const url = texture?._vf.url?.[0] ? texture._nameSpace.getURL(texture._vf.url[0]) : null;
-        return {
-          kind: 'opacityMap',
-          transferFunctionUrl: this._table ? null : url,
-          table: this._table,
-          opacityFactor: this._vf.opacityFactor,
-          lightFactor: this._vf.lightFactor,
-          window: [this._vf.windowRange.x, this._vf.windowRange.y],
-          revision: this._tableRevision,
-        };
-      },
     },
-  );
+  });
 }

@@ -37,6 +37,7 @@ export function defineVolumeData(x3dom) {
     {
       nodeChanged() {
         VOLUMES.add(this);
+        this._unknown = null;
       },
       parentRemoved() {
         if (this._parentNodes.length === 0) VOLUMES.delete(this);
@@ -76,15 +77,12 @@ export function defineVolumeData(x3dom) {
         };
         const frames = this._frames ?? (given.url ? [given.url] : []);
         const index = Math.min(this._frame, Math.max(0, frames.length - 1));
-        const style = this._cf.renderStyle.node?.describeStyle?.() ?? {
-          kind: 'opacityMap',
-          transferFunctionUrl: null,
-          table: null,
-          opacityFactor: 1,
-          lightFactor: 1,
-          window: [0, 255],
-          revision: 0,
-        };
+        // no style: the renderer's default (an opacity map with the X3D ramp); a node that is no
+        // render style is named, so the renderer can say it is not drawn
+        const styleNode = this._cf.renderStyle.node;
+        const style = styleNode
+          ? (styleNode.describeStyle?.() ?? { kind: `<${styleNode.typeName()}>` })
+          : null;
         const d = this._vf.dimensions;
         return {
           render: this._vf.render,
@@ -94,6 +92,7 @@ export function defineVolumeData(x3dom) {
             slicesOverX: given.slicesOverX,
             slicesOverY: given.slicesOverY,
           },
+          frame: index,
           url: frames[index] ?? null,
           nextUrl: frames[Math.min(index + 1, frames.length - 1)] ?? null,
           prefetch: frames.slice(index + 2, index + 4),
@@ -103,8 +102,24 @@ export function defineVolumeData(x3dom) {
           missing: this._vf.missing,
           levels: Array.from(this._vf.levels ?? []),
           style,
+          unknown: (this._unknown ??= unknownChildren(this._xmlNode)),
         };
       },
     },
   );
+}
+
+/**
+ * Elements inside a VolumeData that x3dom made no node of (an X3D style it does not know, a
+ * typo): named so that the renderer says they are not drawn, instead of x3dom's silence.
+ */
+function unknownChildren(element) {
+  const known = globalThis.x3dom?.nodeTypesLC ?? {};
+  const names = [];
+  for (const child of element?.children ?? []) {
+    const name = child.localName.toLowerCase();
+    if (!(name in known)) names.push(`<${child.localName}>`);
+    names.push(...unknownChildren(child));
+  }
+  return names;
 }

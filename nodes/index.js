@@ -6,6 +6,8 @@ import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
 import { defineVolumeData } from './VolumeData.js';
 import { defineStreamLineFlowStyle } from './StreamLineFlowStyle.js';
 import { defineProjectionVolumeStyle } from './ProjectionVolumeStyle.js';
+import { defineComposedVolumeStyle } from './ComposedVolumeStyle.js';
+import { defineBlendedVolumeStyle } from './BlendedVolumeStyle.js';
 
 export { VOLUMES } from './VolumeData.js';
 
@@ -21,6 +23,12 @@ export function registerCanyonNodes(x3dom) {
     'VolumeRendering',
     defineProjectionVolumeStyle(x3dom),
   );
+  x3dom.registerNodeType(
+    'ComposedVolumeStyle',
+    'VolumeRendering',
+    defineComposedVolumeStyle(x3dom),
+  );
+  x3dom.registerNodeType('BlendedVolumeStyle', 'VolumeRendering', defineBlendedVolumeStyle(x3dom));
   x3dom.registerNodeType(
     'StreamLineFlowStyle',
     'VolumeRendering',

@@ -35,9 +35,13 @@ out vec4 fragColor;
 #include <depthReconstruction>
 #include <sampleAtlas>
 #include <transferFunction>
-#include <composite>
-// the render style (src/render/styles): what a ray makes of its samples
-#include <style>
+
+// a sample of the volume: (code-weighted sum, validity) as sampleFrame gives it, and where it
+// was taken (texture coordinates of the box, before the levels map them)
+struct Sample {
+  vec2 value;
+  vec3 position;
+};
 
 #ifdef LEVELS
 // the slice coordinate (0..1) of a height in the box (0..1), linear between the table's entries
@@ -50,11 +54,17 @@ float levelCoordinate(float height) {
 }
 #endif
 
-// position: texture coordinates of the volume (0..1 over the box)
-vec2 sampleFrame(vec3 position, vec3 voxels) {
+// the texture coordinates of a position in the box (0..1): its height made a slice coordinate
+vec3 volumeCoordinate(vec3 position) {
 #ifdef LEVELS
   position.z = levelCoordinate(position.z);
 #endif
+  return position;
+}
+
+// position: texture coordinates of the volume (0..1 over the box)
+vec2 sampleFrame(vec3 position, vec3 voxels) {
+  position = volumeCoordinate(position);
 #if defined(TEXTURE_3D) && !defined(MASK_MISSING)
   // codes only, the missing voxels beside valid ones filled: valid everywhere a ray goes
   float code = textureLod(u_volume, position, 0.0).r;
@@ -76,6 +86,9 @@ vec2 sampleFrame(vec3 position, vec3 voxels) {
 #endif
   return value;
 }
+
+// the render style (src/render/styles/styleProgram.js): what a ray makes of its samples
+#include <style>
 
 void main() {
   vec2 screen = gl_FragCoord.xy / u_viewportSize;
@@ -107,12 +120,12 @@ void main() {
   RayState state = styleBegin();
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || styleDone(state)) break;
-    styleSample(state, sampleFrame(position, voxels));
+    styleSample(state, Sample(sampleFrame(position, voxels), position));
     position += stepTC;
   }
   if (rest > 1e-3 && !styleDone(state)) {
     vec3 last = start + (steps + 0.5 * rest) * stepTC;
-    styleSampleLast(state, sampleFrame(last, voxels), rest);
+    styleSampleLast(state, Sample(sampleFrame(last, voxels), last), rest);
   }
   fragColor = styleEnd(state);
 }

@@ -3,7 +3,7 @@
 // ray met any valid voxel. With MAX and an intensityThreshold > 0 the first local maximum above
 // the threshold is taken (LMIP): the ray stops where the intensity falls again after passing it.
 // Intensities are codes normalised to 0..1, as the atlas holds them.
-uniform float u_intensityThreshold;
+uniform float STYLE_intensityThreshold;
 
 struct RayState {
   float best;
@@ -24,7 +24,7 @@ bool styleDone(RayState state) {
   return state.found > 0.5;
 }
 
-void styleAdd(inout RayState state, vec2 value, float fraction) {
+void STYLE_add(inout RayState state, vec2 value, float fraction) {
   if (value.y < 0.5) return;
   float intensity = value.x / value.y;
 #if defined(PROJECTION_MIN)
@@ -32,7 +32,7 @@ void styleAdd(inout RayState state, vec2 value, float fraction) {
 #elif defined(PROJECTION_AVERAGE)
   state.sum += intensity * fraction;
 #else
-  if (u_intensityThreshold > 0.0 && state.best > u_intensityThreshold && intensity < state.best)
+  if (STYLE_intensityThreshold > 0.0 && state.best > STYLE_intensityThreshold && intensity < state.best)
     state.found = 1.0;
   else
     state.best = max(state.best, intensity);
@@ -40,12 +40,12 @@ void styleAdd(inout RayState state, vec2 value, float fraction) {
   state.weight += fraction;
 }
 
-void styleSample(inout RayState state, vec2 value) {
-  styleAdd(state, value, 1.0);
+void styleSample(inout RayState state, Sample s) {
+  STYLE_add(state, s.value, 1.0);
 }
 
-void styleSampleLast(inout RayState state, vec2 value, float fraction) {
-  styleAdd(state, value, fraction);
+void styleSampleLast(inout RayState state, Sample s, float fraction) {
+  STYLE_add(state, s.value, fraction);
 }
 
 vec4 styleEnd(RayState state) {

@@ -9,7 +9,8 @@ import { VolumeTextures } from './volumeTextures.js';
 import { forgetX3domGl } from './contextRestore.js';
 import { StreamlineLayer } from './streamlineLayer.js';
 import { VOLUMES } from '../../nodes/index.js';
-import { RENDER_STYLES } from './styles/index.js';
+import { styleProgram, prepareStyles, bindStyles } from './styles/styleProgram.js';
+import { resolveLayout } from './atlasLayout.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
 
@@ -138,7 +139,7 @@ export class HybridRenderer {
       const volumes = [];
       for (const volume of shown) {
         const description = volume.describeVolume();
-        if (description.style.kind === 'streamlines') {
+        if (description.style?.kind === 'streamlines') {
           lines.add(volume);
           this.streamlines.update(volume, description);
         } else volumes.push({ volume, description });
@@ -181,13 +182,13 @@ export class HybridRenderer {
     });
   }
 
-  /** A program, built once per shader, defines and render style chunk (the `<style>` include). */
-  program(name, defines, vertexName = 'fullscreenVertex', styleChunk = null) {
-    const key = `${name}|${vertexName}|${styleChunk}|${definesKey(defines)}`;
+  /** A program, built once per shader, defines and render style source (the `<style>` include). */
+  program(name, defines, vertexName = 'fullscreenVertex', styleSource = null) {
+    const key = `${name}|${vertexName}|${definesKey(defines)}|${styleSource}`;
     if (!this.programs.has(key)) {
       // a program that fails to build is remembered as failed, not rebuilt every frame
       try {
-        const chunks = styleChunk ? { ...CHUNKS, style: CHUNKS[styleChunk] } : CHUNKS;
+        const chunks = styleSource ? { ...CHUNKS, style: styleSource } : CHUNKS;
         const fragment = assembleShader(SHADERS[name], chunks, defines);
         const vertex = assembleShader(SHADERS[vertexName], CHUNKS);
         this.programs.set(key, compileProgram(this.gl, vertex, fragment));
@@ -377,15 +378,16 @@ export class HybridRenderer {
     return array;
   }
 
-  /** The render style of a description; an unknown one is reported and drawn as the default. */
-  renderStyle(description) {
-    const style = RENDER_STYLES[description.kind];
-    if (style) return style;
-    showError(
-      this.x3dElem,
-      `a VolumeData's render style "${description.kind}" is not drawn by Canyon (it draws ${Object.keys(RENDER_STYLES).join(', ')}); it is shown as an opacity map`,
-    );
-    return RENDER_STYLES.opacityMap;
+  /** The style program of a volume; what it cannot draw is said over the scene. */
+  styleProgram(description) {
+    const program = styleProgram(description.style, CHUNKS);
+    for (const problem of program.problems) showError(this.x3dElem, problem);
+    for (const name of description.unknown ?? [])
+      showError(
+        this.x3dElem,
+        `${name} inside a VolumeData is not a node Canyon or x3dom knows; it is not drawn`,
+      );
+    return program;
   }
 
   /** The level map of a volume with uneven levels, or null (a wrong count is reported). */
@@ -417,8 +419,13 @@ export class HybridRenderer {
         ? this.textures.atlas(description.nextUrl)
         : atlas;
     for (const url of description.prefetch) this.textures.atlas(url);
-    const style = this.renderStyle(description.style);
-    const prepared = style.prepare(this.textures, description.style, description.sampleDistance);
+    const styles = this.styleProgram(description);
+    const prepared = prepareStyles(styles, {
+      textures: this.textures,
+      sampleDistance: description.sampleDistance,
+      frame: description.frame ?? 0,
+      blend: description.blend,
+    });
     if (atlas.state !== 'ready' || next.state !== 'ready' || !prepared) return;
     const layout = resolveLayout(description.atlas, atlas);
     if (typeof layout === 'string') throw new Error(`${description.url}: ${layout}`);
@@ -451,10 +458,10 @@ export class HybridRenderer {
         TEXTURE_3D: texture3D,
         MASK_MISSING: mask,
         LEVELS: Boolean(levels),
-        ...style.defines(description.style),
+        ...styles.defines,
       },
       'boxVertex',
-      style.chunk,
+      styles.source,
     );
     gl.useProgram(program);
     if (levels) {
@@ -474,11 +481,20 @@ export class HybridRenderer {
       this.bindTexture(0, atlas.texture, uniforms.u_atlas);
       this.bindTexture(1, next.texture, uniforms.u_atlasNext);
     }
-    style.bind(
-      { gl, uniforms, bindTexture: (...args) => this.bindTexture(...args) },
-      prepared,
-      description.style,
-    );
+    // the styles' textures on the units the ray caster leaves free
+    const units = [2, 7, 8, 9, 10, 11, 12, 13, 14, 15];
+    bindStyles(styles, prepared, {
+      gl,
+      uniforms,
+      texture: (location, texture, target = gl.TEXTURE_2D) => {
+        const unit = units.shift();
+        if (unit === undefined)
+          throw new Error('the render styles need more textures than a GPU has');
+        gl.activeTexture(gl.TEXTURE0 + unit);
+        gl.bindTexture(target, texture);
+        gl.uniform1i(location, unit);
+      },
+    });
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
@@ -506,25 +522,4 @@ export class HybridRenderer {
     gl.bindVertexArray(null);
     volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
   }
-}
-
-/** The atlas layout: the markup's fields, else the layout written into the PNG; or a message. */
-export function resolveLayout(given, atlas) {
-  const layout =
-    given.numberOfSlices > 0 && given.slicesOverX > 0 && given.slicesOverY > 0
-      ? given
-      : atlas.layout;
-  if (!layout)
-    return 'the atlas layout is unknown: give numberOfSlices, slicesOverX and slicesOverY (on the ImageTextureAtlas, or on the VolumeData for an ImageTexture)';
-  if (layout.slicesOverX * layout.slicesOverY < layout.numberOfSlices) {
-    return `${layout.numberOfSlices} slices do not fit in ${layout.slicesOverX} × ${layout.slicesOverY} tiles`;
-  }
-  if (
-    atlas.layout &&
-    atlas.layout.width &&
-    (atlas.layout.width !== atlas.width || atlas.layout.height !== atlas.height)
-  ) {
-    return `the image is ${atlas.width}×${atlas.height} but its layout says ${atlas.layout.width}×${atlas.layout.height}`;
-  }
-  return layout;
 }

@@ -10,6 +10,9 @@ import transferFunction from '../../shaders/chunks/transferFunction.glsl?raw';
 import composite from '../../shaders/chunks/composite.glsl?raw';
 import opacityMapStyle from '../../shaders/styles/opacityMap.glsl?raw';
 import projectionStyle from '../../shaders/styles/projection.glsl?raw';
+import blendedStyle from '../../shaders/styles/blended.glsl?raw';
+import rampColour from '../../shaders/styles/rampColour.glsl?raw';
+import compositingRay from '../../shaders/styles/compositingRay.glsl?raw';
 
 export const SHADERS = { fullscreenVertex, boxVertex, volumeFragment, presentFragment };
 export const CHUNKS = {
@@ -20,4 +23,7 @@ export const CHUNKS = {
   composite,
   opacityMapStyle,
   projectionStyle,
+  blendedStyle,
+  rampColour,
+  compositingRay,
 };

@@ -11,21 +11,15 @@ import { REPOSITORY } from '../helpers/sharedData.js';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { writePng } from '../../tools/lib/pngFile.js';
-import { atlasLayout, packAtlas } from '../../src/shared/atlasLayout.js';
+import { packAtlas } from '../../src/shared/atlasLayout.js';
 import { encodeVectorField } from '../../src/shared/valueEncoding.js';
+import { ANALYTIC_LAYOUT } from '../helpers/analyticPage.js';
 
 const output = path.join(REPOSITORY, 'test/output/streamlines');
 const ALPHA_BYTE = 26;
 const ALPHA = ALPHA_BYTE / 255;
 const TABLE = Array.from({ length: 256 }, () => [255, 0, 0, ALPHA_BYTE]).flat();
-const dimensions = [8, 8, 8];
-const layout = {
-  ...atlasLayout(dimensions),
-  slicesOverX: 4,
-  slicesOverY: 2,
-  width: 32,
-  height: 16,
-};
+const layout = ANALYTIC_LAYOUT;
 
 /** An 8 × 8 × 8 atlas with its layout (and, for wind, its variable) in the PNG. */
 function atlas(name, codes, channels, variable) {

@@ -5,79 +5,17 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { PNG } from 'pngjs';
-import { REPOSITORY } from '../helpers/sharedData.js';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { writePng } from '../../tools/lib/pngFile.js';
-import { atlasLayout, packAtlas } from '../../src/shared/atlasLayout.js';
-
-const output = path.join(REPOSITORY, 'test/output/analytic');
-const ALPHA_BYTE = 26;
-const ALPHA = ALPHA_BYTE / 255;
-const TOLERANCE = 2;
-
-/** codes < 150 blue, codes >= 150 red, both with opacity ALPHA per voxel; code 0 never shows */
-const TABLE = Array.from({ length: 256 }, (_, code) =>
-  code < 150 ? [0, 0, 255, ALPHA_BYTE] : [255, 0, 0, ALPHA_BYTE],
-).flat();
-
-/** An 8 × 8 × 8 atlas (4 × 2 tiles) with codes from f(i, j, k). */
-function atlas(name, f) {
-  const dimensions = [8, 8, 8];
-  const codes = new Uint8Array(512);
-  for (let k = 0; k < 8; k++)
-    for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) codes[i + 8 * (j + 8 * k)] = f(i, j, k);
-  const layout = {
-    ...atlasLayout(dimensions),
-    slicesOverX: 4,
-    slicesOverY: 2,
-    width: 32,
-    height: 16,
-  };
-  fs.mkdirSync(output, { recursive: true });
-  writePng(path.join(output, `${name}.png`), packAtlas(codes, layout), 32, 16, 1);
-  return `/test/output/analytic/${name}.png`;
-}
-
-/** The render of the analytic page; `action(page)` runs once it has drawn, before the shot. */
-async function centrePixel(browser, origin, query, action = null) {
-  const page = await browser.newPage();
-  const errors = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  // console errors, but for the favicon that no test page has
-  page.on('console', (message) => {
-    if (message.type() === 'error' && !/favicon|404 \(Not Found\)/.test(message.text()))
-      errors.push(message.text());
-  });
-  page.on('response', (response) => {
-    if (response.status() >= 400 && !response.url().endsWith('/favicon.ico'))
-      errors.push(`${response.status()} ${response.url()}`);
-  });
-  await page.setViewport({ width: 64, height: 64 });
-  const parameters = new URLSearchParams({ table: JSON.stringify(TABLE), ...query });
-  await page.goto(`${origin}/test/browser/pages/analytic.html?${parameters}`);
-  await page.waitForFunction('window.drawn === true', { timeout: 60000 });
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
-  if (action) await action(page);
-  const shot = PNG.sync.read(
-    await page.screenshot({ clip: { x: 0, y: 0, width: 64, height: 64 } }),
-  );
-  await page.close();
-  assert.deepEqual(errors, []);
-  const at = (x, y) => Array.from(shot.data.subarray(4 * (y * 64 + x), 4 * (y * 64 + x) + 3));
-  // the box spans pixels 11 to 53; the slab 21 to 43
-  return { centre: at(32, 32), corner: at(2, 2), edge: at(32, 15) };
-}
-
-const near = (actual, expected, label) =>
-  expected.forEach((value, n) =>
-    assert.ok(
-      Math.abs(actual[n] - value) <= TOLERANCE,
-      `${label}: got ${actual}, expected ${expected.map((v) => v.toFixed(1))}`,
-    ),
-  );
+import {
+  ALPHA,
+  TABLE,
+  ANALYTIC_OUTPUT as output,
+  atlas,
+  centrePixel,
+  near,
+} from '../helpers/analyticPage.js';
 
 test('analytic volume renders', { skip: browserSkip }, async (t) => {
   const vite = await startVite();

@@ -1,18 +1,37 @@
 // The render styles of the ray caster, one module each (its renderer half here, its GLSL chunk in
-// shaders/styles/, its node in nodes/), listed once. A style module exports
-//   kind                        what its node's describeStyle() says ({ kind, … })
-//   chunk                       the name of its GLSL chunk in src/render/shaders.js, which
-//                               provides RayState, styleBegin, styleDone, styleSample,
-//                               styleSampleLast and styleEnd for volume.frag.glsl's ray march
-//   prepare(textures, style, sampleDistance)
-//                               what it needs on the GPU, or null while that loads
-//   defines(style)              its #defines (part of the program's cache key)
-//   bind({ gl, uniforms, bindTexture }, prepared, style)
-//                               its uniforms and textures (units 2 and 7 up are free for styles)
+// shaders/styles/, its node in nodes/), listed once. styleProgram.js puts a volume's styles
+// together into the ray caster's `<style>` chunk. A style module exports
+//   kind        what its node's describeStyle() says ({ kind, enabled, … })
+//   role        'sample': it makes or changes each sample's colour (opacity map, blend, …), and
+//               is composed with others and composited front to back; 'ray': it makes the whole
+//               ray's colour (projections), alone
+//   chunk       the name of its GLSL chunk in src/render/shaders.js. A sample style's chunk
+//               defines `vec4 STYLE_apply(vec4 colour, Sample s)`, a ray style's RayState,
+//               styleBegin, styleDone, styleSample, styleSampleLast and styleEnd; every name
+//               starting STYLE_ is made the instance's own (two opacity maps in one program)
+//   classifies  (sample styles) it ignores the colour it is given (an opacity map)
+//   children(style)        (optional) the descriptions of the styles inside it
+//   source(prefix, children, chunks)
+//                          (optional) its GLSL, when it calls the styles inside it
+//   defines(style)         (optional) #defines (part of the program's cache key)
+//   prepare(context, style)
+//                          what it needs on the GPU, or null while that loads; context:
+//                          { textures, sampleDistance, frame, blend }
+//   bind(binder, prepared, style)
+//                          its uniforms and textures; binder: { gl, uniform(name), texture(name,
+//                          texture, target) } with names without their instance prefix
 // Adding a style is its three files and a line below.
 import { opacityMapStyle } from './opacityMap.js';
 import { projectionStyle } from './projection.js';
+import { composedStyle } from './composed.js';
+import { blendedStyle } from './blended.js';
 
 export const RENDER_STYLES = Object.fromEntries(
-  [opacityMapStyle, projectionStyle].map((style) => [style.kind, style]),
+  [opacityMapStyle, projectionStyle, composedStyle, blendedStyle].map((style) => [
+    style.kind,
+    style,
+  ]),
 );
+
+/** The style a VolumeData without one (or with one that cannot be drawn) is drawn with. */
+export const DEFAULT_STYLE = opacityMapStyle.defaultStyle;

@@ -5,23 +5,33 @@ import { codeToTableEntry } from '../../shared/transferFunctions.js';
 
 export const opacityMapStyle = {
   kind: 'opacityMap',
+  role: 'sample',
   chunk: 'opacityMapStyle',
+  classifies: true,
+  /** The X3D default: no transfer function (the ramp), factors 1, every code. */
+  defaultStyle: {
+    kind: 'opacityMap',
+    enabled: true,
+    transferFunctionUrl: null,
+    table: null,
+    opacityFactor: 1,
+    lightFactor: 1,
+    window: [0, 255],
+    revision: 0,
+  },
   /** What the style needs on the GPU, or null while its transfer function loads. */
-  prepare(textures, style, sampleDistance) {
+  prepare({ textures, sampleDistance }, style) {
     const transferFunction = textures.transferFunction(style);
     if (transferFunction.state !== 'ready') return null;
     return { table: textures.classified(transferFunction, style, sampleDistance) };
   },
-  defines() {
-    return {};
-  },
-  bind({ gl, uniforms, bindTexture }, { table }, style) {
-    bindTexture(2, table.texture, uniforms.u_transferFunction);
+  bind({ gl, uniform, texture }, { table }, style) {
+    texture('transferFunction', table.texture);
     // positions in the table's entries, as texture coordinates
     const toEntry = codeToTableEntry(...style.window, table.entries, table.factor);
     const width = table.entries * table.factor;
     gl.uniform4f(
-      uniforms.u_toEntry,
+      uniform('toEntry'),
       toEntry.scale / width,
       toEntry.offset / width,
       toEntry.min / width,

@@ -3,6 +3,7 @@
 // projection. Its GLSL is shaders/styles/projection.glsl.
 export const projectionStyle = {
   kind: 'projection',
+  role: 'ray',
   chunk: 'projectionStyle',
   prepare() {
     return {};
@@ -10,7 +11,7 @@ export const projectionStyle = {
   defines(style) {
     return { [`PROJECTION_${style.type}`]: true };
   },
-  bind({ gl, uniforms }, prepared, style) {
-    gl.uniform1f(uniforms.u_intensityThreshold, style.intensityThreshold);
+  bind({ gl, uniform }, prepared, style) {
+    gl.uniform1f(uniform('intensityThreshold'), style.intensityThreshold);
   },
 };
