@@ -36,7 +36,10 @@ Options
   --var NAME=SOURCE      a variable; repeat for several
   --range NAME=LO:HI     value range coded into 1..255 (default: min/max over all frames,
                          ignoring missing values); outside values are clamped and reported
-  --wind U,V[,W]         these variables form the wind vector "wind" (rgb8, symmetric range)
+  --wind U,V[,W]         these variables form the wind vector "wind" (rgb8, symmetric range),
+                         and its speed sqrt(u² + v² (+ w²)) the scalar "wind_speed", derived
+                         from the values (not the codes) over a range of its own
+  --no-derived           no wind_speed
   --units NAME=UNITS     units of a variable (NetCDF files carry their own)
   --missing VALUE        value marking missing points (default -1e34); anything <= -1e30,
                          NaN or a CF _FillValue / missing_value is missing as well; so
@@ -95,6 +98,7 @@ const OPTIONS = {
   var: { type: 'string', multiple: true, default: [] },
   range: { type: 'string', multiple: true, default: [] },
   wind: { type: 'string' },
+  'no-derived': { type: 'boolean', default: false },
   units: { type: 'string', multiple: true, default: [] },
   missing: { type: 'string' },
   dt: { type: 'string' },
@@ -162,6 +166,7 @@ export function parseConvertArguments(argv) {
     ranges,
     units: Object.fromEntries(pairs('units', values.units)),
     wind: values.wind ? values.wind.split(',').map((name) => name.trim()) : [],
+    derived: !values['no-derived'],
     missing: values.missing === undefined ? undefined : number('missing', values.missing),
     dt: values.dt === undefined ? undefined : number('dt', values.dt, (v) => v > 0),
     crs: values.crs === undefined ? undefined : crs(values.crs),

@@ -13,6 +13,7 @@ import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { convertDataset } from './lib/convertDataset.js';
 import { progressBar } from './lib/progressBar.js';
 import { writeFigure2Files } from './sample/figure2.js';
+import { readDatasetJson } from './lib/datasetReader.js';
 
 export const SAMPLE_DATASET = 'public/datasets/sample';
 export const SAMPLE_GRID = { dimensions: [250, 250, 25], spacing: [4, 4, 4] };
@@ -27,6 +28,27 @@ const ETRS89_UTM30N_WKT =
   'PARAMETER["False_Easting",500000.0],PARAMETER["False_Northing",0.0],' +
   'PARAMETER["Central_Meridian",-3.0],PARAMETER["Scale_Factor",0.9996],' +
   'PARAMETER["Latitude_Of_Origin",0.0],UNIT["Meter",1.0]]';
+
+/** The variables a current sample has: one made before wind_speed was derived is remade. */
+export const SAMPLE_VARIABLES = ['temperature', 'wind', 'wind_speed'];
+
+/**
+ * Why the sample in `folder` must be made (again): a sentence, or null when it is there with
+ * every variable of SAMPLE_VARIABLES (npm start makes it then, once).
+ */
+export function sampleNeedsMaking(folder = SAMPLE_DATASET) {
+  if (!fs.existsSync(path.join(folder, 'dataset.json'))) return 'The sample dataset is missing';
+  let dataset;
+  try {
+    dataset = readDatasetJson(folder);
+  } catch (error) {
+    return `The sample dataset cannot be read (${error.message})`;
+  }
+  const lacking = SAMPLE_VARIABLES.filter((name) => !dataset.variables?.[name]);
+  return lacking.length > 0
+    ? `The sample dataset predates ${lacking.join(', ')} (an older Canyon made it)`
+    : null;
+}
 
 const HELP = `Usage: npm run sample -- [--out DIR] [--work DIR] [--frames N] [--keep-dumps] [--quiet]
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env node
-// npm start: builds the sample dataset when it is missing, then serves the viewer (Vite).
+// npm start: builds the sample dataset when it is missing or outdated, then serves the viewer
+// (Vite).
 // npm run build: the same, then writes the static site to dist/.
-import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import { makeSample, SAMPLE_DATASET } from './sample.js';
+import { makeSample, sampleNeedsMaking } from './sample.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const { values } = parseArgs({
@@ -13,8 +13,10 @@ const { values } = parseArgs({
 });
 
 process.chdir(root);
-if (!fs.existsSync(path.join(SAMPLE_DATASET, 'dataset.json'))) {
-  process.stdout.write(`The sample dataset is missing: making it (once; about a minute).\n`);
+// missing, or made by an older Canyon without a variable the viewer now offers (wind_speed)
+const why = sampleNeedsMaking();
+if (why) {
+  process.stdout.write(`${why}: making it (once; about a minute).\n`);
   await makeSample();
 }
 const vite = await import('vite');

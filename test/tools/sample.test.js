@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import * as shapefile from 'shapefile';
-import { makeSample, SAMPLE_GRID } from '../../tools/sample.js';
+import { makeSample, SAMPLE_GRID, sampleNeedsMaking } from '../../tools/sample.js';
 import { generateDistrict, rasterizeDistrict } from '../../tools/sample/district.js';
 import { readDatasetJson, readFrameCodes } from '../../tools/lib/datasetReader.js';
 import { decodeValue } from '../../src/shared/valueEncoding.js';
@@ -120,6 +120,36 @@ test('the sample district: a shapefile, dumps converted by the converter, plausi
       assert.ok(Math.abs(component(2, 12)) < 0.5, 'no mean vertical wind');
     },
   );
+
+  await t.test('wind_speed is derived from the wind, missing in the buildings', () => {
+    const speed = dataset.variables.wind_speed;
+    assert.deepEqual(speed.derivedFrom, { vector: 'wind', quantity: 'speed' });
+    assert.equal(speed.units, 'm/s');
+    assert.ok(speed.range[0] >= 0 && speed.range[1] > 3, `${speed.range}`);
+    const codes = readFrameCodes(out, dataset, 'wind_speed', 0);
+    for (let n = 0; n < mask.length; n++) assert.equal(codes[n] === 0, mask[n] === 1);
+    // |v| is at least each decoded component's size, within the codes' steps
+    const windRange = dataset.variables.wind.range;
+    const step = (windRange[1] - windRange[0]) / 254 + (speed.range[1] - speed.range[0]) / 254;
+    for (let n = 0; n < mask.length; n += 997)
+      if (codes[n])
+        assert.ok(
+          decodeValue(codes[n], speed.range) + step >=
+            Math.abs(decodeValue(wind[3 * n], windRange)),
+          `voxel ${n}`,
+        );
+  });
+
+  await t.test('npm start remakes a sample made before wind_speed, not a current one', () => {
+    assert.equal(sampleNeedsMaking(out), null);
+    const old = path.join(folder, 'old');
+    fs.mkdirSync(old);
+    const before = structuredClone(dataset);
+    delete before.variables.wind_speed;
+    fs.writeFileSync(path.join(old, 'dataset.json'), JSON.stringify(before));
+    assert.match(sampleNeedsMaking(old), /predates wind_speed/);
+    assert.match(sampleNeedsMaking(path.join(folder, 'nowhere')), /is missing/);
+  });
 
   await t.test('the heat island drifts between frames', () => {
     let changed = 0;

@@ -98,7 +98,8 @@ export async function encodeAtlasPng(
   }
 }
 
-function readFully(fd, buffer, offset, length, position) {
+/** Reads `length` bytes of a raw file at `position` into `buffer` at `offset`, or throws. */
+export function readFully(fd, buffer, offset, length, position) {
   for (let done = 0; done < length;) {
     const got = fs.readSync(fd, buffer, offset + done, length - done, position + done);
     if (got === 0) throw new Error('a raw frame file ends early');

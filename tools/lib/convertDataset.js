@@ -1,8 +1,9 @@
 // Converts simulation output into a dataset folder (the contract in DESIGN.md). Two passes over
 // the frames, both in worker threads: "read" parses every frame and spills it as float32, giving
 // each variable's grid and range; "encode" codes each frame over its variable's range and writes
-// the atlas PNGs. Everything goes into a temporary folder that replaces the output folder only
-// when all of it is written.
+// the atlas PNGs. Between them, the wind's speed is derived from its components' spilled values
+// (derivedSpeed.js) and spilled as one more scalar. Everything goes into a temporary folder that
+// replaces the output folder only when all of it is written.
 import fs from 'node:fs';
 import { readPng } from './pngFile.js';
 import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
@@ -24,6 +25,7 @@ import {
   newDataset,
 } from '../../src/shared/dataset/contract.js';
 import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
+import { SPEED_QUANTITY, speedName } from './derivedSpeed.js';
 
 const STREAMLINES_FOLDER = 'streamlines';
 
@@ -35,6 +37,7 @@ const WORKER = new URL('./convertWorker.js', import.meta.url);
  * @param {{ name: string, source: string }[]} options.variables
  * @param {Record<string, [number, number]>} [options.ranges]
  * @param {string[]} [options.wind] names of the u, v (and w) variables
+ * @param {boolean} [options.derived] false: no wind_speed derived from the wind (default true)
  * @param {Record<string, string>} [options.units]
  * @param {number} [options.missing] the value marking missing points (besides <= -1e30 and NaN)
  * @param {number} [options.dt] seconds between frames (overrides a NetCDF time axis)
@@ -301,7 +304,7 @@ async function convertVolume(options, output, hooks) {
   const ranges = options.ranges ?? {};
   const units = options.units ?? {};
   const wind = options.wind ?? [];
-  checkNames(options.variables, wind, ranges, units);
+  checkNames(options.variables, wind, ranges, units, options.derived !== false);
 
   const sources = [];
   for (const { name, source } of options.variables) {
@@ -426,6 +429,28 @@ async function convertVolume(options, output, hooks) {
         frames: frameNames('wind', frameCount),
       };
       encodings.push({ name: 'wind', kind: 'vector', range, components: wind });
+      if (options.derived !== false) {
+        const report = (done, total) =>
+          progress({
+            phase: 'speed',
+            done,
+            total,
+            bytes: bytesRead,
+            seconds: (performance.now() - started) / 1000,
+          });
+        const name = speedName('wind');
+        const speed = await deriveSpeed(pool, {
+          vector: 'wind',
+          variables,
+          frameCount,
+          rawFile,
+          range: ranges[name],
+          report,
+          log,
+        });
+        variables[name] = speed;
+        encodings.push({ name, kind: 'scalar', range: speed.range, components: [name] });
+      }
     }
 
     // pass 2: encode every frame into its atlas PNG
@@ -497,7 +522,10 @@ async function convertVolume(options, output, hooks) {
         ? { startTime: sources.find((source) => source.metadata?.startTime).metadata.startTime }
         : {}),
       variables,
-      sources: Object.fromEntries(sources.map((source) => [source.name, source.label])),
+      sources: Object.fromEntries([
+        ...sources.map((source) => [source.name, source.label]),
+        ...derivedSources(variables),
+      ]),
     };
     fs.rmSync(rawFolder, { recursive: true, force: true });
     return dataset;
@@ -506,11 +534,67 @@ async function convertVolume(options, output, hooks) {
   }
 }
 
+/**
+ * The speed of the vector variable `vector` (one of `variables`), frame by frame from its
+ * components' raw files into raw files of its own (rawFile(speedName(vector), t)): its scalar
+ * variable, over `range` or the speeds' min/max, marked as derived from the vector.
+ */
+async function deriveSpeed(pool, { vector, variables, frameCount, rawFile, range, report, log }) {
+  const name = speedName(vector);
+  const { components, units } = variables[vector];
+  let done = 0;
+  report(0, frameCount);
+  const summaries = await Promise.all(
+    Array.from({ length: frameCount }, async (_, t) => {
+      const summary = await pool.run({
+        type: 'speed',
+        rawFiles: components.map((component) => rawFile(component, t)),
+        rawFile: rawFile(name, t),
+      });
+      report(++done, frameCount);
+      return summary;
+    }),
+  );
+  if (!range) {
+    if (!summaries.some((summary) => summary.min <= summary.max))
+      throw new InputError(
+        `--wind ${components.join(',')}: every voxel misses a component, so there is no speed to derive; check the components (--no-derived leaves the speed out)`,
+      );
+    range = dataRange(summaries, name);
+    log(
+      `${name}: range ${formatRange(range)} (|${vector}| from ${components.join(', ')}; set it with --range ${name}=LO:HI, or --no-derived)`,
+    );
+  }
+  return {
+    kind: 'scalar',
+    units,
+    longName: `${vector} speed (derived from ${components.join(', ')})`,
+    range,
+    encoding: 'uint8',
+    missing: 0,
+    derivedFrom: { vector, quantity: SPEED_QUANTITY },
+    frames: frameNames(name, frameCount),
+  };
+}
+
+/** What each derived variable was made from, for `sources`. */
+function derivedSources(variables) {
+  return Object.entries(variables)
+    .filter(([, variable]) => variable.derivedFrom)
+    .map(([name, { derivedFrom }]) => {
+      const { components } = variables[derivedFrom.vector];
+      return [
+        name,
+        `|${derivedFrom.vector}| = sqrt(${components.map((c) => `${c}²`).join(' + ')}) of the float values, at conversion`,
+      ];
+    });
+}
+
 function defaultThreads() {
   return Math.max(1, Number(process.env.CANYON_THREADS) || os.availableParallelism());
 }
 
-function checkNames(variables, wind, ranges, units) {
+function checkNames(variables, wind, ranges, units, derived) {
   const names = new Set();
   for (const { name } of variables) {
     if (!/^[A-Za-z_][\w-]*$/.test(name))
@@ -532,9 +616,15 @@ function checkNames(variables, wind, ranges, units) {
       throw new InputError(
         '--var wind: the name "wind" is taken by the --wind vector; name the variable otherwise',
       );
+    if (derived && names.has(speedName('wind')))
+      throw new InputError(
+        `--var ${speedName('wind')}: the name is taken by the speed derived from --wind; name the variable otherwise, or give --no-derived`,
+      );
   }
+  // the wind's derived speed takes a --range of its own
+  const speed = derived && wind.length > 0 ? speedName('wind') : null;
   for (const name of Object.keys(ranges)) {
-    if (!names.has(name) && !(name === 'wind' && wind.length > 0))
+    if (!names.has(name) && !(name === 'wind' && wind.length > 0) && name !== speed)
       throw new InputError(`--range ${name}=…: no variable of that name`);
   }
   for (const name of Object.keys(units)) {

@@ -3,12 +3,14 @@
 // (readFrameBands, tools/formats/index.js), else whole; non-finite values become missing there,
 // whatever the format, and are counted in a warning. "encode": turn the raw files of one frame
 // into codes and its atlas PNG a band of image rows at a time (atlasEncoder.js), so a worker
-// holds a band, not a frame.
+// holds a band, not a frame. "speed": the wind's speed from its components' raw files into a raw
+// file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar.
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
 import { formatNamed } from '../formats/index.js';
 import { finiteSummary } from '../../src/shared/valueEncoding.js';
 import { encodeAtlasPng } from './atlasEncoder.js';
+import { writeSpeedFrame } from './derivedSpeed.js';
 import { collectGarbage } from './collectGarbage.js';
 
 /** Bytes spilled between two collections of the read buffers left behind. */
@@ -73,10 +75,16 @@ async function encode({ rawFiles, kind, range, layout, pngFile, variable }) {
   return encodeAtlasPng({ rawFiles, kind, range, layout, pngFile, text });
 }
 
+/** Each task type's work: its result, and the warnings to pass on. */
+const TASKS = {
+  read,
+  encode: async (task) => ({ result: await encode(task), warnings: [] }),
+  speed: async (task) => ({ result: writeSpeedFrame(task), warnings: [] }),
+};
+
 parentPort.on('message', async (task) => {
   try {
-    const { result, warnings } =
-      task.type === 'read' ? await read(task) : { result: await encode(task), warnings: [] };
+    const { result, warnings } = await TASKS[task.type](task);
     // a frame's band buffers would otherwise linger: collecting keeps the worker's peak flat
     collectGarbage();
     parentPort.postMessage({ result, warnings });

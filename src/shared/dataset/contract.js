@@ -75,6 +75,7 @@ export function validateDataset(dataset, source = DATASET_FILE) {
     ),
   );
   for (const name of names) validateVariable(check, name, variables[name], times.length);
+  for (const name of names) validateDerived(check, name, variables);
   validateBuildings(check, dataset);
   validateStreamlines(check, dataset, times.length);
   check.optional(dataset, 'difference', (value, key) => {
@@ -274,6 +275,44 @@ function validateVariable(check, name, variable, frameCount) {
     `${variable.frames.length} frame(s)`,
   );
   variable.frames.forEach((frame, t) => check.path(frame, `${key}.frames[${t}]`));
+}
+
+/** The quantities a scalar may be derived as from a vector variable of the same dataset. */
+const DERIVED_QUANTITIES = ['speed'];
+
+/**
+ * `derivedFrom` (optional, scalars): { vector, quantity }, the vector variable of the dataset it
+ * was computed from at conversion (its float values, not its codes) and what of it.
+ */
+function validateDerived(check, name, variables) {
+  const key = `variables.${name}.derivedFrom`;
+  check.optional(variables[name], 'derivedFrom', (value) => {
+    check.that(
+      isObject(value) && variables[name].kind === 'scalar',
+      key,
+      'an object { vector, quantity } on a scalar variable',
+      value,
+    );
+    check.that(
+      typeof value.vector === 'string' &&
+        Object.hasOwn(variables, value.vector) &&
+        variables[value.vector]?.kind === 'vector',
+      `${key}.vector`,
+      `the name of a vector variable of the dataset (${vectorNames(variables)})`,
+      value.vector,
+    );
+    check.that(
+      DERIVED_QUANTITIES.includes(value.quantity),
+      `${key}.quantity`,
+      DERIVED_QUANTITIES.map((quantity) => `"${quantity}"`).join(' or '),
+      value.quantity,
+    );
+  });
+}
+
+function vectorNames(variables) {
+  const names = Object.keys(variables).filter((name) => variables[name]?.kind === 'vector');
+  return names.length > 0 ? names.join(', ') : 'it has none';
 }
 
 function validateBuildings(check, dataset) {
