@@ -9,12 +9,17 @@
  *   (called with the node and x3dom's context in the constructor: add the style's fields),
  *   describe(node) (the style's own part of the description), methods (more on the prototype)
  */
+// numbers each style node, so that what the renderer keeps for one (a table set from script) is
+// never taken for another's
+let styles = 0;
+
 export function defineVolumeStyle(x3dom, { kind, fields, describe, methods = {} }) {
   const node = defineClass(
     x3dom.nodeTypes.X3DNode,
     function VolumeStyle(context) {
       node.superClass.call(this, context);
       this.addField_SFBool(context, 'enabled', true);
+      this._styleId = ++styles;
       fields(this, context);
     },
     {
@@ -23,7 +28,7 @@ export function defineVolumeStyle(x3dom, { kind, fields, describe, methods = {} 
       },
       /** The style as plain data for the renderer. */
       describeStyle() {
-        return { kind, enabled: this._vf.enabled !== false, ...describe(this) };
+        return { kind, id: this._styleId, enabled: this._vf.enabled !== false, ...describe(this) };
       },
       ...methods,
     },

@@ -214,14 +214,16 @@ export class VolumeTextures {
 
   /** The transfer function texture of a style (its table, its image, or the ramp). */
   transferFunction(style) {
-    const key = style.table ? `table:${style.revision}` : (style.transferFunctionUrl ?? 'ramp');
+    // a table set from script is the style's own: one kept per style, the latest revision
+    const own = `table:${style.id}:`;
+    const key = style.table ? `${own}${style.revision}` : (style.transferFunctionUrl ?? 'ramp');
     let entry = this.transferFunctions.get(key);
     if (entry) return entry;
     const gl = this.gl;
     if (style.table || !style.transferFunctionUrl) {
       for (const [old, value] of this.transferFunctions) {
-        if (old.startsWith('table:')) {
-          if (value.classified) gl.deleteTexture(value.classified.texture);
+        if (style.table && old.startsWith(own)) {
+          for (const { texture } of value.classified?.values() ?? []) gl.deleteTexture(texture);
           this.transferFunctions.delete(old);
         }
       }
@@ -253,18 +255,21 @@ export class VolumeTextures {
   /**
    * A loaded transfer function classified for a style's opacity and light factors and a step of
    * stepVoxels, resampled for nearest-entry reads: { texture (RGBA32F, premultiplied), entries (of the
-   * table), factor (of the resampling) }; made again only when one of them changes.
+   * table), factor (of the resampling) }; one per style (two styles may share an image with
+   * different factors), made again only when one of them changes.
    */
   classified(entry, style, stepVoxels) {
     const key = `${style.opacityFactor}|${style.lightFactor}|${stepVoxels}`;
-    if (entry.classified?.key === key) return entry.classified;
+    entry.classified ??= new Map();
+    const kept = entry.classified.get(style.id);
+    if (kept?.key === key) return kept;
     const gl = this.gl;
     const table = classifiedTable(entry.table, { ...style, stepVoxels });
     const limit = Math.min(TABLE_ENTRIES, gl.getParameter(gl.MAX_TEXTURE_SIZE));
     const entries = table.length / 4;
     const factor = resamplingFactor(entries, limit);
     const values = resampledTable(table, factor);
-    const texture = entry.classified?.texture ?? gl.createTexture();
+    const texture = kept?.texture ?? gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
     this.unpackPlain(4);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, entries * factor, 1, 0, gl.RGBA, gl.FLOAT, values);
@@ -272,7 +277,8 @@ export class VolumeTextures {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    entry.classified = { key, texture, entries, factor };
-    return entry.classified;
+    const classified = { key, texture, entries, factor };
+    entry.classified.set(style.id, classified);
+    return classified;
   }
 }
