@@ -1,8 +1,8 @@
 // The viewer's shareable state in the page address, so that a link reopens the same view:
 // dataset, variable, time (frame index plus blend, "t=3.5"), transfer function (18 points as
 // hex RGBA), window, global opacity, light factor, camera (eye, target, up in the world frame)
-// hidden layers, the wind's seeding and the horizontal section's height. Defaults are left out of
-// the address. Pure: no DOM.
+// hidden layers, the wind's seeding, the sections, and a second variable drawn with the first
+// (with its own function and window). Defaults are left out of the address. Pure: no DOM.
 import { DEFAULT_WINDOW, POINT_COUNT } from '../shared/transferPoints.js';
 
 export const DEFAULT_STATE = Object.freeze({
@@ -21,6 +21,10 @@ export const DEFAULT_STATE = Object.freeze({
   section: null,
   // the vertical section: { axis: 'x' | 'y', at: metres from the grid origin }, or null
   vsection: null,
+  // a second scalar variable drawn over the first in the same volume, or null
+  second: null,
+  secondPoints: null,
+  secondWindow: DEFAULT_WINDOW,
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
@@ -60,6 +64,10 @@ export function stateToQuery(state) {
   if (state.points) query.set('tf', encodePoints(state.points));
   if (state.window && state.window.join() !== DEFAULT_STATE.window.join())
     query.set('window', state.window.map((v) => round(v, 2)).join(','));
+  if (state.second) query.set('with', state.second);
+  if (state.second && state.secondPoints) query.set('tf2', encodePoints(state.secondPoints));
+  if (state.second && state.secondWindow?.join() !== DEFAULT_STATE.window.join())
+    query.set('window2', state.secondWindow.map((v) => round(v, 2)).join(','));
   if (state.opacity !== DEFAULT_STATE.opacity)
     query.set('opacity', String(round(state.opacity, 3)));
   if (state.light !== DEFAULT_STATE.light) query.set('light', String(round(state.light, 3)));
@@ -104,28 +112,22 @@ export function queryToState(search) {
   state.time = number('t', (v) => v >= 0) ?? state.time;
   state.opacity = number('opacity', (v) => v >= 0 && v <= 10) ?? state.opacity;
   state.light = number('light', (v) => v >= 0 && v <= 10) ?? state.light;
-  if (query.has('tf')) {
+  if (query.get('with')) state.second = query.get('with');
+  const points = (name) => {
+    if (!query.has(name)) return null;
     try {
-      state.points = decodePoints(query.get('tf'));
+      return decodePoints(query.get(name));
     } catch (error) {
-      problems.push(`${error.message}; using the default transfer function`);
-    }
-  }
-  if (query.has('window')) {
-    const window = query.get('window').split(',').map(Number);
-    if (
-      window.length === 2 &&
-      window.every(Number.isFinite) &&
-      0 <= window[0] &&
-      window[0] < window[1] &&
-      window[1] <= 255
-    )
-      state.window = window;
-    else
       problems.push(
-        `window=${query.get('window')} is not "low,high" codes in 0..255; using the default`,
+        `${error.message.replace('tf=', `${name}=`)}; using the default transfer function`,
       );
-  }
+      return null;
+    }
+  };
+  state.points = points('tf');
+  state.secondPoints = points('tf2');
+  state.window = windowOf(query, 'window', problems) ?? state.window;
+  state.secondWindow = windowOf(query, 'window2', problems) ?? state.secondWindow;
   if (query.has('camera')) {
     const values = query.get('camera').split(',').map(Number);
     if (values.length === 9 && values.every(Number.isFinite))
@@ -172,4 +174,20 @@ export function queryToState(search) {
       );
   }
   return { state, problems };
+}
+
+/** A window of codes "low,high" from the query, or null (absent, or reported in problems). */
+function windowOf(query, name, problems) {
+  if (!query.has(name)) return null;
+  const window = query.get(name).split(',').map(Number);
+  if (
+    window.length === 2 &&
+    window.every(Number.isFinite) &&
+    0 <= window[0] &&
+    window[0] < window[1] &&
+    window[1] <= 255
+  )
+    return window;
+  problems.push(`${name}=${query.get(name)} is not "low,high" codes in 0..255; using the default`);
+  return null;
 }

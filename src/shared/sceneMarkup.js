@@ -3,7 +3,9 @@
 // an oblique overview camera. Pages that open any dataset (the app, the benchmark, the golden
 // images) write this one scene, so they all show the same thing. Ids in the markup: `volume`,
 // `style`, `view`, `buildings`, and `grid-frame`, the Transform whose children are in the grid's
-// frame (metres east, north, up from the grid origin).
+// frame (metres east, north, up from the grid origin). With a second variable, the volume's style
+// is a composition: `style` (the first's opacity map), then `blend` (a BlendedVolumeStyle of the
+// second's atlas, classified by `style-b`, drawn over the first sample by sample).
 import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
 import { gridHeight } from './levels.js';
 import { fromGridFrame } from './gridRotation.js';
@@ -71,7 +73,8 @@ function levelsAttribute(grid) {
  *   camera's aspect), buildings (draw them), sampleDistance (voxels), background (RGB 0..1),
  *   camera ({ eye, target, up } in the world; default the oblique overview), wind (add the
  *   dataset's wind as a VolumeData with a StreamLineFlowStyle, id `wind`, `windStyle`; its
- *   attributes as an object, e.g. { render: 'false' })
+ *   attributes as an object, e.g. { render: 'false' }), second (a second scalar variable drawn over
+ *   the first in the same volume)
  */
 export function datasetSceneMarkup(dataset, base, options = {}) {
   const {
@@ -86,6 +89,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     background = [0, 0, 0],
     camera = null,
     wind = null,
+    second = null,
   } = options;
   const entry = dataset.variables[variable];
   if (!entry)
@@ -125,8 +129,20 @@ ${buildingsInline}${buildingsB}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
-<opacitymapvolumestyle id="style"></opacitymapvolumestyle>
+${styleMarkup(dataset, second, frame, url)}
 </volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></transform></scene>`;
+}
+
+/** The volume's style: the first variable's opacity map, with the second's blended over it. */
+function styleMarkup(dataset, second, frame, url) {
+  const style = '<opacitymapvolumestyle id="style"></opacitymapvolumestyle>';
+  if (!second) return style;
+  const entry = dataset.variables[second];
+  if (entry?.kind !== 'scalar')
+    throw new Error(`the dataset has no scalar variable "${second}" to draw with the first`);
+  return `<composedvolumestyle id="composed">${style}<blendedvolumestyle id="blend" weightFunction1="ONE_MINUS_ALPHA1" weightFunction2="CONSTANT" weightConstant2="1">
+<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(dataset.atlas)}></imagetextureatlas>
+<opacitymapvolumestyle id="style-b" containerField="renderStyle"></opacitymapvolumestyle></blendedvolumestyle></composedvolumestyle>`;
 }
 
 function windMarkup(dataset, wind, url, size, atlas) {

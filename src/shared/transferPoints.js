@@ -43,6 +43,33 @@ export function defaultPoints() {
   return points;
 }
 
+// pale yellow through orange to deep magenta, for a variable drawn over another
+const PLUME = [
+  [255, 247, 188],
+  [254, 196, 79],
+  [236, 112, 20],
+  [204, 40, 110],
+  [122, 1, 119],
+];
+
+/**
+ * The points of a second variable drawn over the first (a pollutant over the temperature): its
+ * lower half clear, so only its high values stand out as an envelope, in colours the thermal
+ * default does not use.
+ */
+export function overlayPoints() {
+  const points = [[0, 0, 0, 0]];
+  for (let i = 0; i < MOVABLE_POINTS; i++) {
+    const f = i / (MOVABLE_POINTS - 1);
+    const x = f * (PLUME.length - 1);
+    const n = Math.min(PLUME.length - 2, Math.floor(x));
+    const colour = PLUME[n].map((v, c) => Math.round(v + (x - n) * (PLUME[n + 1][c] - v)));
+    points.push([...colour, f < 0.5 ? 0 : Math.round(255 * ((f - 0.5) / 0.5) ** 1.5)]);
+  }
+  points.push([...points[MOVABLE_POINTS]]);
+  return points;
+}
+
 /** The codes (0..255, fractional) of the 18 points for a window [low, high]. */
 export function pointCodes([low, high] = DEFAULT_WINDOW) {
   const width = (high - low) / MOVABLE_POINTS;

@@ -1,13 +1,14 @@
 // The variable picker: a dataset of several scalars lists them all (with their units); choosing
 // one reopens the view on it, with its own range in the editor and the legend, and the address
-// says which.
+// says which. A second variable ("with") is drawn over the first with its own function.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { viewerDrawn } from '../helpers/viewerPage.js';
+import { PNG } from 'pngjs';
+import { openViewer, viewerDrawn } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
@@ -96,3 +97,71 @@ test(
     }
   },
 );
+
+test(
+  'a second variable is drawn over the first, with its own function, legend and address',
+  { skip: browserSkip, timeout: 240000 },
+  async () => {
+    if (!fs.existsSync(path.join(folder, 'dataset'))) writeDataset();
+    const vite = await startVite();
+    const browser = await launchBrowser();
+    const base = `${vite.origin}/?dataset=datasets/${path.basename(folder)}/dataset/`;
+    // the rendered view alone: the legends over it (two with a second variable) put aside
+    const view = async (page) => {
+      await page.evaluate(() => {
+        document.getElementById('legend-box').style.visibility = 'hidden';
+      });
+      return PNG.sync.read(await (await page.$('#scene canvas')).screenshot({ type: 'png' }));
+    };
+    try {
+      const alone = await openViewer(browser, base);
+      const first = await view(alone.page);
+      await alone.page.close();
+
+      const { page, errors } = await openViewer(browser, `${base}&with=humidity`);
+      const options = await page.evaluate(() =>
+        [...document.querySelectorAll('#variable-b option')].map((o) => [o.value, o.selected]),
+      );
+      assert.deepEqual(options, [
+        ['', false],
+        ['humidity', true],
+      ]);
+      const shown = await page.evaluate(() => ({
+        editor: !document.getElementById('tf-b-box').hidden,
+        legend: document.getElementById('legend-b-name').textContent,
+        ticks: document.getElementById('legend-b-ticks').textContent,
+        frames: document.getElementById('blend')._x3domNode.describeStyle().frames.length,
+      }));
+      assert.deepEqual(
+        { ...shown, ticks: /g\/kg/.test(shown.ticks) },
+        { editor: true, legend: 'humidity (g/kg)', ticks: true, frames: 1 },
+      );
+      const both = await view(page);
+      assert.ok(differing(first, both) > 100, 'humidity changes the picture');
+      // the second variable made clear: the first alone again, to the pixel
+      await page.evaluate(() => {
+        const { editorB } = window.canyonViewer;
+        editorB.load(editorB.points.map(([r, g, b]) => [r, g, b, 0]));
+      });
+      await page.evaluate(
+        () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+      );
+      const cleared = await view(page);
+      assert.equal(differing(first, cleared), 0, 'a clear second variable changes nothing');
+      await page.waitForFunction(() => /[?&]tf2=/.test(location.search));
+      assert.match(page.url(), /[?&]with=humidity\b/);
+      assert.deepEqual(errors, []);
+    } finally {
+      await browser.close();
+      await vite.close();
+    }
+  },
+);
+
+/** How many pixels of two same-sized screenshots differ by more than 2 in a channel. */
+function differing(a, b) {
+  let count = 0;
+  for (let n = 0; n < a.data.length; n += 4)
+    if ([0, 1, 2].some((c) => Math.abs(a.data[n + c] - b.data[n + c]) > 2)) count++;
+  return count;
+}

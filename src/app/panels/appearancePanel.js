@@ -3,11 +3,11 @@ import $ from '../jqueryUi.js';
 
 const byId = (id) => document.getElementById(id);
 
-/** Wires the sliders to the style; onChange(name, value) for the address. */
-export function appearancePanel({ style, state, onChange }) {
+/** Wires the sliders to the styles (every variable shown); onChange(name, value) for the address. */
+export function appearancePanel({ styles, state, onChange }) {
   const sliders = [
-    ['opacity', 0, 1, 0.005, (value) => style.setOpacityFactor(value)],
-    ['light', 0, 3, 0.05, (value) => style.setLightFactor(value)],
+    ['opacity', 0, 1, 0.005, (value) => styles.forEach((style) => style.setOpacityFactor(value))],
+    ['light', 0, 3, 0.05, (value) => styles.forEach((style) => style.setLightFactor(value))],
   ];
   for (const [name, min, max, step, apply] of sliders) {
     const output = byId(`${name}-value`);

@@ -77,22 +77,28 @@ function compose(canvas, scale, title, subtitle) {
   return figure;
 }
 
-/** Each shown colour bar with its tick labels, at the bottom left as in the page. */
+/** Each shown colour bar with its name (where it has one) and tick labels, bottom left as in the page. */
 function drawLegends(context, scale, bottom) {
   const bars = [
-    [byId('legend'), byId('legend-ticks')],
-    [byId('section-legend'), byId('section-legend-ticks')],
-    [byId('wind-legend'), byId('wind-legend-ticks')],
-  ].filter(([bar]) => bar && !bar.closest('[hidden]'));
+    ['legend', 'legend-name'],
+    ['legend-b', 'legend-b-name'],
+    ['section-legend'],
+    ['wind-legend'],
+  ]
+    .map(([id, name]) => [byId(id), byId(`${id}-ticks`), name ? byId(name) : null])
+    .filter(([bar]) => bar && !bar.closest('[hidden]'));
   let y = bottom - 12 * scale;
-  for (const [bar, ticks] of bars.reverse()) {
+  for (const [bar, ticks, name] of bars.reverse()) {
     const [w, h] = [bar.width * scale, bar.height * scale];
-    y -= h + 16 * scale;
+    const label = name && !name.hidden ? name.textContent : '';
+    const above = label ? 14 * scale : 0;
+    y -= h + 16 * scale + above;
     context.fillStyle = 'rgba(18, 20, 22, 0.75)';
-    context.fillRect(8 * scale, y - 4 * scale, w + 16 * scale, h + 22 * scale);
+    context.fillRect(8 * scale, y - 4 * scale - above, w + 16 * scale, h + 22 * scale + above);
     context.drawImage(bar, 16 * scale, y, w, h);
     context.fillStyle = '#e8e8e8';
     context.font = `${11 * scale}px system-ui, sans-serif`;
+    if (label) context.fillText(label, 16 * scale, y - 4 * scale);
     for (const tick of ticks.children) {
       // ticks are placed by their left offset in percent of the bar
       const at = parseFloat(tick.style.left) / 100;

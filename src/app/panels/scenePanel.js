@@ -9,7 +9,7 @@ const byId = (id) => document.getElementById(id);
  * Builds the scene of `variable` in #view and resolves with its nodes once x3dom has them.
  * @returns {Promise<{ x3dElement: HTMLElement, style: object, volume: object, width: number, height: number }>}
  */
-export async function openScene(dataset, base, { variable, camera, hidden }) {
+export async function openScene(dataset, base, { variable, second, camera, hidden }) {
   if (dataset.buildings) checkBuildings(new URL(dataset.buildings, base));
   const view = byId('view');
   const width = view.clientWidth;
@@ -26,6 +26,7 @@ export async function openScene(dataset, base, { variable, camera, hidden }) {
     x3dElement.setAttribute(name, value);
   x3dElement.innerHTML = datasetSceneMarkup(dataset, base.href, {
     variable,
+    second,
     width,
     height,
     background: [0.07, 0.08, 0.09],
@@ -64,6 +65,7 @@ function whenReady(x3dElement) {
         style &&
         volume &&
         (!wind || wind._x3domNode) &&
+        (!byId('blend') || (byId('blend')._x3domNode && byId('style-b')._x3domNode)) &&
         x3dElement.runtime?.canvas?.doc?._viewarea
       )
         resolve({ style, volume });

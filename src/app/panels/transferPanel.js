@@ -7,23 +7,36 @@ import { banner, status } from './banner.js';
 
 const byId = (id) => document.getElementById(id);
 
+// the first variable's editor and legend; a second variable's have their own (secondPanel.js)
+const FIRST = { editor: 'tf', legend: 'legend', ticks: 'legend-ticks', presets: true };
+
 /**
  * @param {object} options style (the OpacityMapVolumeStyle node), variable (its name and
- *   description), state (points, window), onChange(points, window)
+ *   description), state (points, window), onChange(points, window), ids (of the editor, the
+ *   legend and its ticks, and whether the preset buttons are this editor's; default the first's),
+ *   defaults (the points before any are given)
  * @returns {TransferEditor}
  */
-export function transferPanel({ style, name, variable, state, onChange }) {
+export function transferPanel({
+  style,
+  name,
+  variable,
+  state,
+  onChange,
+  ids = FIRST,
+  defaults = defaultPoints,
+}) {
   const legend = () =>
     drawLegend(
-      byId('legend'),
-      byId('legend-ticks'),
+      byId(ids.legend),
+      byId(ids.ticks),
       editor.table,
       editor.window,
       variable.range,
       variable.units,
     );
-  const editor = new TransferEditor(byId('tf'), {
-    points: state.points ?? defaultPoints(),
+  const editor = new TransferEditor(byId(ids.editor), {
+    points: state.points ?? defaults(),
     window: state.window,
     range: variable.range,
     units: variable.units,
@@ -35,7 +48,7 @@ export function transferPanel({ style, name, variable, state, onChange }) {
   });
   style.setTransferFunction(editor.table);
   legend();
-  wirePresets(editor, name);
+  if (ids.presets) wirePresets(editor, name);
   return editor;
 }
 
