@@ -1,6 +1,7 @@
 // The 3D probe on a dataset built here: looking straight down at a known column with an opaque
 // transfer function, a click gives the top voxel's value (within half a code) at its true
-// position and time; over a building it gives the building's id and height.
+// position and time; over a building it gives the building's id and height. Pinned probes are
+// marked in the 3D view at their points, numbered.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -16,6 +17,7 @@ import { geographicToWorld } from '../../src/shared/viewpoint.js';
 import { quantisationError } from '../../src/shared/valueEncoding.js';
 import { readWebm } from '../helpers/webm.js';
 import { viridis } from '../../src/shared/colorMap.js';
+import { PNG } from 'pngjs';
 
 const folder = path.join(REPOSITORY, `public/datasets/.probe-${process.pid}`);
 const grid = { dimensions: [10, 8, 5], spacing: [4, 4, 4] };
@@ -145,6 +147,85 @@ test(
         assert.equal(lines[FRAMES + 3].split(',')[1], '', 'CSV gap at the building');
         const drawn = await page.evaluate(() => document.querySelectorAll('#plots canvas').length);
         assert.equal(drawn, 2);
+        assert.deepEqual(errors, []);
+        await page.close();
+      });
+
+      await t.test('two pinned probes are marked in 3D at their points, numbered', async () => {
+        const { page, errors, centre } = await open([5 * 4, 4 * 4]);
+        // two clicks on the top of the volume, each pinned: the camera looks straight down, so
+        // each probed point lies under its click and its marker and label show there
+        const clicks = [centre, [centre[0] + 90, centre[1] - 50]];
+        for (const click of clicks) {
+          await page.mouse.click(...click);
+          // (pinning empties the current probe: the next one fills it)
+          await page.waitForFunction(() => window.canyonViewer.plots.current !== null, {
+            timeout: 30000,
+          });
+          await page.click('#probe-pin');
+        }
+        await page.evaluate(
+          () =>
+            new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+        );
+        const state = await page.evaluate(() => {
+          const view = document.getElementById('view').getBoundingClientRect();
+          return {
+            view: [view.left, view.top],
+            probes: window.canyonViewer.plots.probes.map((probe) => probe.position),
+            markers: window.canyonViewer.plots.markers.markers,
+            spheres: [...document.querySelectorAll('#grid-frame #pin-markers .pin-marker')].map(
+              (node) => node.getAttribute('translation'),
+            ),
+            labels: [...document.querySelectorAll('#view .pin-labels span')].map((label) => [
+              label.textContent,
+              label.hidden,
+            ]),
+          };
+        });
+        assert.equal(state.probes.length, 2);
+        assert.deepEqual(
+          state.markers.map((marker) => marker.number),
+          [1, 2],
+        );
+        assert.deepEqual(state.labels, [
+          ['1', false],
+          ['2', false],
+        ]);
+        state.markers.forEach((marker, n) => {
+          // at the probed point (grid metres), the top of the volume, under its click
+          assert.deepEqual(marker.position, state.probes[n]);
+          assert.deepEqual(state.spheres[n].split(' ').map(Number), state.probes[n]);
+          assert.ok(marker.position[2] > 16 && marker.position[2] <= 20, `${marker.position}`);
+          const [x, y] = [clicks[n][0] - state.view[0], clicks[n][1] - state.view[1]];
+          assert.ok(
+            Math.hypot(marker.label.x - x, marker.label.y - y) < 4,
+            `label ${n + 1} at ${marker.label.x}, ${marker.label.y}, clicked at ${x}, ${y}`,
+          );
+          // a sphere of the grid's size: a few metres, not a voxel's corner nor the district
+          assert.ok(marker.radius >= 1 && marker.radius <= 4, `${marker.radius}`);
+        });
+        assert.notDeepEqual(state.markers[0].position, state.markers[1].position);
+        // the spheres show over the white volume in their series' colours (#f2c14e, #5fa8d3)
+        const file = path.join(REPOSITORY, 'test/output/probe/pinned.png');
+        fs.mkdirSync(path.dirname(file), { recursive: true });
+        const box = await (await page.$('#view')).boundingBox();
+        await page.screenshot({ path: file, clip: box });
+        const picture = PNG.sync.read(fs.readFileSync(file));
+        const pixel = ([x, y]) => {
+          const at = 4 * (Math.round(y - box.y) * picture.width + Math.round(x - box.x));
+          return [...picture.data.subarray(at, at + 3)];
+        };
+        [
+          [242, 193, 78],
+          [95, 168, 211],
+        ].forEach((colour, n) => {
+          const seen = pixel(clicks[n]);
+          assert.ok(
+            seen.every((channel, c) => Math.abs(channel - colour[c]) <= 40),
+            `marker ${n + 1}: ${seen} against ${colour} (${file})`,
+          );
+        });
         assert.deepEqual(errors, []);
         await page.close();
       });

@@ -1,13 +1,15 @@
 // Time series and vertical profile at the probe (uPlot): the value of the probed voxel in every
 // frame, the current time marked, and the values of its column in the frame shown against the
 // height above the ground, with gaps where voxels are missing (buildings). Probes can be pinned
-// (numbered, up to eight) to compare them on the same axes; the numbers go out as CSV.
+// (numbered, up to eight) to compare them on the same axes, each marked in the 3D view with its
+// number (pinMarkers.js); the numbers go out as CSV.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { layerCentre } from '../../shared/levels.js';
 import { imagePixels } from '../../render/imagePixels.js';
+import { pinMarkers } from './pinMarkers.js';
 
 const byId = (id) => document.getElementById(id);
 const MAX_PINS = 8;
@@ -46,6 +48,7 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
   const panel = {
     probes: [],
     current: null,
+    markers: pinMarkers({ dataset }),
     /** Computes and draws the series of a probe result (a voxel of the volume). */
     async show(probe) {
       if (probe?.kind !== 'volume') return;
@@ -54,6 +57,7 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
       for (const url of frameUrls) columns.push((await columnsOf(url, [[i, j]]))[0]);
       panel.current = {
         voxel: [i, j, k],
+        position: probe.position,
         series: columns.map((column) => column[k]),
         columns,
       };
@@ -64,6 +68,10 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
       if (!panel.current || panel.probes.length >= MAX_PINS) return;
       panel.probes.push(panel.current);
       panel.current = null;
+      // (pinned probes come first on the plots: pin n has series n's colour)
+      panel.markers.show(
+        panel.probes.map(({ position }, n) => ({ position, colour: COLOURS[n % COLOURS.length] })),
+      );
       draw();
     },
     /** The numbers of the plots: per frame its time and each probe's value; then each profile. */
