@@ -8,6 +8,12 @@ import { defineStreamLineFlowStyle } from './StreamLineFlowStyle.js';
 import { defineProjectionVolumeStyle } from './ProjectionVolumeStyle.js';
 import { defineComposedVolumeStyle } from './ComposedVolumeStyle.js';
 import { defineBlendedVolumeStyle } from './BlendedVolumeStyle.js';
+import { defineShadedVolumeStyle } from './ShadedVolumeStyle.js';
+import { defineToneMappedVolumeStyle } from './ToneMappedVolumeStyle.js';
+import { defineEdgeEnhancementVolumeStyle } from './EdgeEnhancementVolumeStyle.js';
+import { defineSilhouetteEnhancementVolumeStyle } from './SilhouetteEnhancementVolumeStyle.js';
+import { defineBoundaryEnhancementVolumeStyle } from './BoundaryEnhancementVolumeStyle.js';
+import { defineCartoonVolumeStyle } from './CartoonVolumeStyle.js';
 
 export { VOLUMES } from './VolumeData.js';
 
@@ -29,6 +35,15 @@ export function registerCanyonNodes(x3dom) {
     defineComposedVolumeStyle(x3dom),
   );
   x3dom.registerNodeType('BlendedVolumeStyle', 'VolumeRendering', defineBlendedVolumeStyle(x3dom));
+  for (const [name, define] of Object.entries({
+    ShadedVolumeStyle: defineShadedVolumeStyle,
+    ToneMappedVolumeStyle: defineToneMappedVolumeStyle,
+    EdgeEnhancementVolumeStyle: defineEdgeEnhancementVolumeStyle,
+    SilhouetteEnhancementVolumeStyle: defineSilhouetteEnhancementVolumeStyle,
+    BoundaryEnhancementVolumeStyle: defineBoundaryEnhancementVolumeStyle,
+    CartoonVolumeStyle: defineCartoonVolumeStyle,
+  }))
+    x3dom.registerNodeType(name, 'VolumeRendering', define(x3dom));
   x3dom.registerNodeType(
     'StreamLineFlowStyle',
     'VolumeRendering',

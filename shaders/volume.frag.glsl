@@ -36,11 +36,13 @@ out vec4 fragColor;
 #include <sampleAtlas>
 #include <transferFunction>
 
-// a sample of the volume: (code-weighted sum, validity) as sampleFrame gives it, and where it
-// was taken (texture coordinates of the box, before the levels map them)
+// a sample of the volume: (code-weighted sum, validity) as sampleFrame gives it, where it was
+// taken (texture coordinates of the box, before the levels map them), and the ray's direction
+// (unit, in the box's model coordinates, away from the eye)
 struct Sample {
   vec2 value;
   vec3 position;
+  vec3 direction;
 };
 
 #ifdef LEVELS
@@ -87,6 +89,31 @@ vec2 sampleFrame(vec3 position, vec3 voxels) {
   return value;
 }
 
+// the code (0..1) of the valid voxels about a position, or `fallback` where none is valid
+float codeAt(vec3 position, float fallback) {
+  vec2 value = sampleFrame(position, vec3(u_tilePixels, u_atlasSlices.z));
+  return value.y > 0.01 ? value.x / value.y : fallback;
+}
+
+// The gradient of the codes at a position by central differences one voxel either way: xyz the
+// unit normal in model coordinates, pointing from higher codes to lower ones (out of a warm
+// blob, as a surface's normal), w the gradient's length in codes per voxel. Missing neighbours
+// take the centre's code, so a building's face makes no gradient of its own.
+vec4 gradientAt(vec3 position) {
+  vec3 voxels = vec3(u_tilePixels, u_atlasSlices.z);
+  float centre = codeAt(position, 0.0);
+  vec3 perVoxel;
+  for (int axis = 0; axis < 3; axis++) {
+    vec3 offset = vec3(0.0);
+    offset[axis] = 1.0 / voxels[axis];
+    perVoxel[axis] = 0.5 * (codeAt(position + offset, centre) - codeAt(position - offset, centre));
+  }
+  // per voxel to per model unit along each axis
+  vec3 model = perVoxel * voxels / u_boxSizeMC;
+  float size = length(model);
+  return vec4(size > 0.0 ? -model / size : vec3(0.0), length(perVoxel));
+}
+
 // the render style (src/render/styles/styleProgram.js): what a ray makes of its samples
 #include <style>
 
@@ -117,15 +144,16 @@ void main() {
   float rest = max(lengthVoxels - steps * u_sampleDistanceVoxels, 0.0) / u_sampleDistanceVoxels;
   vec3 stepTC = span * (u_sampleDistanceVoxels / lengthVoxels);
   vec3 position = start + 0.5 * stepTC;
+  vec3 rayDirection = normalize(direction);
   RayState state = styleBegin();
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || styleDone(state)) break;
-    styleSample(state, Sample(sampleFrame(position, voxels), position));
+    styleSample(state, Sample(sampleFrame(position, voxels), position, rayDirection));
     position += stepTC;
   }
   if (rest > 1e-3 && !styleDone(state)) {
     vec3 last = start + (steps + 0.5 * rest) * stepTC;
-    styleSampleLast(state, Sample(sampleFrame(last, voxels), last), rest);
+    styleSampleLast(state, Sample(sampleFrame(last, voxels), last, rayDirection), rest);
   }
   fragColor = styleEnd(state);
 }

@@ -30,7 +30,7 @@ float STYLE_weight(int function, float constant, float alpha0, float alpha1) {
 }
 
 vec4 STYLE_apply(vec4 colour, Sample s) {
-  Sample other = Sample(STYLE_value(s.position), s.position);
+  Sample other = Sample(STYLE_value(s.position), s.position, s.direction);
   vec4 second = INNER_apply(INNER_INITIAL, other);
   float w1 = STYLE_weight(STYLE_weightFunctions.x, STYLE_weightConstants.x, colour.a, second.a);
   float w2 = STYLE_weight(STYLE_weightFunctions.y, STYLE_weightConstants.y, colour.a, second.a);

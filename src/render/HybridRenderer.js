@@ -11,6 +11,7 @@ import { StreamlineLayer } from './streamlineLayer.js';
 import { VOLUMES } from '../../nodes/index.js';
 import { styleProgram, prepareStyles, bindStyles } from './styles/styleProgram.js';
 import { resolveLayout } from './atlasLayout.js';
+import { sceneLights } from './sceneLights.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
 
@@ -282,7 +283,13 @@ export class HybridRenderer {
     for (const { volume, description, model } of drawn) {
       try {
         const modelToClip = projection.mult(view).mult(model);
-        this.drawVolume(description, modelToClip.inverse(), volume, modelToClip);
+        // the scene's lights, for the styles that shade (made only when a program reads them)
+        const lights = () => sceneLights(this.x3dom, viewarea, model);
+        this.drawVolume(
+          description,
+          { modelToClip, clipToModel: modelToClip.inverse(), lights },
+          volume,
+        );
       } catch (error) {
         showError(this.x3dElem, error.message);
       }
@@ -405,7 +412,7 @@ export class HybridRenderer {
     return this.textures.levelMap(levels);
   }
 
-  drawVolume(description, clipToModel, volume, modelToClip) {
+  drawVolume(description, { modelToClip, clipToModel, lights }, volume) {
     if (!description.url) {
       showError(
         this.x3dElem,
@@ -495,6 +502,13 @@ export class HybridRenderer {
         gl.uniform1i(location, unit);
       },
     });
+    if (uniforms.u_lightCount) {
+      const { count, vectors, colours, spots } = lights();
+      gl.uniform1i(uniforms.u_lightCount, count);
+      gl.uniform4fv(uniforms['u_lightVector[0]'], vectors);
+      gl.uniform3fv(uniforms['u_lightColour[0]'], colours);
+      gl.uniform4fv(uniforms['u_lightSpot[0]'], spots);
+    }
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);

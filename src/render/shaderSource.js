@@ -5,7 +5,7 @@
 export function assembleShader(source, chunks, defines = {}) {
   const included = new Set();
   const resolve = (text, from) =>
-    text.replace(/^[ \t]*#include\s+<([\w-]+)>[ \t]*$/gm, (_, name) => {
+    text.replace(/^[ \t]*#include\s+<([\w/-]+)>[ \t]*$/gm, (_, name) => {
       if (!(name in chunks))
         throw new Error(
           `${from}: #include <${name}>: no such shader chunk (known: ${Object.keys(chunks).join(', ')})`,

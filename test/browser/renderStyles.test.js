@@ -132,3 +132,78 @@ test('composable render styles', { skip: browserSkip }, async (t) => {
     await vite.close();
   }
 });
+
+test('gradient render styles', { skip: browserSkip }, async (t) => {
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  // codes rising toward the camera (z) or across the view (x): the surface faces the eye, or is
+  // seen edge-on; through the centre the codes are below 150 in x (blue) and cross it in z
+  const upward = atlas('ramp-z', (i, j, k) => 50 + 20 * k);
+  const across = atlas('ramp-x', (i) => 50 + 20 * i);
+  const X = 255 * (1 - (1 - ALPHA) ** 8);
+  const render = (volume, style, query = {}) =>
+    centrePixel(browser, vite.origin, { atlas: volume, markup: composed(style), ...query });
+  try {
+    await t.test(
+      'shading turns with the light: n·L of the light from above and at 60°',
+      async () => {
+        const shaded =
+          '<shadedvolumestyle lighting="true"><material diffuseColor="1 0 0" ambientIntensity="0"></material></shadedvolumestyle>';
+        const above = await render(upward, shaded, { light: '0,0,-1' });
+        near(above.centre, [X, 0, 0], 'lit from above');
+        const s = Math.sin(Math.PI / 3).toFixed(6);
+        const slanted = await render(upward, shaded, { light: `${s},0,-0.5` });
+        near(slanted.centre, [X / 2, 0, 0], 'lit at 60°: half');
+        const side = await render(upward, shaded, { light: '1,0,0' });
+        near(side.centre, [0, 0, 0], 'lit from the side: dark');
+        const boxed = await render(upward, shaded, { light: '0,0,-1', box: '1' });
+        const front = 255 * (1 - (1 - ALPHA) ** 4);
+        near(boxed.centre, [front, 255 * (1 - ALPHA) ** 4, 0], 'front half, then the box');
+      },
+    );
+
+    await t.test('tone mapping goes from cool to warm with n·L', async () => {
+      const tone = '<tonemappedvolumestyle></tonemappedvolumestyle>';
+      near((await render(upward, tone, { light: '0,0,-1' })).centre, [X, X, 0], 'facing: warm');
+      near(
+        (await render(upward, tone, { light: '1,0,0' })).centre,
+        [X / 2, X / 2, X / 2],
+        'edge-on to the light: half way',
+      );
+    });
+
+    await t.test('edges seen edge-on take the edge colour; faces keep theirs', async () => {
+      const edge = '<edgeenhancementvolumestyle edgeColor="0 1 0 1"></edgeenhancementvolumestyle>';
+      near((await render(across, edge)).centre, [0, X, 0], 'edge-on: the edge colour');
+      const faced = await render(upward, edge);
+      const plain = await render(upward, '');
+      near(faced.centre, plain.centre, 'facing the eye: unchanged');
+    });
+
+    await t.test(
+      'silhouettes: opacity (1 − |n·V|) with the standard default sharpness',
+      async () => {
+        const silhouette =
+          '<silhouetteenhancementvolumestyle silhouetteRetainedOpacity="0" silhouetteBoundaryOpacity="1" silhouetteSharpness="1"></silhouetteenhancementvolumestyle>';
+        near((await render(upward, silhouette)).centre, [0, 0, 0], 'face-on: clear');
+        near((await render(across, silhouette)).centre, [0, 0, X], 'edge-on: kept');
+      },
+    );
+
+    await t.test('boundaries: opacity × (retained + boundary · |∇f|^factor)', async () => {
+      const boundary = '<boundaryenhancementvolumestyle></boundaryenhancementvolumestyle>';
+      const kept = 0.2 + 0.9 * (20 / 255) ** 2;
+      const alpha = 1 - (1 - (1 - (1 - ALPHA) ** STEP) * kept) ** 16;
+      near((await render(across, boundary)).centre, [0, 0, 255 * alpha], 'the gradient of a ramp');
+    });
+
+    await t.test('cartoon bands: parallel colour face-on, orthogonal edge-on', async () => {
+      const cartoon = '<cartoonvolumestyle parallelColor="1 0 0 1"></cartoonvolumestyle>';
+      near((await render(upward, cartoon)).centre, [X, 0, 0], 'face-on');
+      near((await render(across, cartoon)).centre, [X, X, X], 'edge-on');
+    });
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});

@@ -10,12 +10,12 @@ const FUNCTIONS = ['CONSTANT', 'ALPHA0', 'ALPHA1', 'ONE_MINUS_ALPHA0', 'ONE_MINU
 export const blendedStyle = {
   kind: 'blended',
   role: 'sample',
-  chunk: 'blendedStyle',
+  chunk: 'styles/blended',
   children(style) {
     return [style.style ?? opacityMapStyle.defaultStyle];
   },
   source(prefix, [inner], chunks) {
-    return chunks.blendedStyle
+    return chunks['styles/blended']
       .replaceAll('STYLE_', prefix)
       .replaceAll('INNER_apply', `${inner.prefix}apply`)
       .replaceAll('INNER_INITIAL', inner.classifies ? 'vec4(0.0)' : 'rampColour(other)');

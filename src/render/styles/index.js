@@ -5,7 +5,7 @@
 //   role        'sample': it makes or changes each sample's colour (opacity map, blend, …), and
 //               is composed with others and composited front to back; 'ray': it makes the whole
 //               ray's colour (projections), alone
-//   chunk       the name of its GLSL chunk in src/render/shaders.js. A sample style's chunk
+//   chunk       its GLSL file shaders/styles/NAME.glsl, as "styles/NAME". A sample style's chunk
 //               defines `vec4 STYLE_apply(vec4 colour, Sample s)`, a ray style's RayState,
 //               styleBegin, styleDone, styleSample, styleSampleLast and styleEnd; every name
 //               starting STYLE_ is made the instance's own (two opacity maps in one program)
@@ -25,12 +25,26 @@ import { opacityMapStyle } from './opacityMap.js';
 import { projectionStyle } from './projection.js';
 import { composedStyle } from './composed.js';
 import { blendedStyle } from './blended.js';
+import { shadedStyle } from './shaded.js';
+import { toneMappedStyle } from './toneMapped.js';
+import { edgeEnhancementStyle } from './edgeEnhancement.js';
+import { silhouetteEnhancementStyle } from './silhouetteEnhancement.js';
+import { boundaryEnhancementStyle } from './boundaryEnhancement.js';
+import { cartoonStyle } from './cartoon.js';
 
 export const RENDER_STYLES = Object.fromEntries(
-  [opacityMapStyle, projectionStyle, composedStyle, blendedStyle].map((style) => [
-    style.kind,
-    style,
-  ]),
+  [
+    opacityMapStyle,
+    projectionStyle,
+    composedStyle,
+    blendedStyle,
+    shadedStyle,
+    toneMappedStyle,
+    edgeEnhancementStyle,
+    silhouetteEnhancementStyle,
+    boundaryEnhancementStyle,
+    cartoonStyle,
+  ].map((style) => [style.kind, style]),
 );
 
 /** The style a VolumeData without one (or with one that cannot be drawn) is drawn with. */

@@ -6,7 +6,7 @@ import { codeToTableEntry } from '../../shared/transferFunctions.js';
 export const opacityMapStyle = {
   kind: 'opacityMap',
   role: 'sample',
-  chunk: 'opacityMapStyle',
+  chunk: 'styles/opacityMap',
   classifies: true,
   /** The X3D default: no transfer function (the ramp), factors 1, every code. */
   defaultStyle: {

@@ -4,7 +4,7 @@
 export const projectionStyle = {
   kind: 'projection',
   role: 'ray',
-  chunk: 'projectionStyle',
+  chunk: 'styles/projection',
   prepare() {
     return {};
   },

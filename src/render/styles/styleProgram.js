@@ -7,8 +7,8 @@
 // and the problem is said. The chunk's text is the program's cache key.
 import { RENDER_STYLES, DEFAULT_STYLE } from './index.js';
 
-const SAMPLE_PRELUDE = 'rampColour';
-const COMPOSITING_RAY = 'compositingRay';
+const SAMPLE_PRELUDE = 'styles/rampColour';
+const COMPOSITING_RAY = 'styles/compositingRay';
 
 /**
  * @param {object | null} description the VolumeData's style description (null: the default)
