@@ -7,7 +7,14 @@ import { fileURLToPath } from 'node:url';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const result = spawnSync(
   process.execPath,
-  ['--test', '--test-reporter=spec', 'test/browser/pages.test.js'],
+  [
+    '--test',
+    '--test-reporter=spec',
+    // one browser at a time: the renders are compared pixel by pixel
+    '--test-concurrency=1',
+    'test/browser/pages.test.js',
+    'test/browser/sections.test.js',
+  ],
   { cwd: root, stdio: 'inherit', env: { ...process.env, CANYON_UPDATE_GOLDENS: '1' } },
 );
 process.exit(result.status ?? 1);

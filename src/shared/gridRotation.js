@@ -17,3 +17,13 @@ export function fromGridFrame([x, y], rotation) {
   const s = Math.sin(rotation * RADIANS);
   return [x * c + y * s, -x * s + y * c];
 }
+
+/**
+ * A point or direction of the scene's y-up world as grid-frame metres [x, y, up]: undo the scene's
+ * z-up turn (viewpoint.js), then the grid's rotation. The probe and the section drag read the
+ * pointer's ray through it.
+ */
+export function worldToGrid([x, y, z], rotation) {
+  const [gx, gy] = rotation ? toGridFrame([x, -z], rotation) : [x, -z];
+  return [gx, gy, y];
+}

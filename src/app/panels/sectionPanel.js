@@ -4,11 +4,13 @@
 // (viridis over the variable's range) with its colour bar, drawn in the scene among the buildings
 // (cells inside them are dark grey). Pictures are made from the frame's codes: the layer whose
 // span holds the height, and for a vertical section each height's layer (uneven layers at their
-// heights).
+// heights). A press on a plane in the 3D view drags it along its normal (the camera stays put);
+// each picture drawn goes to onDraw as well, for the 2D map beside the view.
 import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { heightToLayer, gridHeight } from '../../shared/levels.js';
 import { viridis } from '../../shared/colorMap.js';
+import { worldToGrid } from '../../shared/gridRotation.js';
 import { imagePixels } from '../../render/imagePixels.js';
 import { drawLegend } from '../legend.js';
 
@@ -16,74 +18,155 @@ const byId = (id) => document.getElementById(id);
 const MISSING = [40, 40, 40, 255];
 
 /**
- * @param {object} options dataset, variable (its name), frameUrls, time (the TimeControls),
- *   height (metres, from the address) and onChange(height | null) for the address
+ * @param {object} options x3dElement (the scene, for the drag), dataset, variable (its name),
+ *   frameUrls, time (the TimeControls), height (metres, from the address), vertical ({ axis, at }
+ *   from the address), onChange({ height, vertical }) for the address and onDraw(sections) after
+ *   each picture ({ frame, horizontal, vertical }: each null or a section, see `section` below)
  * @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null }}
  */
-export function sectionPanel({ dataset, variable, frameUrls, time, height, vertical, onChange }) {
+export function sectionPanel({
+  x3dElement,
+  dataset,
+  variable,
+  frameUrls,
+  time,
+  height,
+  vertical,
+  onChange,
+  onDraw = () => {},
+}) {
   const entry = dataset.variables[variable];
   const { dimensions, spacing } = dataset.grid;
-  const [nx, ny] = dimensions;
-  const size = [nx * spacing[0], ny * spacing[1], gridHeight(dataset.grid)];
-  const controls = {
-    box: byId('layer-section'),
-    input: byId('section-height'),
-    vbox: byId('layer-vsection'),
-    axis: byId('vsection-axis'),
-    at: byId('vsection-at'),
-  };
-  if (height !== null && height !== undefined) {
-    controls.box.checked = true;
-    controls.input.value = String(height);
-  }
-  if (vertical) {
-    controls.vbox.checked = true;
-    controls.axis.value = vertical.axis;
-    controls.at.value = String(vertical.at);
-  } else controls.at.value = String(Math.round(size[0] / 2));
-  const panel = { image: null, layer: null, frame: null, vertical: null };
+  const size = [dimensions[0] * spacing[0], dimensions[1] * spacing[1], gridHeight(dataset.grid)];
+  const controls = sectionControls(height, vertical, size);
+  const panel = { image: null, layer: null, frame: null, vertical: null, dragging: false };
   const planes = ['section', 'vsection'].map((id) => {
     const node = document.createElement('transform');
     node.id = id;
     byId('grid-frame').appendChild(node);
     return node;
   });
-  panel.update = async () => {
-    const shown = [controls.box.checked, controls.vbox.checked];
-    planes.forEach((node, n) => node.setAttribute('render', String(shown[n])));
-    byId('section-legend-box').hidden = !shown.includes(true);
-    if (!shown.includes(true)) return;
+  const frameCodes = cachedCodes(dataset.atlas);
+  const draw = async () => {
+    const shown = controls.placed();
+    planes.forEach((node, n) => node.setAttribute('render', String(shown[n] !== null)));
+    byId('section-legend-box').hidden = !shown.some(Boolean);
+    if (!shown.some(Boolean)) return onDraw({ frame: null, horizontal: null, vertical: null });
     const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-    const image = await imagePixels(await (await fetch(frameUrls[index])).blob());
-    const codes = unpackAtlas(image.data, dataset.atlas, 4, 1);
+    const codes = await frameCodes(frameUrls[index]);
     panel.frame = index;
+    const sections = { frame: index, horizontal: null, vertical: null };
     if (shown[0]) {
-      const metres = Math.min(Math.max(0, Number(controls.input.value) || 0), size[2]);
-      const k = layerAt(dataset.grid, metres);
-      panel.image = sectionImage(codes, [nx, ny], k, entry.range);
-      panel.layer = k;
-      showPlane(planes[0], panel.image, horizontalCorners(size, metres));
+      const { metres } = shown[0];
+      sections.horizontal = horizontalSection(codes, dataset.grid, metres, entry.range);
+      panel.image = sections.horizontal.image;
+      panel.layer = sections.horizontal.layer;
+      showPlane(planes[0], sections.horizontal, horizontalCorners(size, metres), index);
     }
     if (shown[1]) {
-      const axis = controls.axis.value === 'y' ? 1 : 0;
-      const metres = Math.min(Math.max(0, Number(controls.at.value) || 0), size[axis]);
-      const cell = Math.min(dimensions[axis] - 1, Math.floor(metres / spacing[axis]));
-      panel.vertical = verticalImage(codes, dataset.grid, axis, cell, entry.range);
-      showPlane(planes[1], panel.vertical, verticalCorners(size, axis, metres));
+      const { axis, metres } = shown[1];
+      sections.vertical = verticalSection(codes, dataset.grid, axis, metres, entry.range);
+      panel.vertical = sections.vertical.image;
+      showPlane(planes[1], sections.vertical, verticalCorners(size, axis, metres), index);
     }
     legend(entry);
+    onDraw(sections);
   };
-  for (const element of Object.values(controls))
-    element.addEventListener('change', () => {
-      onChange({
-        height: controls.box.checked ? Number(controls.input.value) : null,
-        vertical: controls.vbox.checked
-          ? { axis: controls.axis.value, at: Number(controls.at.value) }
-          : null,
-      });
-      panel.update();
+  panel.update = coalesced(draw);
+  const changed = () => {
+    onChange(controls.state());
+    return panel.update();
+  };
+  for (const element of controls.elements) element.addEventListener('change', changed);
+  if (x3dElement)
+    wireDrag(x3dElement, {
+      rotation: dataset.grid.rotation ?? 0,
+      planes: () =>
+        controls
+          .placed()
+          .map(
+            (plane, n) => plane && { ...plane, node: planes[n], extent: planeExtent(size, plane) },
+          ),
+      onDragging: (dragging) => (panel.dragging = dragging),
+      onMove: (n, metres) => controls.move(n, metres) && changed(),
     });
   return panel;
+}
+
+/**
+ * The section controls of the layers, set from the address: where each plane is now (its axis,
+ * 0 x, 1 y, 2 up, and metres along it; null when off), their state for the address, and moves
+ * of a plane to metres (rounded to its input's step; true when that changed the input).
+ */
+function sectionControls(height, vertical, size) {
+  const box = byId('layer-section');
+  const input = byId('section-height');
+  const vbox = byId('layer-vsection');
+  const axis = byId('vsection-axis');
+  const at = byId('vsection-at');
+  if (height !== null && height !== undefined) {
+    box.checked = true;
+    input.value = String(height);
+  }
+  if (vertical) {
+    vbox.checked = true;
+    axis.value = vertical.axis;
+    at.value = String(vertical.at);
+  } else at.value = String(Math.round(size[0] / 2));
+  const verticalAxis = () => (axis.value === 'y' ? 1 : 0);
+  return {
+    elements: [box, input, vbox, axis, at],
+    placed: () => [
+      box.checked ? { axis: 2, metres: clamp(input.value, size[2]) } : null,
+      vbox.checked ? { axis: verticalAxis(), metres: clamp(at.value, size[verticalAxis()]) } : null,
+    ],
+    state: () => ({
+      height: box.checked ? Number(input.value) : null,
+      vertical: vbox.checked ? { axis: axis.value, at: Number(at.value) } : null,
+    }),
+    move(n, metres) {
+      const [field, step, high] = n === 0 ? [input, 0.5, size[2]] : [at, 1, size[verticalAxis()]];
+      const value = Math.min(high, Math.max(0, Math.round(metres / step) * step));
+      if (Number(field.value) === value) return false;
+      field.value = String(value);
+      return true;
+    },
+  };
+}
+
+function clamp(value, high) {
+  return Math.min(Math.max(0, Number(value) || 0), high);
+}
+
+/** Runs `draw` once at a time: calls while it runs ask for one more run after it. */
+function coalesced(draw) {
+  let running = null;
+  let again = false;
+  return () => {
+    if (running) {
+      again = true;
+      return running;
+    }
+    running = (async () => {
+      do {
+        again = false;
+        await draw();
+      } while (again);
+    })().finally(() => (running = null));
+    return running;
+  };
+}
+
+/** The frame's codes by URL, the last one kept (a drag redraws the same frame many times). */
+function cachedCodes(atlas) {
+  let cached = { url: null, codes: null };
+  return async (url) => {
+    if (cached.url !== url) {
+      const image = await imagePixels(await (await fetch(url)).blob());
+      cached = { url, codes: unpackAtlas(image.data, atlas, 4, 1) };
+    }
+    return cached.codes;
+  };
 }
 
 /** The layer whose span holds a height above the ground. */
@@ -95,29 +178,64 @@ function layerAt(grid, metres) {
 }
 
 /**
- * A vertical section's picture: along the other horizontal axis, rows from the top of the grid
- * down (even layers one row each; uneven ones resampled by height, four rows a layer at most).
+ * A section: its values on a width × height grid of cells (i + width j, j = 0 the bottom row,
+ * NaN missing), its picture (row 0 the top), the metres its columns and rows span, and what it is.
  */
-export function verticalImage(codes, grid, axis, cell, range) {
+function section(values, [width, height], range, extent, facts) {
+  const image = new ImageData(width, height);
+  for (let j = 0; j < height; j++)
+    for (let i = 0; i < width; i++)
+      image.data.set(colourOf(values[i + width * j], range), 4 * ((height - 1 - j) * width + i));
+  return { values, width, height, image, range, extent, ...facts };
+}
+
+/** The horizontal section at a height: the layer holding it, north up. */
+function horizontalSection(codes, grid, metres, range) {
+  const [nx, ny] = grid.dimensions;
+  const k = layerAt(grid, metres);
+  const values = new Float32Array(nx * ny);
+  for (let n = 0; n < nx * ny; n++) values[n] = valueOf(codes[n + nx * ny * k], range);
+  const extent = [
+    [0, nx * grid.spacing[0]],
+    [0, ny * grid.spacing[1]],
+  ];
+  return section(values, [nx, ny], range, extent, { kind: 'horizontal', metres, layer: k });
+}
+
+/**
+ * A vertical section at `metres` along `axis`: along the other horizontal axis, rows from the
+ * bottom of the grid up (even layers one row each; uneven ones resampled by height, four rows a
+ * layer at most).
+ */
+function verticalSection(codes, grid, axis, metres, range) {
   const [nx, ny, nz] = grid.dimensions;
+  const cell = Math.min(grid.dimensions[axis] - 1, Math.floor(metres / grid.spacing[axis]));
   const across = axis === 0 ? ny : nx;
   const uneven = Array.isArray(grid.levels);
   const rows = uneven ? Math.min(4 * nz, 1024) : nz;
   const top = gridHeight(grid);
-  const image = new ImageData(across, rows);
+  const values = new Float32Array(across * rows);
   for (let r = 0; r < rows; r++) {
-    const k = uneven ? layerAt(grid, top * (1 - (r + 0.5) / rows)) : nz - 1 - r;
+    const k = uneven ? layerAt(grid, (top * (r + 0.5)) / rows) : r;
     for (let c = 0; c < across; c++) {
       const [i, j] = axis === 0 ? [cell, c] : [c, cell];
-      image.data.set(colourOf(codes[i + nx * (j + ny * k)], range), 4 * (r * across + c));
+      values[c + across * r] = valueOf(codes[i + nx * (j + ny * k)], range);
     }
   }
-  return image;
+  const extent = [
+    [0, across * grid.spacing[1 - axis]],
+    [0, top],
+  ];
+  return section(values, [across, rows], range, extent, { kind: 'vertical', axis, metres, cell });
 }
 
-function colourOf(code, range) {
-  if (code === 0) return MISSING;
-  return [...viridis((decodeValue(code, range) - range[0]) / (range[1] - range[0] || 1)), 255];
+function valueOf(code, range) {
+  return code === 0 ? NaN : decodeValue(code, range);
+}
+
+function colourOf(value, range) {
+  if (Number.isNaN(value)) return MISSING;
+  return [...viridis((value - range[0]) / (range[1] - range[0] || 1)), 255];
 }
 
 /** The corners of the horizontal plane (south-west first, counter-clockwise). */
@@ -147,17 +265,23 @@ function verticalCorners([width, depth, height], axis, metres) {
       ];
 }
 
-/** The section's picture: north up (image row 0 is the grid's northern row), missing dark grey. */
-export function sectionImage(codes, [nx, ny], k, range) {
-  const image = new ImageData(nx, ny);
-  for (let j = 0; j < ny; j++)
-    for (let i = 0; i < nx; i++)
-      image.data.set(colourOf(codes[i + nx * (j + ny * k)], range), 4 * ((ny - 1 - j) * nx + i));
-  return image;
+/** The box a plane covers (grid metres, [low, high] per axis; flat along its own axis). */
+function planeExtent(size, { axis, metres }) {
+  return size.map((extent, a) => (a === axis ? [metres, metres] : [0, extent]));
 }
 
-/** A plane through four corners (grid metres), textured with the picture, cells as sharp squares. */
-function showPlane(node, image, corners) {
+/**
+ * A plane through four corners (grid metres), textured with the section's picture, cells as
+ * sharp squares. The same picture moved (a drag within one layer) only moves the corners.
+ */
+function showPlane(node, { image, kind, layer, axis, cell }, corners, frame) {
+  const key = `${frame} ${kind} ${layer ?? ''} ${axis ?? ''} ${cell ?? ''}`;
+  const coordinate = node.querySelector('coordinate');
+  if (node.dataset.picture === key && coordinate) {
+    coordinate.setAttribute('point', corners.flat().join(' '));
+    return;
+  }
+  node.dataset.picture = key;
   const canvas = document.createElement('canvas');
   [canvas.width, canvas.height] = [image.width, image.height];
   canvas.getContext('2d').putImageData(image, 0, 0);
@@ -179,4 +303,110 @@ function legend(entry) {
     entry.range,
     entry.units ?? '',
   );
+}
+
+/**
+ * Drags the section planes: a left press on a shown plane (not behind a building; Shift, Ctrl or
+ * Alt leave the press to x3dom's navigation) moves it along its axis, to the point of the axis
+ * nearest the pointer's ray (the ray met with the plane through the axis facing the camera), so
+ * the plane stays under the pointer whatever the view. x3dom's left drag is off meanwhile (its
+ * canvas's disableLeftDrag, which its mousemove reads), so the camera stays put; the press and
+ * release still reach x3dom and the probe, which takes a release that moved as no click.
+ */
+function wireDrag(x3dElement, { rotation, planes, onMove, onDragging }) {
+  const canvas = x3dElement.querySelector('canvas');
+  const x3domCanvas = x3dElement.runtime.canvas;
+  let drag = null;
+  let hovering = false;
+  const rayAt = (event) => {
+    const box = canvas.getBoundingClientRect();
+    const scale = canvas.width / box.width;
+    const [x, y] = [(event.clientX - box.left) * scale, (event.clientY - box.top) * scale];
+    const ray = x3dElement.runtime.canvas.doc._viewarea.calcViewRay(x, y);
+    return {
+      pixel: [x, y],
+      start: worldToGrid([ray.pos.x, ray.pos.y, ray.pos.z], rotation),
+      direction: worldToGrid([ray.dir.x, ray.dir.y, ray.dir.z], rotation),
+    };
+  };
+  canvas.addEventListener('mousedown', (event) => {
+    if (event.button !== 0 || event.shiftKey || event.ctrlKey || event.altKey) return;
+    const ray = rayAt(event);
+    const hit = nearestPlane(ray, planes());
+    if (!hit || hiddenThere(x3dElement, ray.pixel, hit.node)) return;
+    drag = { ...hit, disabled: x3domCanvas.disableLeftDrag };
+    x3domCanvas.disableLeftDrag = true;
+    onDragging(true);
+  });
+  // (x3dom stops its canvas's mouse events from bubbling: these listen on the way down)
+  window.addEventListener(
+    'mousemove',
+    (event) => {
+      if (!drag) {
+        // over a plane, the cursor says it can be moved (set on a change only: x3dom sets it too)
+        const over =
+          event.target === canvas &&
+          event.buttons === 0 &&
+          nearestPlane(rayAt(event), planes()) !== null;
+        if (over !== hovering) canvas.style.cursor = over ? 'move' : '';
+        hovering = over;
+        return;
+      }
+      const metres = alongAxis(rayAt(event), drag);
+      if (metres !== null) onMove(drag.plane, metres);
+    },
+    true,
+  );
+  window.addEventListener(
+    'mouseup',
+    () => {
+      if (!drag) return;
+      x3domCanvas.disableLeftDrag = drag.disabled;
+      drag = null;
+      onDragging(false);
+    },
+    true,
+  );
+}
+
+/** The nearest shown plane the ray meets within its box: { plane, node, axis, point, distance }. */
+function nearestPlane({ start, direction }, planes) {
+  let best = null;
+  planes.forEach((plane, n) => {
+    if (!plane || Math.abs(direction[plane.axis]) < 1e-12) return;
+    const distance = (plane.metres - start[plane.axis]) / direction[plane.axis];
+    if (distance <= 0 || (best && distance >= best.distance)) return;
+    const point = start.map((value, a) => value + distance * direction[a]);
+    const inside = point.every(
+      (value, a) =>
+        a === plane.axis ||
+        (value >= plane.extent[a][0] - 1e-6 && value <= plane.extent[a][1] + 1e-6),
+    );
+    if (inside) best = { plane: n, node: plane.node, axis: plane.axis, point, distance };
+  });
+  return best;
+}
+
+/**
+ * Where along the drag's axis (the line through the pressed point) the ray passes nearest: the
+ * ray met with the plane that holds the axis and faces the camera, or null when the ray runs
+ * along the axis.
+ */
+function alongAxis({ start, direction }, { axis, point }) {
+  // the plane's normal: the ray's direction less its part along the axis
+  const normal = direction.map((value, a) => (a === axis ? 0 : value));
+  const facing = normal.reduce((sum, value) => sum + value * value, 0);
+  if (facing < 1e-6 * direction.reduce((sum, value) => sum + value * value, 0)) return null;
+  const distance =
+    normal.reduce((sum, value, a) => sum + (point[a] - start[a]) * value, 0) / facing;
+  return start[axis] + distance * direction[axis];
+}
+
+/**
+ * Whether a building (or any other shape) hides the plane under the pointer: x3dom's pick there,
+ * the nearest shape (the planes are shapes, the volume is not), is not the plane.
+ */
+function hiddenThere(x3dElement, [x, y], plane) {
+  const { pickObject } = x3dElement.runtime.shootRay(x, y);
+  return Boolean(pickObject) && !plane.contains(pickObject);
 }
