@@ -4,6 +4,8 @@
 import { defineImageTextureAtlas } from './ImageTextureAtlas.js';
 import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
 import { defineVolumeData } from './VolumeData.js';
+import { defineIsoSurfaceVolumeData } from './IsoSurfaceVolumeData.js';
+import { defineSegmentedVolumeData } from './SegmentedVolumeData.js';
 import { defineStreamLineFlowStyle } from './StreamLineFlowStyle.js';
 import { defineProjectionVolumeStyle } from './ProjectionVolumeStyle.js';
 import { defineComposedVolumeStyle } from './ComposedVolumeStyle.js';
@@ -50,4 +52,14 @@ export function registerCanyonNodes(x3dom) {
     defineStreamLineFlowStyle(x3dom),
   );
   x3dom.registerNodeType('VolumeData', 'VolumeRendering', defineVolumeData(x3dom));
+  x3dom.registerNodeType(
+    'IsoSurfaceVolumeData',
+    'VolumeRendering',
+    defineIsoSurfaceVolumeData(x3dom),
+  );
+  x3dom.registerNodeType(
+    'SegmentedVolumeData',
+    'VolumeRendering',
+    defineSegmentedVolumeData(x3dom),
+  );
 }

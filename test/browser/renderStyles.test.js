@@ -5,7 +5,15 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { ALPHA, TABLE, atlas, centrePixel, near } from '../helpers/analyticPage.js';
+import {
+  ALPHA,
+  ALPHA_BYTE,
+  TABLE,
+  atlas,
+  atlasOf,
+  centrePixel,
+  near,
+} from '../helpers/analyticPage.js';
 
 // the analytic page's sample distance: 0.5 voxels, 16 whole steps over 8 voxels
 const STEP = 0.5;
@@ -201,6 +209,83 @@ test('gradient render styles', { skip: browserSkip }, async (t) => {
       const cartoon = '<cartoonvolumestyle parallelColor="1 0 0 1"></cartoonvolumestyle>';
       near((await render(upward, cartoon)).centre, [X, 0, 0], 'face-on');
       near((await render(across, cartoon)).centre, [X, X, X], 'edge-on');
+    });
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});
+
+test('isosurfaces and segments', { skip: browserSkip }, async (t) => {
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  // codes 120 + 80 z over the box's z from −1 to 1: the surface of code c is the plane
+  // z = (c − 120) / 80
+  const upward = atlas('ramp-z', (i, j, k) => 50 + 20 * k);
+  // codes 200 − 160 r, r the distance from the box's centre (32 voxels over 2 units)
+  const sphere = atlasOf('sphere', [32, 32, 32], [8, 4], (i, j, k) => {
+    const r = Math.hypot(i + 0.5 - 16, j + 0.5 - 16, k + 0.5 - 16) / 16;
+    return Math.max(1, Math.round(200 - 160 * r));
+  });
+  const lit = '<shadedvolumestyle lighting="true"></shadedvolumestyle>';
+  const iso = (volume, values, query = {}, markup = lit) =>
+    centrePixel(browser, vite.origin, {
+      atlas: volume,
+      node: 'isosurfacevolumedata',
+      attributes: JSON.stringify({ surfaceValues: values }),
+      markup,
+      light: '0,0,-1',
+      ...query,
+    });
+  try {
+    await t.test(
+      'an isosurface lies at the depth of its value: before or behind the box',
+      async () => {
+        // code 140: the plane z = 0.25, over the box's top (z = 0); code 100: z = −0.25, under it
+        near((await iso(upward, String(140 / 255), { box: '1' })).centre, [255, 255, 255], 'over');
+        near((await iso(upward, String(100 / 255), { box: '1' })).centre, [0, 255, 0], 'hidden');
+        near((await iso(upward, String(100 / 255))).centre, [255, 255, 255], 'without the box');
+      },
+    );
+
+    await t.test(
+      'an isosurface of a sphere field: its radius, and its normals lit by n·L',
+      async () => {
+        // the surface of code 120 is the sphere r = 0.5; 64 px over 3 units; lit from the eye
+        const material =
+          '<shadedvolumestyle lighting="true"><material diffuseColor="1 1 1" ambientIntensity="0"></material></shadedvolumestyle>';
+        const layout = { slices: '32', across: '8', down: '4' };
+      const { pixel } = await iso(sphere, String(120 / 255), layout, material);
+        for (const dx of [0, 6, 9, 12]) {
+          const d = (dx + 0.5) / (64 / 3);
+          const expected = d < 0.5 ? 255 * Math.sqrt(1 - (d / 0.5) ** 2) : 0;
+          const [r] = pixel(32 + dx, 32);
+          assert.ok(
+            Math.abs(r - expected) <= 14,
+            `${dx} px out: got ${r}, expected ${expected.toFixed(0)}`,
+          );
+        }
+      },
+    );
+
+    await t.test('a segment switched off draws nothing; each segment has its style', async () => {
+      const blue = Array.from({ length: 256 }, () => [0, 0, 255, ALPHA_BYTE]).flat();
+      const segments = atlas('segments', (i) => (i < 4 ? 0 : 1));
+      const render = (enabled) =>
+        centrePixel(browser, vite.origin, {
+          atlas: atlas('constant-200', () => 200),
+          node: 'segmentedvolumedata',
+          attributes: JSON.stringify({ segmentEnabled: enabled }),
+          markup: `<imagetextureatlas containerField="segmentIdentifiers" url="${segments}" numberOfSlices="8" slicesOverX="4" slicesOverY="2"></imagetextureatlas><opacitymapvolumestyle id="seg0"></opacitymapvolumestyle><opacitymapvolumestyle id="seg1"></opacitymapvolumestyle>`,
+          tables: JSON.stringify({ seg0: TABLE, seg1: blue }),
+        });
+      const X = 255 * (1 - (1 - ALPHA) ** 8);
+      const both = await render('true true');
+      near(both.pixel(24, 32), [X, 0, 0], 'segment 0: its red');
+      near(both.pixel(40, 32), [0, 0, X], 'segment 1: its blue');
+      const off = await render('true false');
+      near(off.pixel(24, 32), [X, 0, 0], 'segment 0 still');
+      near(off.pixel(40, 32), [0, 0, 0], 'segment 1 switched off');
     });
   } finally {
     await browser.close();

@@ -31,11 +31,36 @@ export const ANALYTIC_LAYOUT = {
 
 /** An 8 × 8 × 8 atlas (4 × 2 tiles) with codes from f(i, j, k). */
 export function atlas(name, f) {
-  const codes = new Uint8Array(512);
-  for (let k = 0; k < 8; k++)
-    for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) codes[i + 8 * (j + 8 * k)] = f(i, j, k);
+  return atlasOf(name, [8, 8, 8], [4, 2], f, { layoutText: false });
+}
+
+/**
+ * An atlas of `dimensions` voxels in `tiles` (across, down) with codes from f(i, j, k), and its
+ * URL on the page's server; its layout is written into the PNG unless not `layoutText`.
+ */
+export function atlasOf(name, dimensions, [across, down], f, { layoutText = true } = {}) {
+  const [nx, ny, nz] = dimensions;
+  const codes = new Uint8Array(nx * ny * nz);
+  for (let k = 0; k < nz; k++)
+    for (let j = 0; j < ny; j++)
+      for (let i = 0; i < nx; i++) codes[i + nx * (j + ny * k)] = f(i, j, k);
+  const layout = {
+    ...atlasLayout(dimensions),
+    slicesOverX: across,
+    slicesOverY: down,
+    width: across * nx,
+    height: down * ny,
+  };
   fs.mkdirSync(output, { recursive: true });
-  writePng(path.join(output, `${name}.png`), packAtlas(codes, ANALYTIC_LAYOUT), 32, 16, 1);
+  const text = layoutText ? { 'canyon:atlas': JSON.stringify(layout) } : {};
+  writePng(
+    path.join(output, `${name}.png`),
+    packAtlas(codes, layout),
+    layout.width,
+    layout.height,
+    1,
+    text,
+  );
   return `/test/output/analytic/${name}.png`;
 }
 
@@ -81,7 +106,7 @@ export async function centrePixel(
   if (!expectErrors) assert.deepEqual(errors, []);
   const at = (x, y) => Array.from(shot.data.subarray(4 * (y * 64 + x), 4 * (y * 64 + x) + 3));
   // the box spans pixels 11 to 53; the slab 21 to 43
-  return { centre: at(32, 32), corner: at(2, 2), edge: at(32, 15), errors };
+  return { centre: at(32, 32), corner: at(2, 2), edge: at(32, 15), pixel: at, errors };
 }
 
 export const near = (actual, expected, label) =>

@@ -12,7 +12,12 @@ export const blendedStyle = {
   role: 'sample',
   chunk: 'styles/blended',
   children(style) {
-    return [style.style ?? opacityMapStyle.defaultStyle];
+    // the second volume's classification: its style, or (none, or off) the default
+    return [
+      style.style?.enabled !== false
+        ? (style.style ?? opacityMapStyle.defaultStyle)
+        : opacityMapStyle.defaultStyle,
+    ];
   },
   source(prefix, [inner], chunks) {
     return chunks['styles/blended']

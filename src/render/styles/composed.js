@@ -8,7 +8,9 @@ export const composedStyle = {
     return style.styles;
   },
   source(prefix, children) {
-    const calls = children.map((child) => `  colour = ${child.prefix}apply(colour, s);`);
+    const calls = children
+      .filter(Boolean)
+      .map((child) => `  colour = ${child.prefix}apply(colour, s);`);
     return `vec4 ${prefix}apply(vec4 colour, Sample s) {\n${calls.join('\n')}\n  return colour;\n}\n`;
   },
   prepare() {

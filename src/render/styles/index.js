@@ -11,8 +11,9 @@
 //               starting STYLE_ is made the instance's own (two opacity maps in one program)
 //   classifies  (sample styles) it ignores the colour it is given (an opacity map)
 //   children(style)        (optional) the descriptions of the styles inside it
-//   source(prefix, children, chunks)
-//                          (optional) its GLSL, when it calls the styles inside it
+//   source(prefix, places, chunks)
+//                          (optional) its GLSL, when it calls the styles inside it (places:
+//                          their instances in order, null where one is off)
 //   defines(style)         (optional) #defines (part of the program's cache key)
 //   prepare(context, style)
 //                          what it needs on the GPU, or null while that loads; context:
@@ -31,6 +32,8 @@ import { edgeEnhancementStyle } from './edgeEnhancement.js';
 import { silhouetteEnhancementStyle } from './silhouetteEnhancement.js';
 import { boundaryEnhancementStyle } from './boundaryEnhancement.js';
 import { cartoonStyle } from './cartoon.js';
+import { isoSurfaceStyle } from './isoSurface.js';
+import { segmentedStyle } from './segmented.js';
 
 export const RENDER_STYLES = Object.fromEntries(
   [
@@ -44,6 +47,8 @@ export const RENDER_STYLES = Object.fromEntries(
     silhouetteEnhancementStyle,
     boundaryEnhancementStyle,
     cartoonStyle,
+    isoSurfaceStyle,
+    segmentedStyle,
   ].map((style) => [style.kind, style]),
 );
 

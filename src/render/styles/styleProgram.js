@@ -34,13 +34,15 @@ export function styleProgram(description, chunks) {
       return null;
     }
     problems.push(...(module.problems?.(style) ?? []));
-    const children = (module.children?.(style) ?? [])
-      .filter((child) => child.enabled !== false)
-      .map((child) => add(child, true))
-      .filter(Boolean);
+    // a style inside another that is off, or cannot be, is null in its place (a segment's
+    // style keeps its number)
+    const places = (module.children?.(style) ?? []).map((child) =>
+      child.enabled === false ? null : add(child, true),
+    );
+    const children = places.filter(Boolean);
     const prefix = `s${instances.length}_`;
     const source = module.source
-      ? module.source(prefix, children, chunks)
+      ? module.source(prefix, places, chunks)
       : chunks[module.chunk].replaceAll('STYLE_', prefix);
     Object.assign(defines, module.defines?.(style) ?? {});
     const instance = {
@@ -50,16 +52,18 @@ export function styleProgram(description, chunks) {
       source,
       children,
       // whether it ignores the colour it is given: an opacity map, or a composition led by one
-      classifies: Boolean(module.classifies ?? children[0]?.classifies),
+      classifies: Boolean(
+        module.classifies ?? (module.role === 'sample' && children[0]?.classifies),
+      ),
     };
     instances.push(instance);
     return instance;
   };
   const top = add(description?.enabled === false || !description ? DEFAULT_STYLE : description);
-  const parts = instances.map((instance) => instance.source);
+  // the styles inside any style may start from the X3D default colour
+  const parts = [`#include <${SAMPLE_PRELUDE}>`, ...instances.map((instance) => instance.source)];
   if (top.module.role === 'sample') {
     const initial = top.classifies ? 'vec4(0.0)' : 'rampColour(s)';
-    parts.unshift(`#include <${SAMPLE_PRELUDE}>`);
     parts.push(
       `vec4 sampleColour(Sample s) {\n  return ${top.prefix}apply(${initial}, s);\n}\n`,
       `#include <${COMPOSITING_RAY}>`,
