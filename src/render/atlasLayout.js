@@ -20,3 +20,20 @@ export function resolveLayout(given, atlas) {
   }
   return layout;
 }
+
+/** A style's uniforms of an atlas of its own: tilePixels, atlasSlices and atlasSize. */
+export function bindAtlasLayout(gl, uniform, atlas, layout) {
+  gl.uniform2f(
+    uniform('tilePixels'),
+    atlas.width / layout.slicesOverX,
+    atlas.height / layout.slicesOverY,
+  );
+  gl.uniform3f(
+    uniform('atlasSlices'),
+    layout.slicesOverX,
+    layout.slicesOverY,
+    layout.numberOfSlices,
+  );
+  // (a uniform a style does not declare is null, and setting it does nothing)
+  gl.uniform2f(uniform('atlasSize'), atlas.width, atlas.height);
+}

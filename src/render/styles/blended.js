@@ -2,7 +2,7 @@
 // parent's frame (and the next one, for blended playback), its layout, and the two weights. The
 // style inside it (the second volume's classification) is an instance of its own, called from
 // shaders/styles/blended.glsl with the second volume's sample.
-import { resolveLayout } from '../atlasLayout.js';
+import { bindAtlasLayout, resolveLayout } from '../atlasLayout.js';
 import { opacityMapStyle } from './opacityMap.js';
 
 const FUNCTIONS = ['CONSTANT', 'ALPHA0', 'ALPHA1', 'ONE_MINUS_ALPHA0', 'ONE_MINUS_ALPHA1'];
@@ -54,18 +54,7 @@ export const blendedStyle = {
     texture('atlas', atlas.texture);
     texture('atlasNext', next.texture);
     gl.uniform1f(uniform('frameBlend'), blend);
-    gl.uniform2f(
-      uniform('tilePixels'),
-      atlas.width / layout.slicesOverX,
-      atlas.height / layout.slicesOverY,
-    );
-    gl.uniform3f(
-      uniform('atlasSlices'),
-      layout.slicesOverX,
-      layout.slicesOverY,
-      layout.numberOfSlices,
-    );
-    gl.uniform2f(uniform('atlasSize'), atlas.width, atlas.height);
+    bindAtlasLayout(gl, uniform, atlas, layout);
     const [first, second] = style.weights;
     gl.uniform2f(uniform('weightConstants'), first.constant, second.constant);
     gl.uniform2i(

@@ -1,7 +1,7 @@
 // The segmented style's renderer half (X3D SegmentedVolumeData): the identifiers' atlas at the
 // volume's frame (or the one for all frames), the segments switched off, and a style per segment,
 // called from shaders/styles/segmented.glsl.
-import { resolveLayout } from '../atlasLayout.js';
+import { bindAtlasLayout, resolveLayout } from '../atlasLayout.js';
 
 const SEGMENTS = 256;
 
@@ -41,17 +41,7 @@ export const segmentedStyle = {
     gl.uniform1uiv(uniform('disabled[0]'), disabled);
     if (!atlas) return;
     texture('segments', atlas.texture);
-    gl.uniform2f(
-      uniform('tilePixels'),
-      atlas.width / layout.slicesOverX,
-      atlas.height / layout.slicesOverY,
-    );
-    gl.uniform3f(
-      uniform('atlasSlices'),
-      layout.slicesOverX,
-      layout.slicesOverY,
-      layout.numberOfSlices,
-    );
+    bindAtlasLayout(gl, uniform, atlas, layout);
   },
 };
 
