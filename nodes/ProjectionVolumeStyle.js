@@ -2,8 +2,10 @@
 // "MAX", the default), minimum ("MIN") or average ("AVERAGE") intensity of the voxels it crosses,
 // in grey, among the buildings as every Canyon style is; with MAX and intensityThreshold > 0
 // (0..1 of the code range), the first local maximum above the threshold (LMIP). Fields and
-// defaults as the standard has them; an unknown type is reported and drawn as MAX.
-import { defineVolumeStyle } from './volumeStyleNode.js';
+// defaults as the standard has them; an unknown type is reported and drawn as MAX. A Canyon
+// extension: an OpacityMapVolumeStyle inside it (containerField "renderStyle") colours the
+// projected value through its transfer function instead of grey (clear where the function is).
+import { defineVolumeStyle, describeChild } from './volumeStyleNode.js';
 
 const TYPES = ['MAX', 'MIN', 'AVERAGE'];
 
@@ -13,6 +15,7 @@ export function defineProjectionVolumeStyle(x3dom) {
     fields(node, context) {
       node.addField_SFString(context, 'type', 'MAX');
       node.addField_SFFloat(context, 'intensityThreshold', 0);
+      node.addField_SFNode('renderStyle', x3dom.nodeTypes.X3DNode);
     },
     describe(node) {
       const given = String(node._vf.type).toUpperCase();
@@ -23,7 +26,11 @@ export function defineProjectionVolumeStyle(x3dom) {
         );
       }
       const threshold = Math.min(1, Math.max(0, Number(node._vf.intensityThreshold) || 0));
-      return { type: TYPES.includes(given) ? given : 'MAX', intensityThreshold: threshold };
+      return {
+        type: TYPES.includes(given) ? given : 'MAX',
+        intensityThreshold: threshold,
+        style: describeChild(node._cf.renderStyle),
+      };
     },
   });
 }

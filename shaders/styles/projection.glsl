@@ -2,7 +2,8 @@
 // average (PROJECTION_AVERAGE) intensity over its valid samples, drawn as grey, opaque where the
 // ray met any valid voxel. With MAX and an intensityThreshold > 0 the first local maximum above
 // the threshold is taken (LMIP): the ray stops where the intensity falls again after passing it.
-// Intensities are codes normalised to 0..1, as the atlas holds them.
+// Intensities are codes normalised to 0..1, as the atlas holds them; STYLE_colour (made by
+// src/render/styles/projection.js) turns the result into grey or the inner style's colour.
 uniform float STYLE_intensityThreshold;
 
 struct RayState {
@@ -55,5 +56,5 @@ vec4 styleEnd(RayState state) {
 #else
   float intensity = state.best;
 #endif
-  return vec4(vec3(intensity), 1.0);
+  return STYLE_colour(intensity);
 }

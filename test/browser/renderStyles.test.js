@@ -114,6 +114,18 @@ test('composable render styles', { skip: browserSkip }, async (t) => {
       near(centre, composite([a, 0, 0, a], 16), 'the first alone');
     });
 
+    await t.test('a MIP coloured through an opacity map inside it (Canyon extension)', async () => {
+      // codes 50 + 20 k: the maximum, 190, is red in the table, shown opaque
+      const ramp = atlas('ramp-z', (i, j, k) => 50 + 20 * k);
+      const { centre } = await centrePixel(browser, vite.origin, {
+        atlas: ramp,
+        markup:
+          '<projectionvolumestyle type="MAX"><opacitymapvolumestyle id="inside" containerField="renderStyle"></opacitymapvolumestyle></projectionvolumestyle>',
+        tables: JSON.stringify({ inside: TABLE }),
+      });
+      near(centre, [255, 0, 0], 'the maximum in the colour of the table');
+    });
+
     await t.test('an unknown style is named and the default is drawn', async () => {
       const { centre, errors } = await centrePixel(
         browser,
@@ -255,7 +267,7 @@ test('isosurfaces and segments', { skip: browserSkip }, async (t) => {
         const material =
           '<shadedvolumestyle lighting="true"><material diffuseColor="1 1 1" ambientIntensity="0"></material></shadedvolumestyle>';
         const layout = { slices: '32', across: '8', down: '4' };
-      const { pixel } = await iso(sphere, String(120 / 255), layout, material);
+        const { pixel } = await iso(sphere, String(120 / 255), layout, material);
         for (const dx of [0, 6, 9, 12]) {
           const d = (dx + 0.5) / (64 / 3);
           const expected = d < 0.5 ? 255 * Math.sqrt(1 - (d / 0.5) ** 2) : 0;
