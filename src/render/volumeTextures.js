@@ -259,7 +259,8 @@ export class VolumeTextures {
    * different factors), made again only when one of them changes.
    */
   classified(entry, style, stepVoxels) {
-    const key = `${style.opacityFactor}|${style.lightFactor}|${stepVoxels}`;
+    const x3dom = style.x3dom ? `${style.x3dom.opacityFactor}|${style.x3dom.lightFactor}` : '';
+    const key = `${style.opacityFactor}|${style.lightFactor}|${stepVoxels}|${x3dom}`;
     entry.classified ??= new Map();
     const kept = entry.classified.get(style.id);
     if (kept?.key === key) return kept;

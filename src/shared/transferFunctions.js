@@ -40,18 +40,36 @@ export function benchTransferFunction(low = 1, high = 255, maxOpacity = 0.05) {
  * stepVoxels (1 − (1 − a)^step), and the colour premultiplied by that opacity. Compositing a step
  * is then one multiply-add, with no pow per sample. table: N RGBA entries (bytes, alpha =
  * opacity per voxel). Returns N × 4 floats.
+ *
+ * With `x3dom` ({ opacityFactor, lightFactor }, the markup's fields as x3dom 1.8.3 means them)
+ * the entries are instead x3dom's samples: opacity a · opacityFactor / 85 (its opacity of one of
+ * its 85 steps, each √2/85 of the box's texture space long), colour · lightFactor, neither
+ * premultiplied nor step-corrected; the opacity-map shader corrects them to its own step along
+ * each ray (shaders/styles/opacityMap.glsl). Canyon's factors still apply first.
  */
-export function classifiedTable(table, { opacityFactor = 1, lightFactor = 1, stepVoxels = 1 }) {
+export function classifiedTable(
+  table,
+  { opacityFactor = 1, lightFactor = 1, stepVoxels = 1, x3dom = null },
+) {
   const classified = new Float32Array(table.length);
   for (let n = 0; n < table.length; n += 4) {
     const opacity = Math.min(1, Math.max(0, (table[n + 3] / 255) * opacityFactor));
+    const light = (c) => Math.min(1, (table[n + c] / 255) * lightFactor);
+    if (x3dom) {
+      for (let c = 0; c < 3; c++) classified[n + c] = light(c) * x3dom.lightFactor;
+      classified[n + 3] = Math.min(1, (opacity * x3dom.opacityFactor) / X3DOM_STEPS);
+      continue;
+    }
     const alpha = opacity >= 1 ? 1 : 1 - Math.pow(1 - opacity, stepVoxels);
-    for (let c = 0; c < 3; c++)
-      classified[n + c] = Math.min(1, (table[n + c] / 255) * lightFactor) * alpha;
+    for (let c = 0; c < 3; c++) classified[n + c] = light(c) * alpha;
     classified[n + 3] = alpha;
   }
   return classified;
 }
+
+/** x3dom 1.8.3's ray: 85 steps (its constant Steps), each √2/85 of the box's texture space. */
+export const X3DOM_STEPS = 85;
+export const X3DOM_STEP_LENGTH = Math.SQRT2 / X3DOM_STEPS;
 
 /**
  * A table (N entries × 4 floats) resampled to N × factor entries for nearest-entry lookups, which

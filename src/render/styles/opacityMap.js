@@ -1,7 +1,9 @@
 // The opacity-map style's renderer half: its transfer function (a table set from script, an
 // image, or the X3D ramp) classified for the style's opacity and light factors and the step
 // length, bound with the window that maps codes onto it. Its GLSL is shaders/styles/opacityMap.glsl.
-import { codeToTableEntry } from '../../shared/transferFunctions.js';
+// With x3dom's factors in the markup the table holds x3dom's samples, and the shader corrects
+// them to each ray's step: x3domSteps is x3dom's steps per unit of texture space (0: Canyon's).
+import { X3DOM_STEP_LENGTH, codeToTableEntry } from '../../shared/transferFunctions.js';
 
 export const opacityMapStyle = {
   kind: 'opacityMap',
@@ -16,6 +18,7 @@ export const opacityMapStyle = {
     table: null,
     opacityFactor: 1,
     lightFactor: 1,
+    x3dom: null,
     window: [0, 255],
     revision: 0,
   },
@@ -29,6 +32,7 @@ export const opacityMapStyle = {
     texture('transferFunction', table.texture);
     // positions in the table's entries, as texture coordinates
     const toEntry = codeToTableEntry(...style.window, table.entries, table.factor);
+    gl.uniform1f(uniform('x3domSteps'), style.x3dom ? 1 / X3DOM_STEP_LENGTH : 0);
     const width = table.entries * table.factor;
     gl.uniform4f(
       uniform('toEntry'),
