@@ -50,16 +50,61 @@ function pixelOf(page, [x, y, z], rotation) {
   }, world);
 }
 
-/** Presses at one grid point and releases at another, in steps as a hand would. */
+/** Presses at one grid point and releases at another (see `dragPixels`). */
 async function drag(page, from, to, rotation) {
-  const [start, end] = [await pixelOf(page, from, rotation), await pixelOf(page, to, rotation)];
+  await dragPixels(page, await pixelOf(page, from, rotation), await pixelOf(page, to, rotation));
+}
+
+/** Presses at a page pixel and releases at another, in steps as a hand would, Shift held or not. */
+async function dragPixels(page, start, end, shift = false) {
+  if (shift) await page.keyboard.down('Shift');
   await page.mouse.move(...start);
   await page.mouse.down();
   for (let step = 1; step <= 8; step++)
     await page.mouse.move(...start.map((value, a) => value + ((end[a] - value) * step) / 8));
   await page.mouse.up();
+  if (shift) await page.keyboard.up('Shift');
   // the last picture drawn
   await page.evaluate(() => window.canyonViewer.section.update());
+}
+
+/**
+ * A page pixel well inside a building that stands in front of the plane y = `metres` (the
+ * sample's grid, not turned): inside the plane's outline on screen, x3dom's pick there and 4
+ * pixels around is a building (a shape of the inlined buildings.x3d, another document).
+ */
+function buildingOverPlane(page, metres) {
+  return page.evaluate((y0) => {
+    const scene = document.getElementById('scene');
+    const canvas = scene.querySelector('canvas');
+    const project = scene.runtime.canvas.doc._viewarea.getWCtoCCMatrix();
+    const outline = [
+      [0, 0],
+      [1000, 0],
+      [1000, 100],
+      [0, 100],
+    ].map(([x, z]) => {
+      const clip = project.multFullMatrixPnt(new window.x3dom.fields.SFVec3f(x, z, -y0));
+      return [((clip.x + 1) / 2) * canvas.width, ((1 - clip.y) / 2) * canvas.height];
+    });
+    const inside = ([x, y]) =>
+      outline.filter(([xa, ya], n) => {
+        const [xb, yb] = outline[(n + 1) % 4];
+        return ya > y !== yb > y && x < ((xb - xa) * (y - ya)) / (yb - ya) + xa;
+      }).length %
+        2 ===
+      1;
+    const building = (x, y) => {
+      const { pickObject } = scene.runtime.shootRay(x, y);
+      return Boolean(pickObject) && pickObject.ownerDocument !== document;
+    };
+    const box = canvas.getBoundingClientRect();
+    for (let y = 0; y < canvas.height; y += 4)
+      for (let x = 0; x < canvas.width; x += 8)
+        if (inside([x, y]) && [-4, 0, 4].every((d) => building(x + d, y) && building(x, y + d)))
+          return [box.left + x, box.top + y];
+    return null;
+  }, metres);
 }
 
 /** The sample's frame 0 as values (NaN missing), from its atlas PNG as the viewer reads it. */
@@ -150,6 +195,40 @@ test(
           }));
           assert.ok(Math.abs(after.height - 14) <= 2, `at ${after.height} m, not 14 ± 2`);
           assert.equal(after.layer, Math.floor(after.height / 4), 'the layer holding the height');
+          assert.deepEqual(errors, []);
+          await page.close();
+        },
+      );
+
+      await t.test(
+        'Shift-drag, or a drag from a building before the plane, turns the view',
+        async () => {
+          const { page, errors } = await open('sample', 'vsection=y:400&hide=wind');
+          await page.waitForFunction(() => window.canyonViewer.section.vertical !== null);
+          const state = () =>
+            page.evaluate(() => ({
+              at: document.getElementById('vsection-at').value,
+              camera: window.canyonViewer.navigation.camera(),
+            }));
+          const onPlane = await pixelOf(page, [40, 400, 40], 0);
+          const picked = await page.evaluate(([x, y]) => {
+            const scene = document.getElementById('scene');
+            const box = scene.querySelector('canvas').getBoundingClientRect();
+            const { pickObject } = scene.runtime.shootRay(x - box.left, y - box.top);
+            return document.getElementById('vsection').contains(pickObject);
+          }, onPlane);
+          assert.ok(picked, 'the plane is what lies under the press');
+          const before = await state();
+          await dragPixels(page, onPlane, [onPlane[0] + 60, onPlane[1]], true);
+          const shifted = await state();
+          assert.equal(shifted.at, before.at, 'Shift leaves the plane');
+          assert.notDeepEqual(shifted.camera, before.camera, 'Shift-drag turns the view');
+          const building = await buildingOverPlane(page, 400);
+          assert.ok(building, 'a building stands before the plane');
+          await dragPixels(page, building, [building[0] + 60, building[1] - 20]);
+          const after = await state();
+          assert.equal(after.at, before.at, 'the building, not the plane, was pressed');
+          assert.notDeepEqual(after.camera, shifted.camera, 'the view turns');
           assert.deepEqual(errors, []);
           await page.close();
         },
