@@ -1,5 +1,6 @@
 // OpacityMapVolumeStyle: colour and opacity of each voxel from a transfer function image (N × 1
-// RGBA, given as an ImageTexture in containerField transferFunction) over the window of codes
+// RGBA, any X3D texture in containerField transferFunction: an ImageTexture, a PixelTexture,
+// x3dom's <Texture> with a script-filled <canvas> or an <img>) over the window of codes
 // windowRange (default 0 255). With no transfer function: a linear ramp, the voxel value as both
 // grey and opacity (the X3D rule). A table set from script (setTransferFunction) replaces the
 // image.
@@ -9,7 +10,7 @@
 // transferFunctions.js); given neither, the table is drawn as it is (x3dom would take 6 and 1.2).
 // The script API's setOpacityFactor and setLightFactor keep Canyon's meaning (the viewer's global
 // opacity and light): a scale of each voxel's opacity and of its colour.
-import { defineVolumeStyle, textureUrl } from './volumeStyleNode.js';
+import { defineVolumeStyle, describeTexture } from './volumeStyleNode.js';
 
 // x3dom 1.8.3's defaults, for a factor the markup leaves out when it gives the other
 const X3DOM_DEFAULTS = { opacityFactor: 6, lightFactor: 1.2 };
@@ -36,7 +37,7 @@ export function defineOpacityMapVolumeStyle(x3dom) {
     },
     describe(node) {
       return {
-        transferFunctionUrl: node._table ? null : textureUrl(node._cf.transferFunction),
+        ...transferFunction(node),
         table: node._table,
         opacityFactor: node._opacity,
         lightFactor: node._light,
@@ -88,4 +89,14 @@ export function defineOpacityMapVolumeStyle(x3dom) {
       },
     },
   });
+}
+
+/** The transfer function as the renderer takes it: a table set from script wins over the markup's. */
+function transferFunction(node) {
+  const texture = node._table ? null : describeTexture(node._cf.transferFunction);
+  return {
+    transferFunctionUrl: texture?.url ?? null,
+    transferFunctionPixels: texture?.pixels ? texture : null,
+    transferFunctionError: texture?.error ?? null,
+  };
 }

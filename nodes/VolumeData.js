@@ -119,7 +119,8 @@ function unknownChildren(element) {
   for (const child of element?.children ?? []) {
     const name = child.localName.toLowerCase();
     if (!(name in known)) names.push(`<${child.localName}>`);
-    names.push(...unknownChildren(child));
+    // an x3dom <Texture>'s <canvas>, <img> or <video> is its picture, not a node
+    if (name !== 'texture') names.push(...unknownChildren(child));
   }
   return names;
 }

@@ -75,6 +75,69 @@ export function textureUrl(field) {
   return texture?._vf.url?.[0] ? texture._nameSpace.getURL(texture._vf.url[0]) : null;
 }
 
+/**
+ * What a texture node in a field holds, as plain data, for a transfer function: null (none);
+ * { url } (an ImageTexture, or x3dom's <Texture> with a url or an <img> child); { pixels, width,
+ * revision } (the first row as RGBA bytes, and a hash of them that changes with its content) from
+ * a PixelTexture's image or the <canvas> inside an x3dom <Texture>, read again each time (a
+ * script may redraw it; x3dom 1.8.3 reads it once); or { error } naming what cannot be read.
+ */
+export function describeTexture(field) {
+  const texture = field?.node;
+  if (!texture) return null;
+  const name = `<${texture.typeName()}${texture._DEF ? ` DEF="${texture._DEF}"` : ''}>`;
+  const url = textureUrl(field);
+  if (url) return { url };
+  if (texture._vf.image?.width > 0) return imagePixels(texture._vf.image);
+  if (texture._canvas) return canvasPixels(texture._canvas, name);
+  return {
+    error: `the transfer function ${name} holds nothing Canyon can read (give it a url, an image, or a <canvas> or <img> inside an x3dom <Texture>); the ramp is drawn instead`,
+  };
+}
+
+/** An SFImage's first row (X3D's bottom row) as RGBA: 1 component grey and opacity, 2 grey and alpha. */
+function imagePixels({ width, comp, array }) {
+  const pixels = new Uint8Array(width * 4);
+  for (let x = 0; x < width; x++) {
+    const value = (c) => array[x * comp + c] ?? 0;
+    const rgba =
+      comp === 1
+        ? [value(0), value(0), value(0), value(0)]
+        : comp === 2
+          ? [value(0), value(0), value(0), value(1)]
+          : [value(0), value(1), value(2), comp === 4 ? value(3) : 255];
+    pixels.set(rgba, 4 * x);
+  }
+  return { pixels, width, revision: hash(pixels) };
+}
+
+/** A canvas's first row (drawn into a 2D canvas, so that a WebGL one reads too). */
+function canvasPixels(canvas, name) {
+  if (!(canvas.width > 0 && canvas.height > 0))
+    return { error: `the transfer function ${name}'s <canvas> is empty (0 pixels wide or high)` };
+  const copy = (canvasPixels.copy ??= document.createElement('canvas'));
+  copy.width = canvas.width;
+  copy.height = 1;
+  const context = copy.getContext('2d', { willReadFrequently: true });
+  context.clearRect(0, 0, copy.width, 1);
+  context.drawImage(canvas, 0, 0);
+  try {
+    const pixels = new Uint8Array(context.getImageData(0, 0, copy.width, 1).data.buffer);
+    return { pixels, width: copy.width, revision: hash(pixels) };
+  } catch (error) {
+    return {
+      error: `the transfer function ${name}'s <canvas> cannot be read (${error.message}): draw only same-origin or CORS images into it`,
+    };
+  }
+}
+
+/** A 32-bit FNV-1a hash of bytes. */
+function hash(bytes) {
+  let h = 0x811c9dc5;
+  for (const byte of bytes) h = Math.imul(h ^ byte, 0x01000193);
+  return (h >>> 0).toString(36);
+}
+
 /** An X3D Material node as the shading styles use it, or null. */
 export function materialOf(material) {
   if (!material?._vf?.diffuseColor) return null;

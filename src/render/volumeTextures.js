@@ -212,27 +212,34 @@ export class VolumeTextures {
     return this.levelMaps.get(key);
   }
 
-  /** The transfer function texture of a style (its table, its image, or the ramp). */
+  /**
+   * The transfer function of a style: its table set from script, the pixels of its texture (a
+   * PixelTexture, a canvas), its image, or the ramp; a texture that cannot be read is said, and
+   * the ramp drawn.
+   */
   transferFunction(style) {
-    // a table set from script is the style's own: one kept per style, the latest revision
+    // a table or pixels are the style's own: one kept per style, the latest revision
     const own = `table:${style.id}:`;
-    const key = style.table ? `${own}${style.revision}` : (style.transferFunctionUrl ?? 'ramp');
+    const pixels = style.transferFunctionPixels;
+    const table = style.table ?? pixels?.pixels ?? null;
+    const revision = style.table ? style.revision : `pixels:${pixels?.revision}`;
+    const url = style.transferFunctionUrl;
+    const key = table ? `${own}${revision}` : (url ?? (style.transferFunctionError || 'ramp'));
     let entry = this.transferFunctions.get(key);
     if (entry) return entry;
-    const gl = this.gl;
-    if (style.table || !style.transferFunctionUrl) {
-      for (const [old, value] of this.transferFunctions) {
-        if (style.table && old.startsWith(own)) {
-          for (const { texture } of value.classified?.values() ?? []) gl.deleteTexture(texture);
-          this.transferFunctions.delete(old);
-        }
-      }
-      const table = style.table ?? rampTable();
-      entry = { state: 'ready', table };
+    if (table) this.forget(own);
+    if (table || !url) {
+      entry = { state: 'ready', table: table ?? rampTable() };
       this.transferFunctions.set(key, entry);
+      if (style.transferFunctionError)
+        this.onChange({
+          state: 'error',
+          kind: 'transferFunction',
+          error: style.transferFunctionError,
+        });
       return entry;
     }
-    entry = { state: 'loading', url: style.transferFunctionUrl };
+    entry = { state: 'loading', url };
     this.transferFunctions.set(key, entry);
     (async () => {
       const response = await fetch(entry.url);
@@ -250,6 +257,15 @@ export class VolumeTextures {
       this.onChange(entry);
     });
     return entry;
+  }
+
+  /** Deletes the transfer functions kept under a prefix (a style's earlier tables). */
+  forget(prefix) {
+    for (const [old, value] of this.transferFunctions) {
+      if (!old.startsWith(prefix)) continue;
+      for (const { texture } of value.classified?.values() ?? []) this.gl.deleteTexture(texture);
+      this.transferFunctions.delete(old);
+    }
   }
 
   /**
