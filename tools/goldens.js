@@ -14,6 +14,7 @@ const result = spawnSync(
     '--test-concurrency=1',
     'test/browser/pages.test.js',
     'test/browser/sections.test.js',
+    'test/browser/viewStyles.test.js',
   ],
   { cwd: root, stdio: 'inherit', env: { ...process.env, CANYON_UPDATE_GOLDENS: '1' } },
 );

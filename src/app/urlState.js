@@ -1,9 +1,10 @@
 // The viewer's shareable state in the page address, so that a link reopens the same view:
 // dataset, variable, time (frame index plus blend, "t=3.5"), transfer function (18 points as
 // hex RGBA), window, global opacity, light factor, camera (eye, target, up in the world frame)
-// hidden layers, the wind's seeding, the sections, and a second variable drawn with the first
-// (with its own function and window). Defaults are left out of the address. Pure: no DOM.
+// hidden layers, the wind's seeding, the sections, a second variable drawn with the first (with
+// its own function and window), and how the volume is drawn (style, and an isosurface's value). Defaults are left out of the address. Pure: no DOM.
 import { DEFAULT_WINDOW, POINT_COUNT } from '../shared/transferPoints.js';
+import { VIEW_STYLES } from '../shared/viewStyles.js';
 
 export const DEFAULT_STATE = Object.freeze({
   dataset: 'datasets/sample/',
@@ -25,6 +26,9 @@ export const DEFAULT_STATE = Object.freeze({
   second: null,
   secondPoints: null,
   secondWindow: DEFAULT_WINDOW,
+  // how the volume is drawn (a key of VIEW_STYLES), and the isosurface's value in units
+  style: 'opacity',
+  iso: null,
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
@@ -64,6 +68,8 @@ export function stateToQuery(state) {
   if (state.points) query.set('tf', encodePoints(state.points));
   if (state.window && state.window.join() !== DEFAULT_STATE.window.join())
     query.set('window', state.window.map((v) => round(v, 2)).join(','));
+  if (state.style && state.style !== DEFAULT_STATE.style) query.set('style', state.style);
+  if (state.style === 'iso' && Number.isFinite(state.iso)) query.set('iso', String(state.iso));
   if (state.second) query.set('with', state.second);
   if (state.second && state.secondPoints) query.set('tf2', encodePoints(state.secondPoints));
   if (state.second && state.secondWindow?.join() !== DEFAULT_STATE.window.join())
@@ -113,6 +119,14 @@ export function queryToState(search) {
   state.opacity = number('opacity', (v) => v >= 0 && v <= 10) ?? state.opacity;
   state.light = number('light', (v) => v >= 0 && v <= 10) ?? state.light;
   if (query.get('with')) state.second = query.get('with');
+  if (query.has('style')) {
+    if (query.get('style') in VIEW_STYLES) state.style = query.get('style');
+    else
+      problems.push(
+        `style=${query.get('style')} is not one of ${Object.keys(VIEW_STYLES).join(', ')}; drawing it translucent`,
+      );
+  }
+  state.iso = number('iso', () => true) ?? state.iso;
   const points = (name) => {
     if (!query.has(name)) return null;
     try {

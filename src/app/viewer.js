@@ -14,12 +14,16 @@ import { appearancePanel } from './panels/appearancePanel.js';
 import { timePanel } from './panels/timePanel.js';
 import { windPanel } from './panels/windPanel.js';
 import { layersPanel, variablePicker } from './panels/layersPanel.js';
+import { secondPanel, secondPicker } from './panels/secondPanel.js';
+import { stylePanel } from './panels/stylePanel.js';
+import { blendsSecond } from '../shared/viewStyles.js';
 import { cameraPanel } from './panels/cameraPanel.js';
 import { probePanel } from './panels/probePanel.js';
 import { plotsPanel } from './panels/plotsPanel.js';
 import { exportPanel } from './panels/exportPanel.js';
 import { recordPanel } from './panels/recordPanel.js';
 import { sectionPanel } from './panels/sectionPanel.js';
+import { sectionMapPanel } from './panels/sectionMapPanel.js';
 import { saveFunction, savedFunction } from './savedFunctions.js';
 
 const byId = (id) => document.getElementById(id);
@@ -46,6 +50,17 @@ function chooseVariable(dataset, wanted, base) {
   return { scalars, variable };
 }
 
+/** The second variable of the address, if it is another of the scalars (else null, said). */
+function chooseSecond(scalars, variable, wanted) {
+  if (!wanted) return null;
+  if (scalars.includes(wanted) && wanted !== variable) return wanted;
+  banner(
+    `with=${wanted} is not another scalar variable of the dataset; showing ${variable} alone`,
+    'warning',
+  );
+  return null;
+}
+
 async function main() {
   const { state, problems } = queryToState(location.search);
   for (const problem of problems) banner(problem, 'warning');
@@ -57,17 +72,23 @@ async function main() {
     confirm: (origin) => confirmInBanner(byId('banner'), origin),
   });
   const { scalars, variable } = chooseVariable(dataset, state.variable, base);
+  const chosen = chooseSecond(scalars, variable, state.second);
+  // the second variable is drawn where the view style blends one in
+  const second = blendsSecond(state.style) ? chosen : null;
   const entry = dataset.variables[variable];
   byId('dataset-name').textContent = dataset.name ?? base.href;
   document.title = `Canyon: ${dataset.name ?? 'dataset'}`;
   const { x3dElement, width, height, style, volume } = await openScene(dataset, base, {
     variable,
+    second,
+    style: state.style,
+    iso: state.iso,
     camera: state.camera,
     hidden: state.hidden,
   });
 
   // what the address holds, kept as the panels change it
-  const current = { ...state, variable };
+  const current = { ...state, variable, second: chosen };
   let shareTimer = null;
   const share = () => {
     clearTimeout(shareTimer);
@@ -78,20 +99,38 @@ async function main() {
   };
   const url = (frame) => new URL(frame, base).href;
 
+  const reopen = (changes) => {
+    const query = stateToQuery({ ...current, ...changes });
+    location.search = query ? `?${query}` : '';
+  };
   variablePicker({
     scalars,
     variable,
     variables: dataset.variables,
     // another variable has its own range: reopen on it with its default function and window
-    onChoose: (name) => {
-      const query = stateToQuery({
-        ...current,
+    onChoose: (name) =>
+      reopen({
         variable: name,
         points: null,
         window: DEFAULT_STATE.window,
-      });
-      location.search = query ? `?${query}` : '';
-    },
+        ...(name === second ? { second: null } : {}),
+      }),
+  });
+  const drawing = stylePanel({
+    style: state.style,
+    iso: state.iso,
+    variable: entry,
+    second: chosen,
+    onChoose: ({ style, iso }) => reopen({ style, iso }),
+  });
+  if (drawing.warning) banner(drawing.warning, 'warning');
+  secondPicker({
+    scalars,
+    variable,
+    second: chosen,
+    variables: dataset.variables,
+    onChoose: (name) =>
+      reopen({ second: name, secondPoints: null, secondWindow: DEFAULT_STATE.window }),
   });
   // a variable opened without a function in the address takes the one it was last shown with
   const saved = state.points ? null : savedFunction(base.href, variable);
@@ -106,8 +145,22 @@ async function main() {
       share();
     },
   });
+  const editorB = second
+    ? secondPanel({
+        dataset,
+        base: base.href,
+        first: variable,
+        name: second,
+        frameUrls: dataset.variables[second].frames.map(url),
+        state,
+        onChange: (points, window) => {
+          Object.assign(current, { secondPoints: points, secondWindow: window });
+          share();
+        },
+      })
+    : null;
   appearancePanel({
-    style,
+    styles: [style, ...(second ? [byId('style-b')._x3domNode] : [])],
     state,
     onChange: (name, value, changed) => {
       current[name] = value;
@@ -183,10 +236,16 @@ async function main() {
     time,
     editor,
     opacity: () => current.opacity,
-    onProbe: (result) => plots.show(result),
+    onProbe: (result) => {
+      // the section map rings the probed cell (made below, before any click can come)
+      sectionMap.probe(result);
+      return plots.show(result);
+    },
   });
 
+  const sectionMap = sectionMapPanel({ dataset, variable });
   section = sectionPanel({
+    x3dElement,
     dataset,
     variable,
     frameUrls: entry.frames.map(url),
@@ -198,6 +257,7 @@ async function main() {
       current.vsection = vertical;
       share();
     },
+    onDraw: (sections) => sectionMap.draw(sections),
   });
   sectionFrame = Math.floor(time.position);
   section.update();
@@ -205,7 +265,7 @@ async function main() {
     x3dElement,
     volume,
     title: () =>
-      `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}`,
+      `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}${second ? ` with ${second}` : ''}`,
     subtitle: () => byId('time-label').textContent,
   });
   const movie = recordPanel({
@@ -214,12 +274,13 @@ async function main() {
     wind,
     frames: entry.frames.length,
     show: (position) => time.seek(position),
-    name: () => `${dataset.name ?? 'Canyon'}-${variable}`,
+    name: () => `${dataset.name ?? 'Canyon'}-${variable}${second ? `-${second}` : ''}`,
   });
   const count = entry.frames.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
   window.canyonViewer = {
     editor,
+    editorB,
     time,
     navigation,
     style,
@@ -230,6 +291,7 @@ async function main() {
     figure,
     movie,
     section,
+    sectionMap,
     state: current,
   };
 }

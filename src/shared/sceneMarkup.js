@@ -9,6 +9,7 @@
 import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
 import { gridHeight } from './levels.js';
 import { fromGridFrame } from './gridRotation.js';
+import { blendsSecond, viewStyleMarkup } from './viewStyles.js';
 
 /** Text safe inside a double-quoted XML/HTML attribute. */
 export function attribute(value) {
@@ -74,7 +75,8 @@ function levelsAttribute(grid) {
  *   camera ({ eye, target, up } in the world; default the oblique overview), wind (add the
  *   dataset's wind as a VolumeData with a StreamLineFlowStyle, id `wind`, `windStyle`; its
  *   attributes as an object, e.g. { render: 'false' }), second (a second scalar variable drawn over
- *   the first in the same volume)
+ *   the first in the same volume), style (how the volume is drawn: a key of VIEW_STYLES in
+ *   src/shared/viewStyles.js, default 'opacity') and iso (the isosurface's value, in units)
  */
 export function datasetSceneMarkup(dataset, base, options = {}) {
   const {
@@ -90,6 +92,8 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     camera = null,
     wind = null,
     second = null,
+    style = 'opacity',
+    iso = null,
   } = options;
   const entry = dataset.variables[variable];
   if (!entry)
@@ -119,6 +123,8 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
       ? `<inline id="buildings-b" render="false" url="${url(dataset.difference.buildingsB)}"></inline>`
       : '';
   const missing = buildingsInline && dataset.buildingsCoverMissing === true ? 'occluded' : 'mask';
+  const blend = second && blendsSecond(style) ? blendMarkup(dataset, second, frame, url) : '';
+  const drawn = viewStyleMarkup(style, { iso, range: entry.range, blend });
   return `<scene>
 <environment frustumCulling="false"></environment>
 <background skyColor="${numbers(background)}"></background>
@@ -127,22 +133,20 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform id="grid-frame" rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
 ${buildingsInline}${buildingsB}
 <transform translation="${numbers(size.map((s) => s / 2))}">
-<volumedata id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}>
+<${drawn.element} id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}${drawn.attributes}>
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
-${styleMarkup(dataset, second, frame, url)}
-</volumedata>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></transform></scene>`;
+${drawn.markup}
+</${drawn.element}>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></transform></scene>`;
 }
 
-/** The volume's style: the first variable's opacity map, with the second's blended over it. */
-function styleMarkup(dataset, second, frame, url) {
-  const style = '<opacitymapvolumestyle id="style"></opacitymapvolumestyle>';
-  if (!second) return style;
+/** The second variable's BlendedVolumeStyle, drawn over the first sample by sample. */
+function blendMarkup(dataset, second, frame, url) {
   const entry = dataset.variables[second];
   if (entry?.kind !== 'scalar')
     throw new Error(`the dataset has no scalar variable "${second}" to draw with the first`);
-  return `<composedvolumestyle id="composed">${style}<blendedvolumestyle id="blend" weightFunction1="ONE_MINUS_ALPHA1" weightFunction2="CONSTANT" weightConstant2="1">
+  return `<blendedvolumestyle id="blend" weightFunction1="ONE_MINUS_ALPHA1" weightFunction2="CONSTANT" weightConstant2="1">
 <imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(dataset.atlas)}></imagetextureatlas>
-<opacitymapvolumestyle id="style-b" containerField="renderStyle"></opacitymapvolumestyle></blendedvolumestyle></composedvolumestyle>`;
+<opacitymapvolumestyle id="style-b" containerField="renderStyle"></opacitymapvolumestyle></blendedvolumestyle>`;
 }
 
 function windMarkup(dataset, wind, url, size, atlas) {

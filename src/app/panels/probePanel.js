@@ -7,18 +7,12 @@
 import { probeRay, PROBE_THRESHOLD } from '../../shared/probeRay.js';
 import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
-import { toGridFrame, fromGridFrame } from '../../shared/gridRotation.js';
+import { fromGridFrame, worldToGrid } from '../../shared/gridRotation.js';
 import { imagePixels } from '../../render/imagePixels.js';
 import { timeLabel } from '../timeControls.js';
 
 const byId = (id) => document.getElementById(id);
 const CLICK_PIXELS = 4;
-
-/** World (y up) to grid-frame metres: undo the scene's z-up turn, then the grid's rotation. */
-function worldToGrid([x, y, z], rotation) {
-  const [gx, gy] = rotation ? toGridFrame([x, -z], rotation) : [x, -z];
-  return [gx, gy, y];
-}
 
 /**
  * @param {object} options x3dElement, dataset, variable (its name), frameUrls, time (the

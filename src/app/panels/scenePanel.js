@@ -9,7 +9,7 @@ const byId = (id) => document.getElementById(id);
  * Builds the scene of `variable` in #view and resolves with its nodes once x3dom has them.
  * @returns {Promise<{ x3dElement: HTMLElement, style: object, volume: object, width: number, height: number }>}
  */
-export async function openScene(dataset, base, { variable, second, camera, hidden }) {
+export async function openScene(dataset, base, { variable, second, style, iso, camera, hidden }) {
   if (dataset.buildings) checkBuildings(new URL(dataset.buildings, base));
   const view = byId('view');
   const width = view.clientWidth;
@@ -27,6 +27,8 @@ export async function openScene(dataset, base, { variable, second, camera, hidde
   x3dElement.innerHTML = datasetSceneMarkup(dataset, base.href, {
     variable,
     second,
+    style,
+    iso,
     width,
     height,
     background: [0.07, 0.08, 0.09],
