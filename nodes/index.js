@@ -2,6 +2,8 @@
 // component, so nothing collides; ImageTextureAtlas replaces the core's texture of that name).
 // Base types first, then the nodes that refer to them.
 import { defineImageTextureAtlas } from './ImageTextureAtlas.js';
+import { defineImageTexture3D } from './ImageTexture3D.js';
+import { definePixelTexture3D } from './PixelTexture3D.js';
 import { defineOpacityMapVolumeStyle } from './OpacityMapVolumeStyle.js';
 import { defineVolumeData } from './VolumeData.js';
 import { defineIsoSurfaceVolumeData } from './IsoSurfaceVolumeData.js';
@@ -21,6 +23,9 @@ export { VOLUMES } from './VolumeData.js';
 
 export function registerCanyonNodes(x3dom) {
   x3dom.registerNodeType('ImageTextureAtlas', 'Texturing', defineImageTextureAtlas(x3dom));
+  // volumes as voxels, replacing x3dom's nodes of these names (an image fetch, no image field)
+  x3dom.registerNodeType('ImageTexture3D', 'Texturing3D', defineImageTexture3D(x3dom));
+  x3dom.registerNodeType('PixelTexture3D', 'Texturing3D', definePixelTexture3D(x3dom));
   x3dom.registerNodeType(
     'OpacityMapVolumeStyle',
     'VolumeRendering',

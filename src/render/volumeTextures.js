@@ -1,9 +1,12 @@
-// GPU textures for volumes: atlas frames (decoded once into red = code, green = validity, so that
-// missing voxels never bleed through filtering; on WebGL2 also copied into 3D textures, one fetch
-// a sample, with and without the validity), transfer functions (from an image or a table,
-// classified for the current opacity, light and step, resampled for nearest-entry reads), kept in
-// a small cache so that playing frames does not reload them, and loaded in the background.
+// GPU textures for volumes: atlas frames (PNG atlases, or NRRD volumes packed into one; decoded
+// once into red = code, green = validity, so that missing voxels never bleed through filtering;
+// on WebGL2 also copied into 3D textures, one fetch a sample, with and without the validity),
+// transfer functions (from an image, a texture's pixels or a table, classified for the current
+// opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that
+// playing frames does not reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
+import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
+import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
 import { imagePixels } from './imagePixels.js';
 import { fillMissing } from '../shared/missingFill.js';
 import { levelMap } from '../shared/levels.js';
@@ -88,6 +91,11 @@ export class VolumeTextures {
     if (/^text\/html\b/i.test(response.headers.get('content-type') ?? ''))
       throw new Error(`cannot load the atlas ${entry.url} (the server answered with a web page)`);
     const bytes = await response.arrayBuffer();
+    if (isNrrd(bytes)) return this.loadNrrd(entry, bytes);
+    if (isDicom(bytes))
+      throw new Error(
+        `${entry.url} is DICOM, which Canyon does not read: convert the series to NRRD (e.g. with 3D Slicer or plastimatch)`,
+      );
     const text = readPngText(bytes);
     let image;
     try {
@@ -116,6 +124,41 @@ export class VolumeTextures {
     entry.width = image.width;
     entry.height = image.height;
     entry.layout = text['canyon:atlas'] ? JSON.parse(text['canyon:atlas']) : null;
+    entry.state = 'ready';
+    this.onChange(entry);
+  }
+
+  /**
+   * An NRRD volume (ImageTexture3D, PixelTexture3D) as an atlas entry like a PNG's: its values
+   * made codes (src/shared/nrrd.js), packed into the dataset contract's atlas with its layout.
+   */
+  async loadNrrd(entry, bytes) {
+    const nrrd = await readNrrd(bytes, nrrdName(entry.url));
+    const codes = codesOfNrrd(nrrd);
+    let layout;
+    try {
+      layout = atlasLayout(nrrd.sizes);
+    } catch (error) {
+      throw new Error(`${nrrdName(entry.url, nrrd)}: ${error.message}`, { cause: error });
+    }
+    const gl = this.gl;
+    const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+    if (layout.width > largest || layout.height > largest)
+      throw new Error(
+        `${nrrdName(entry.url, nrrd)} needs an atlas of ${layout.width}×${layout.height} pixels, more than this GPU's largest texture (${largest}); subsample it`,
+      );
+    const voxels = new Uint8Array(codes.length * 2);
+    for (let n = 0; n < codes.length; n++) {
+      voxels[2 * n] = codes[n];
+      voxels[2 * n + 1] = codes[n] === 0 ? 0 : 255;
+    }
+    const coded = packAtlas(voxels, layout, 2);
+    entry.texture = this.texture(layout.width, layout.height, gl.RG, gl.RG8, coded);
+    entry.coded = coded;
+    entry.width = layout.width;
+    entry.height = layout.height;
+    entry.layout = layout;
+    entry.spacings = nrrd.spacings;
     entry.state = 'ready';
     this.onChange(entry);
   }
@@ -298,4 +341,16 @@ export class VolumeTextures {
     entry.classified.set(style.id, classified);
     return classified;
   }
+}
+
+/** How an NRRD is named in errors: its content (a PixelTexture3D's) or its URL. */
+function nrrdName(url, nrrd = null) {
+  if (nrrd?.content) return nrrd.content;
+  return url.startsWith('blob:') ? 'a PixelTexture3D' : `the NRRD volume ${url}`;
+}
+
+/** Whether bytes are a DICOM file (its preamble, then "DICM"). */
+function isDicom(bytes) {
+  if (bytes.byteLength < 132) return false;
+  return String.fromCharCode(...new Uint8Array(bytes, 128, 4)) === 'DICM';
 }

@@ -2,11 +2,25 @@
 // (its opacityFactor and lightFactor), transfer functions as any X3D texture (a PixelTexture, a
 // script-filled <canvas>), ImageTexture3D (NRRD) and PixelTexture3D voxels, MPRVolumeStyle, and
 // the markup repair leaving valid pages alone. The analytic page's exact pixels where it fits.
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
 import test from 'node:test';
+import { PNG } from 'pngjs';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import assert from 'node:assert/strict';
-import { ALPHA, ALPHA_BYTE, atlas, centrePixel, near } from '../helpers/analyticPage.js';
+import {
+  ALPHA,
+  ALPHA_BYTE,
+  ANALYTIC_OUTPUT,
+  TABLE,
+  atlas,
+  centrePixel,
+  near,
+} from '../helpers/analyticPage.js';
+import { codesOfNrrd, readNrrd } from '../../src/shared/nrrd.js';
+import { REPOSITORY } from '../helpers/sharedData.js';
 
 // x3dom 1.8.3's ray: 85 samples, each √2/85 of texture space; the analytic ray crosses 1 of it
 const X3DOM_SAMPLES = 85 / Math.SQRT2;
@@ -17,6 +31,83 @@ function x3domPixel(rgb, a, { opacityFactor = 6, lightFactor = 1.2 } = {}) {
   const alpha = 1 - (1 - Math.min(1, (a * opacityFactor) / 85)) ** X3DOM_SAMPLES;
   return rgb.map((c) => Math.min(255, c * lightFactor * alpha));
 }
+
+// the centre of a ray through 8 voxels of opacity ALPHA, and through 4
+const EIGHT = 255 * (1 - (1 - ALPHA) ** 8);
+const FOUR = 255 * (1 - (1 - ALPHA) ** 4);
+
+/** 8 × 8 × 8 values: f(i, j, k) for the 2 × 2 column the middle ray runs down, g elsewhere. */
+function columnVolume(f, g) {
+  const values = [];
+  for (let k = 0; k < 8; k++)
+    for (let j = 0; j < 8; j++)
+      for (let i = 0; i < 8; i++) values.push(i >= 3 && i <= 4 && j >= 3 && j <= 4 ? f(k) : g(k));
+  return values;
+}
+
+/** A file's bytes as an ArrayBuffer of their own. */
+const fileBytes = (file) => new Uint8Array(fs.readFileSync(path.join(REPOSITORY, file))).buffer;
+
+/** An NRRD file in the analytic output folder; returns its path on the test server. */
+function nrrdFile(name, header, data) {
+  const text = `NRRD0004\n# Canyon test volume\n${header.join('\n')}\n\n`;
+  fs.mkdirSync(ANALYTIC_OUTPUT, { recursive: true });
+  fs.writeFileSync(path.join(ANALYTIC_OUTPUT, name), Buffer.concat([Buffer.from(text), data]));
+  return `/test/output/analytic/${name}`;
+}
+
+/** The x3domVoxels page's centre pixel, and what the page said. */
+async function voxelsCentre(browser, origin, query) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error' && !/favicon/.test(message.text())) errors.push(message.text());
+  });
+  await page.setViewport({ width: 64, height: 64 });
+  const parameters = new URLSearchParams({ table: JSON.stringify(TABLE), ...query });
+  await page.goto(`${origin}/test/browser/pages/x3domVoxels.html?${parameters}`);
+  await page.waitForFunction('window.drawn === true', { timeout: 60000 });
+  const shot = PNG.sync.read(
+    await page.screenshot({ clip: { x: 0, y: 0, width: 64, height: 64 } }),
+  );
+  await page.close();
+  return {
+    centre: Array.from(shot.data.subarray(4 * (32 * 64 + 32), 4 * (32 * 64 + 32) + 3)),
+    errors,
+  };
+}
+
+test('NRRD: headers, types, byte orders and encodings; values made codes 1..255', async () => {
+  const ascii = nrrdFile(
+    'ascii.nrrd',
+    ['type: short', 'dimension: 3', 'sizes: 2 1 2', 'encoding: ascii', 'spacings: 0.5 1 2'],
+    Buffer.from('-10 0\n30 nan'),
+  );
+  const nrrd = await readNrrd(fileBytes(ascii));
+  assert.deepEqual(nrrd.sizes, [2, 1, 2]);
+  assert.deepEqual(nrrd.spacings, [0.5, 1, 2]);
+  assert.deepEqual(
+    Array.from(codesOfNrrd(nrrd)),
+    [1, 65, 255, 0],
+    '-10 → 1, 30 → 255, NaN missing',
+  );
+  const big = Buffer.alloc(8);
+  [1, 2, 3, 4].forEach((v, n) => big.writeUInt16BE(v, 2 * n));
+  const file = nrrdFile(
+    'big.nrrd',
+    ['type: ushort', 'dimension: 4', 'sizes: 2 2 1 1', 'endian: big', 'encoding: gzip'],
+    zlib.gzipSync(big),
+  );
+  const read = await readNrrd(fileBytes(file));
+  assert.deepEqual(Array.from(read.values), [1, 3], 'the first component, big-endian, gunzipped');
+  await assert.rejects(
+    readNrrd(
+      new TextEncoder().encode('NRRD0004\ntype: quad\ndimension: 3\nsizes: 1 1 1\n\n').buffer,
+      'q.nrrd',
+    ),
+    /q\.nrrd has type "quad"/,
+  );
+});
 
 test('x3dom compatibility', { skip: browserSkip }, async (t) => {
   const vite = await startVite();
@@ -90,6 +181,76 @@ test('x3dom compatibility', { skip: browserSkip }, async (t) => {
           /transfer function <Texture DEF="nothing"> holds nothing/.test(error),
         ),
         errors.join('\n'),
+      );
+    });
+
+    await t.test('ImageTexture3D voxels from an NRRD: uint16 big-endian raw', async () => {
+      const data = Buffer.alloc(512 * 2);
+      columnVolume(
+        () => 250,
+        () => 1000,
+      ).forEach((v, n) => data.writeUInt16BE(v, 2 * n));
+      const nrrd = nrrdFile(
+        'column.nrrd',
+        [
+          'type: uint16',
+          'dimension: 3',
+          'sizes: 8 8 8',
+          'endian: big',
+          'encoding: raw',
+          'spacings: 1 1 1',
+        ],
+        data,
+      );
+      const { centre, errors } = await voxelsCentre(browser, vite.origin, { nrrd });
+      assert.deepEqual(errors, []);
+      // 250 is the lowest value, code 1 (blue); 1000 code 255 (red)
+      near(centre, [0, 0, EIGHT], 'the column is blue through 8 voxels');
+    });
+
+    await t.test('ImageTexture3D voxels from an NRRD: gzip floats, NaN missing', async () => {
+      const values = columnVolume(
+        (k) => (k >= 4 ? NaN : 0.25),
+        () => 1,
+      );
+      const floats = Buffer.from(Float32Array.from(values).buffer);
+      const nrrd = nrrdFile(
+        'column-float.nrrd.gz.nrrd',
+        ['type: float', 'dimension: 3', 'sizes: 8 8 8', 'endian: little', 'encoding: gzip'],
+        zlib.gzipSync(floats),
+      );
+      const { centre, errors } = await voxelsCentre(browser, vite.origin, { nrrd });
+      assert.deepEqual(errors, []);
+      near(centre, [0, 0, FOUR], 'four valid voxels of the column');
+    });
+
+    await t.test('PixelTexture3D voxels: components, width, height, depth, values', async () => {
+      const values = columnVolume(
+        () => 100,
+        () => 200,
+      );
+      const { centre, errors } = await voxelsCentre(browser, vite.origin, {
+        pixels: `1 8 8 8 ${values.join(' ')}`,
+      });
+      assert.deepEqual(errors, []);
+      near(centre, [0, 0, EIGHT], 'code 100, blue');
+      // two components: intensity and alpha; alpha 0 is missing
+      const halves = columnVolume(
+        (k) => (k >= 4 ? 0x6400 : 0x64ff),
+        () => 0xc8ff,
+      );
+      const half = await voxelsCentre(browser, vite.origin, {
+        pixels: `2 8 8 8 ${halves.join(' ')}`,
+      });
+      near(half.centre, [0, 0, FOUR], 'the half of alpha 0 is missing');
+      const wrong = await voxelsCentre(browser, vite.origin, { pixels: '1 8 8 8 1 2 3' });
+      assert.ok(
+        wrong.errors.some((error) =>
+          /the PixelTexture3D's image \(1 components, 8×8×8: 512 values after the first four, 3 given\) has 12 bytes/.test(
+            error,
+          ),
+        ),
+        wrong.errors.join('\n'),
       );
     });
   } finally {
