@@ -29,6 +29,9 @@ export function defineVolumeData(x3dom) {
       // irregular layers (WRF eta levels, stretched grids): the height of each slice's centre
       // above the box's bottom face, in the box's units; empty for evenly spaced slices
       this.addField_MFFloat(context, 'levels', []);
+      // a Canyon extension: each ray starts a varying fraction of a step in, so that a fixed
+      // step leaves no wood-grain rings (false: every ray starts the same, as x3dom's do)
+      this.addField_SFBool(context, 'jitter', true);
       this._frames = null;
       this._frame = 0;
       this._blend = 0;
@@ -101,6 +104,7 @@ export function defineVolumeData(x3dom) {
           allowViewpointInside: this._vf.allowViewpointInside,
           missing: this._vf.missing,
           levels: Array.from(this._vf.levels ?? []),
+          jitter: this._vf.jitter !== false,
           style,
           unknown: (this._unknown ??= unknownChildren(this._xmlNode)),
         };

@@ -8,7 +8,8 @@
 // into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values);
 // MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
 // missing voxels the opaque scene hides, filled beside the air so nothing bleeds); LEVELS
-// (unevenly spaced slices: a table turns the height in the box into the slice coordinate).
+// (unevenly spaced slices: a table turns the height in the box into the slice coordinate);
+// JITTER (each ray's first step a partial one of a length varying over the pixels).
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -117,6 +118,12 @@ vec4 gradientAt(vec3 position) {
 // the render style (src/render/styles/styleProgram.js): what a ray makes of its samples
 #include <style>
 
+// a fraction of a step in [0, 1) for a pixel: interleaved gradient noise (Jimenez 2014), even
+// over neighbouring pixels and the same every frame
+float jitter(vec2 pixel) {
+  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
 void main() {
   vec2 screen = gl_FragCoord.xy / u_viewportSize;
   vec2 ndc = screen * 2.0 - 1.0;
@@ -138,14 +145,28 @@ void main() {
   vec3 start = (nearMC + direction * entry) / u_boxSizeMC + 0.5;
   vec3 span = direction * (exit - entry) / u_boxSizeMC;
   float lengthVoxels = length(span * voxels);
-  // whole steps (the small slack keeps a path of exactly n steps from becoming n + a sliver),
-  // then one partial step for what is left
-  float steps = floor(lengthVoxels / u_sampleDistanceVoxels + 1e-3);
-  float rest = max(lengthVoxels - steps * u_sampleDistanceVoxels, 0.0) / u_sampleDistanceVoxels;
   vec3 stepTC = span * (u_sampleDistanceVoxels / lengthVoxels);
-  vec3 position = start + 0.5 * stepTC;
   vec3 rayDirection = normalize(direction);
   RayState state = styleBegin();
+  float path = lengthVoxels / u_sampleDistanceVoxels;
+#ifdef JITTER
+  // a partial first step of a length that varies from pixel to pixel (and not with time): the
+  // whole steps after it no longer fall on the same depths in every ray, which turns the rings
+  // a fixed step draws through smooth fields into fine noise; the path still adds up to its
+  // length, so nothing is brighter or darker for it
+  float first = min(jitter(gl_FragCoord.xy), path);
+  if (first > 1e-3) {
+    vec3 near = start + 0.5 * first * stepTC;
+    styleSampleLast(state, Sample(sampleFrame(near, voxels), near, rayDirection), first);
+  }
+  start += first * stepTC;
+  path -= first;
+#endif
+  // whole steps (the small slack keeps a path of exactly n steps from becoming n + a sliver),
+  // then one partial step for what is left
+  float steps = floor(path + 1e-3);
+  float rest = max(path - steps, 0.0);
+  vec3 position = start + 0.5 * stepTC;
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || styleDone(state)) break;
     styleSample(state, Sample(sampleFrame(position, voxels), position, rayDirection));

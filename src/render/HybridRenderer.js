@@ -465,6 +465,7 @@ export class HybridRenderer {
         TEXTURE_3D: texture3D,
         MASK_MISSING: mask,
         LEVELS: Boolean(levels),
+        JITTER: description.jitter !== false,
         ...styles.defines,
       },
       'boxVertex',

@@ -304,3 +304,42 @@ test('isosurfaces and segments', { skip: browserSkip }, async (t) => {
     await vite.close();
   }
 });
+
+test('ray-start jitter', { skip: browserSkip }, async (t) => {
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  try {
+    await t.test('a constant volume is exact with jitter: the path still adds up', async () => {
+      const constant = atlas('constant-200', () => 200);
+      for (const sd of ['0.5', '0.3', '2']) {
+        const { pixel } = await centrePixel(browser, vite.origin, {
+          atlas: constant,
+          sd,
+          jitter: '1',
+        });
+        for (const x of [30, 31, 32, 33])
+          near(pixel(x, 32), [255 * (1 - (1 - ALPHA) ** 8), 0, 0], `sample distance ${sd}, x ${x}`);
+      }
+    });
+
+    await t.test('neighbouring rays sample a layered volume at different depths', async () => {
+      // a thin bright layer between steps: without jitter every ray misses it alike
+      const layered = atlas('thin-layer', (i, j, k) => (k === 4 ? 255 : 60));
+      const spread = async (jitter) => {
+        const { pixel } = await centrePixel(browser, vite.origin, {
+          atlas: layered,
+          sd: '2',
+          markup: '<projectionvolumestyle type="MAX"></projectionvolumestyle>',
+          jitter,
+        });
+        const values = [28, 29, 30, 31, 32, 33, 34, 35].map((x) => pixel(x, 32)[0]);
+        return Math.max(...values) - Math.min(...values);
+      };
+      assert.equal(await spread('0'), 0, 'without jitter: the same in every ray');
+      assert.ok((await spread('1')) > 20, 'with jitter: rays differ');
+    });
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});
