@@ -57,3 +57,13 @@ export function cameraFromMatrix(m, distance) {
   const up = normalise([m[4], m[5], m[6]]);
   return { eye, target: sub(eye, scale(back, distance)), up };
 }
+
+/** The camera turned by `angle` (radians, counter-clockwise seen from above) about the vertical through its target. */
+export function orbit({ eye, target, up }, angle) {
+  const [dx, dz] = [eye[0] - target[0], eye[2] - target[2]];
+  const [c, s] = [Math.cos(angle), Math.sin(angle)];
+  // the world is y up: turning about y, x toward −z is counter-clockwise seen from above
+  const turned = [target[0] + c * dx + s * dz, eye[1], target[2] - s * dx + c * dz];
+  const upTurned = [c * up[0] + s * up[2], up[1], -s * up[0] + c * up[2]];
+  return { eye: turned, target: [...target], up: upTurned };
+}

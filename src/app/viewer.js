@@ -274,6 +274,7 @@ async function main() {
     wind,
     frames: entry.frames.length,
     show: (position) => time.seek(position),
+    navigation,
     name: () => `${dataset.name ?? 'Canyon'}-${variable}${second ? `-${second}` : ''}`,
   });
   const count = entry.frames.length;

@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { cameraFromMatrix, pan, topView, zoom } from '../../src/app/cameraMoves.js';
+import { cameraFromMatrix, orbit, pan, topView, zoom } from '../../src/app/cameraMoves.js';
 
 const close = (actual, expected, message) =>
   expected.forEach((v, i) => assert.ok(Math.abs(actual[i] - v) < 1e-9, `${message}: ${actual}`));
@@ -33,4 +33,14 @@ test('a camera-to-world matrix gives the camera back', () => {
   close(back.eye, [1, 2, 3], 'eye');
   close(back.target, [1, 2, -2], 'target');
   close(back.up, [0, 1, 0], 'up');
+});
+
+test('an orbit turns the eye about the vertical through the target, its height kept', () => {
+  const oblique = { eye: [10, 5, 0], target: [0, 0, 0], up: [-0.4, 0.9, 0] };
+  const quarter = orbit(oblique, Math.PI / 2);
+  // seen from above (y up), counter-clockwise: east (+x) goes to north (−z)
+  close(quarter.eye, [0, 5, -10], 'eye');
+  close(quarter.target, [0, 0, 0], 'target');
+  close(quarter.up, [0, 0.9, 0.4], 'up turned with it');
+  close(orbit(oblique, 2 * Math.PI).eye, oblique.eye, 'a whole turn comes back');
 });

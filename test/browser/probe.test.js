@@ -288,6 +288,22 @@ test(
         // three frames, two pictures each between them, and the last: 5
         assert.equal(facts.frames, 2 * (FRAMES - 1) + 1);
         assert.deepEqual([facts.width, facts.height], movie.size);
+        // orbiting once: as many pictures, and the camera back where it was
+        const orbit = await page.evaluate(async () => {
+          const { movie, navigation } = window.canyonViewer;
+          const before = navigation.camera();
+          const blob = await movie.record(1, () => {}, 'orbit');
+          return {
+            bytes: Array.from(new Uint8Array(await blob.arrayBuffer())),
+            before,
+            after: navigation.camera(),
+          };
+        });
+        assert.equal(readWebm(Buffer.from(orbit.bytes)).frames, FRAMES);
+        for (const key of ['eye', 'target'])
+          orbit.after[key].forEach((v, n) =>
+            assert.ok(Math.abs(v - orbit.before[key][n]) < 1e-6, key),
+          );
         assert.deepEqual(errors, []);
         await page.close();
       });

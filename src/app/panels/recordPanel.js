@@ -2,62 +2,79 @@
 // slow GPU still gives a smooth movie: each picture is drawn, its wind lines in, before the next)
 // and encodes it with WebCodecs (VP8) into a WebM file (webm-muxer), with a progress bar and a
 // cancel. "Steps per frame" above 1 blends between the model's outputs as smooth playback does.
+// The camera may orbit the district once over the movie (a turn about the vertical through the
+// point it looks at), and is put back where it was afterwards.
 import { Muxer, ArrayBufferTarget } from 'webm-muxer';
+import { orbit } from '../cameraMoves.js';
 
 const byId = (id) => document.getElementById(id);
 const FRAME_RATE = 10;
 
 /**
  * @param {object} options x3dElement, volume (its node), wind (its element, or null), frames
- *   (how many the dataset has), show(position) (puts the view at a fractional frame), name
- * @returns {{ record(steps: number, onProgress?: (done: number, total: number) => void): Promise<Blob>, cancel(): void }}
+ *   (how many the dataset has), show(position) (puts the view at a fractional frame), navigation
+ *   (the camera), name
+ * @returns {{ record(steps: number, onProgress?: (done: number, total: number) => void, path?: 'still' | 'orbit'): Promise<Blob>, cancel(): void }}
  */
-export function recordPanel({ x3dElement, volume, wind, frames, show, name }) {
+export function recordPanel({ x3dElement, volume, wind, frames, show, navigation, name }) {
   let cancelled = false;
   const panel = {
-    /** The movie of every frame, `steps` pictures per frame (the last frame once). */
-    async record(steps, onProgress = () => {}) {
-      cancelled = false;
-      const canvas = x3dElement.querySelector('canvas');
-      // VP8 wants even sizes: the picture is the view's, less a pixel where odd
-      const [width, height] = [canvas.width & ~1, canvas.height & ~1];
-      const target = new ArrayBufferTarget();
-      const muxer = new Muxer({
-        target,
-        video: { codec: 'V_VP8', width, height, frameRate: FRAME_RATE },
-      });
-      let failure = null;
-      const encoder = new VideoEncoder({
-        output: (chunk, meta) => muxer.addVideoChunk(chunk, meta),
-        error: (error) => (failure = error),
-      });
-      encoder.configure({ codec: 'vp8', width, height, bitrate: 8e6, framerate: FRAME_RATE });
-      const copy = new OffscreenCanvas(width, height);
-      const context = copy.getContext('2d');
-      const positions = [];
-      for (let t = 0; t < frames - 1; t++)
-        for (let s = 0; s < steps; s++) positions.push(t + s / steps);
-      positions.push(frames - 1);
-      for (const [n, position] of positions.entries()) {
-        if (cancelled) throw new Error('recording cancelled');
-        if (failure) throw failure;
-        show(position);
-        await pictureReady(x3dElement, volume, wind);
-        context.drawImage(canvas, 0, 0, width, height, 0, 0, width, height);
-        const frame = new VideoFrame(copy, { timestamp: (n * 1e6) / FRAME_RATE });
-        encoder.encode(frame, { keyFrame: n % 30 === 0 });
-        frame.close();
-        onProgress(n + 1, positions.length);
+    /**
+     * The movie of every frame, `steps` pictures per frame (the last frame once), the camera
+     * still or orbiting once.
+     */
+    async record(steps, onProgress = () => {}, path = 'still') {
+      const start = navigation.camera();
+      try {
+        return await movie(steps, onProgress, path === 'orbit' ? start : null);
+      } finally {
+        if (path === 'orbit') navigation.setCamera(start);
       }
-      await encoder.flush();
-      encoder.close();
-      muxer.finalize();
-      return new Blob([target.buffer], { type: 'video/webm' });
     },
     cancel() {
       cancelled = true;
     },
   };
+  /** The movie's pictures encoded; `orbiting` is the camera to turn once over them, or null. */
+  async function movie(steps, onProgress, orbiting) {
+    cancelled = false;
+    const canvas = x3dElement.querySelector('canvas');
+    // VP8 wants even sizes: the picture is the view's, less a pixel where odd
+    const [width, height] = [canvas.width & ~1, canvas.height & ~1];
+    const target = new ArrayBufferTarget();
+    const muxer = new Muxer({
+      target,
+      video: { codec: 'V_VP8', width, height, frameRate: FRAME_RATE },
+    });
+    let failure = null;
+    const encoder = new VideoEncoder({
+      output: (chunk, meta) => muxer.addVideoChunk(chunk, meta),
+      error: (error) => (failure = error),
+    });
+    encoder.configure({ codec: 'vp8', width, height, bitrate: 8e6, framerate: FRAME_RATE });
+    const copy = new OffscreenCanvas(width, height);
+    const context = copy.getContext('2d');
+    const positions = [];
+    for (let t = 0; t < frames - 1; t++)
+      for (let s = 0; s < steps; s++) positions.push(t + s / steps);
+    positions.push(frames - 1);
+    for (const [n, position] of positions.entries()) {
+      if (cancelled) throw new Error('recording cancelled');
+      if (failure) throw failure;
+      show(position);
+      if (orbiting) navigation.setCamera(orbit(orbiting, (2 * Math.PI * n) / positions.length));
+      await pictureReady(x3dElement, volume, wind);
+      context.drawImage(canvas, 0, 0, width, height, 0, 0, width, height);
+      const frame = new VideoFrame(copy, { timestamp: (n * 1e6) / FRAME_RATE });
+      encoder.encode(frame, { keyFrame: n % 30 === 0 });
+      frame.close();
+      onProgress(n + 1, positions.length);
+    }
+    await encoder.flush();
+    encoder.close();
+    muxer.finalize();
+    return new Blob([target.buffer], { type: 'video/webm' });
+  }
   wireButtons(panel, name);
   return panel;
 }
@@ -90,10 +107,14 @@ function wireButtons(panel, name) {
     button.textContent = 'Cancel';
     progress.hidden = false;
     try {
-      const movie = await panel.record(Number(byId('record-steps').value), (done, total) => {
-        progress.max = total;
-        progress.value = done;
-      });
+      const movie = await panel.record(
+        Number(byId('record-steps').value),
+        (done, total) => {
+          progress.max = total;
+          progress.value = done;
+        },
+        byId('record-camera').value,
+      );
       const link = document.createElement('a');
       link.href = URL.createObjectURL(movie);
       link.download = `${name().replace(/[^\w.-]+/g, '_')}.webm`;
