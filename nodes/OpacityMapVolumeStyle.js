@@ -10,7 +10,7 @@
 // transferFunctions.js); given neither, the table is drawn as it is (x3dom would take 6 and 1.2).
 // The script API's setOpacityFactor and setLightFactor keep Canyon's meaning (the viewer's global
 // opacity and light): a scale of each voxel's opacity and of its colour.
-import { defineVolumeStyle, describeTexture } from './volumeStyleNode.js';
+import { defineVolumeStyle, transferFunctionOf } from './volumeStyleNode.js';
 
 // x3dom 1.8.3's defaults, for a factor the markup leaves out when it gives the other
 const X3DOM_DEFAULTS = { opacityFactor: 6, lightFactor: 1.2 };
@@ -37,7 +37,7 @@ export function defineOpacityMapVolumeStyle(x3dom) {
     },
     describe(node) {
       return {
-        ...transferFunction(node),
+        ...transferFunctionOf(node._table ? null : node._cf.transferFunction),
         table: node._table,
         opacityFactor: node._opacity,
         lightFactor: node._light,
@@ -89,14 +89,4 @@ export function defineOpacityMapVolumeStyle(x3dom) {
       },
     },
   });
-}
-
-/** The transfer function as the renderer takes it: a table set from script wins over the markup's. */
-function transferFunction(node) {
-  const texture = node._table ? null : describeTexture(node._cf.transferFunction);
-  return {
-    transferFunctionUrl: texture?.url ?? null,
-    transferFunctionPixels: texture?.pixels ? texture : null,
-    transferFunctionError: texture?.error ?? null,
-  };
 }

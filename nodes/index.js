@@ -18,6 +18,8 @@ import { defineEdgeEnhancementVolumeStyle } from './EdgeEnhancementVolumeStyle.j
 import { defineSilhouetteEnhancementVolumeStyle } from './SilhouetteEnhancementVolumeStyle.js';
 import { defineBoundaryEnhancementVolumeStyle } from './BoundaryEnhancementVolumeStyle.js';
 import { defineCartoonVolumeStyle } from './CartoonVolumeStyle.js';
+import { defineMPRPlane } from './MPRPlane.js';
+import { defineMPRVolumeStyle } from './MPRVolumeStyle.js';
 
 export { VOLUMES } from './VolumeData.js';
 
@@ -49,6 +51,9 @@ export function registerCanyonNodes(x3dom) {
     SilhouetteEnhancementVolumeStyle: defineSilhouetteEnhancementVolumeStyle,
     BoundaryEnhancementVolumeStyle: defineBoundaryEnhancementVolumeStyle,
     CartoonVolumeStyle: defineCartoonVolumeStyle,
+    // x3dom's extension: a plane before the style that holds it
+    MPRPlane: defineMPRPlane,
+    MPRVolumeStyle: defineMPRVolumeStyle,
   }))
     x3dom.registerNodeType(name, 'VolumeRendering', define(x3dom));
   x3dom.registerNodeType(

@@ -95,6 +95,16 @@ export function describeTexture(field) {
   };
 }
 
+/** A style's transfer function as the renderer takes it (src/render/volumeTextures.js). */
+export function transferFunctionOf(field) {
+  const texture = describeTexture(field);
+  return {
+    transferFunctionUrl: texture?.url ?? null,
+    transferFunctionPixels: texture?.pixels ? texture : null,
+    transferFunctionError: texture?.error ?? null,
+  };
+}
+
 /** An SFImage's first row (X3D's bottom row) as RGBA: 1 component grey and opacity, 2 grey and alpha. */
 function imagePixels({ width, comp, array }) {
   const pixels = new Uint8Array(width * 4);

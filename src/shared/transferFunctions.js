@@ -45,13 +45,18 @@ export function benchTransferFunction(low = 1, high = 255, maxOpacity = 0.05) {
  * the entries are instead x3dom's samples: opacity a · opacityFactor / 85 (its opacity of one of
  * its 85 steps, each √2/85 of the box's texture space long), colour · lightFactor, neither
  * premultiplied nor step-corrected; the opacity-map shader corrects them to its own step along
- * each ray (shaders/styles/opacityMap.glsl). Canyon's factors still apply first.
+ * each ray (shaders/styles/opacityMap.glsl). Canyon's factors still apply first. `unclassified`:
+ * the table's own colour and opacity (0..1), for styles that show one sample (MPRVolumeStyle).
  */
 export function classifiedTable(
   table,
-  { opacityFactor = 1, lightFactor = 1, stepVoxels = 1, x3dom = null },
+  { opacityFactor = 1, lightFactor = 1, stepVoxels = 1, x3dom = null, unclassified = false },
 ) {
   const classified = new Float32Array(table.length);
+  if (unclassified) {
+    for (let n = 0; n < table.length; n++) classified[n] = table[n] / 255;
+    return classified;
+  }
   for (let n = 0; n < table.length; n += 4) {
     const opacity = Math.min(1, Math.max(0, (table[n + 3] / 255) * opacityFactor));
     const light = (c) => Math.min(1, (table[n + c] / 255) * lightFactor);

@@ -253,6 +253,35 @@ test('x3dom compatibility', { skip: browserSkip }, async (t) => {
         wrong.errors.join('\n'),
       );
     });
+
+    await t.test(
+      'MPRVolumeStyle shows the voxel on its plane, hidden behind a building',
+      async () => {
+        // codes rise with the slice: 40 + 20 k; the ray runs down z from texture z = 1
+        const slices = atlas('slices-rising', (i, j, k) => 40 + 20 * k);
+        const mpr = (plane, style = '', inside = '') =>
+          `<mprvolumestyle id="mpr" ${style}>${inside}<mprplane normal="0 0 1" position="${plane}"></mprplane></mprvolumestyle>`;
+        // texture z 0.75 lies between slices 5 and 6 (centres 5.5 / 8): code 150, grey
+        const front = await render({ atlas: slices, markup: mpr(0.75) });
+        near(front.centre, [150, 150, 150], 'the grey of code 150 on the plane');
+        near(front.corner, [0, 0, 0], 'beside the box nothing');
+        // the slab's top is at the middle: a plane under it is hidden, one above shows over it
+        const hidden = await render({ atlas: slices, markup: mpr(0.25), box: '1' });
+        near(hidden.centre, [0, 255, 0], 'the building in front of the plane');
+        const over = await render({ atlas: slices, markup: mpr(0.75), box: '1' });
+        near(over.centre, [150, 150, 150], 'the plane in front of the building');
+        // through a transfer function, opaque (forceOpaque, the default) or not
+        const green =
+          '<pixeltexture containerField="transferFunction" image="1 1 4 0x00FF0080"></pixeltexture>';
+        const opaque = await render({ atlas: slices, markup: mpr(0.75, '', green) });
+        near(opaque.centre, [0, 255, 0], "the function's colour, opaque");
+        const clear = await render({
+          atlas: slices,
+          markup: mpr(0.75, 'forceOpaque="false"', green),
+        });
+        near(clear.centre, [0, 128, 0], "the function's colour at its opacity");
+      },
+    );
   } finally {
     await browser.close();
     await vite.close();

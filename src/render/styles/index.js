@@ -32,6 +32,7 @@ import { edgeEnhancementStyle } from './edgeEnhancement.js';
 import { silhouetteEnhancementStyle } from './silhouetteEnhancement.js';
 import { boundaryEnhancementStyle } from './boundaryEnhancement.js';
 import { cartoonStyle } from './cartoon.js';
+import { mprStyle } from './mpr.js';
 import { isoSurfaceStyle } from './isoSurface.js';
 import { segmentedStyle } from './segmented.js';
 
@@ -49,6 +50,7 @@ export const RENDER_STYLES = Object.fromEntries(
     cartoonStyle,
     isoSurfaceStyle,
     segmentedStyle,
+    mprStyle,
   ].map((style) => [style.kind, style]),
 );
 

@@ -28,18 +28,25 @@ export const opacityMapStyle = {
     if (transferFunction.state !== 'ready') return null;
     return { table: textures.classified(transferFunction, style, sampleDistance) };
   },
-  bind({ gl, uniform, texture }, { table }, style) {
-    texture('transferFunction', table.texture);
-    // positions in the table's entries, as texture coordinates
-    const toEntry = codeToTableEntry(...style.window, table.entries, table.factor);
-    gl.uniform1f(uniform('x3domSteps'), style.x3dom ? 1 / X3DOM_STEP_LENGTH : 0);
-    const width = table.entries * table.factor;
-    gl.uniform4f(
-      uniform('toEntry'),
-      toEntry.scale / width,
-      toEntry.offset / width,
-      toEntry.min / width,
-      toEntry.max / width,
-    );
+  bind(binder, { table }, style) {
+    bindTable(binder, table, style.window);
+    binder.gl.uniform1f(binder.uniform('x3domSteps'), style.x3dom ? 1 / X3DOM_STEP_LENGTH : 0);
   },
 };
+
+/**
+ * Binds a classified table (VolumeTextures.classified) as a style's `transferFunction`, and as
+ * `toEntry` the window [low, high] of codes stretched over it, in texture coordinates.
+ */
+export function bindTable({ gl, uniform, texture }, table, [low, high]) {
+  texture('transferFunction', table.texture);
+  const toEntry = codeToTableEntry(low, high, table.entries, table.factor);
+  const width = table.entries * table.factor;
+  gl.uniform4f(
+    uniform('toEntry'),
+    toEntry.scale / width,
+    toEntry.offset / width,
+    toEntry.min / width,
+    toEntry.max / width,
+  );
+}
