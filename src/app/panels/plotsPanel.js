@@ -5,10 +5,9 @@
 // number (pinMarkers.js); the numbers go out as CSV.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { layerCentre } from '../../shared/levels.js';
-import { imagePixels } from '../../render/imagePixels.js';
+import { frameCodes } from '../frameCodes.js';
 import { pinMarkers } from './pinMarkers.js';
 
 const byId = (id) => document.getElementById(id);
@@ -37,10 +36,9 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
   const entry = dataset.variables[variable];
   const [nx, ny, nz] = dataset.grid.dimensions;
   const heights = Array.from({ length: nz }, (_, k) => layerCentre(dataset.grid, k));
-  // every frame's codes are needed once per probe: decoded one at a time, kept small
+  // every frame's codes are needed once per probe: decoded one at a time, a few kept
   const columnsOf = async (url, voxels) => {
-    const image = await imagePixels(await (await fetch(url)).blob());
-    const codes = unpackAtlas(image.data, dataset.atlas, 4, 1);
+    const codes = await frameCodes(url, dataset.atlas);
     return voxels.map(([i, j]) =>
       heights.map((_, k) => decodeValue(codes[i + nx * (j + ny * k)], entry.range)),
     );

@@ -5,10 +5,9 @@
 // value with units, the voxel, its position in the grid (metres) and on the map, its height above
 // the ground and the frame's time.
 import { probeRay, PROBE_THRESHOLD } from '../../shared/probeRay.js';
-import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { fromGridFrame, worldToGrid } from '../../shared/gridRotation.js';
-import { imagePixels } from '../../render/imagePixels.js';
+import { frameCodes } from '../frameCodes.js';
 import { timeLabel } from '../timeControls.js';
 
 const byId = (id) => document.getElementById(id);
@@ -32,15 +31,6 @@ export function probePanel({
 }) {
   const entry = dataset.variables[variable];
   const rotation = dataset.grid.rotation ?? 0;
-  let cached = { url: null, codes: null };
-  const frameCodes = async (url) => {
-    if (cached.url !== url) {
-      const response = await fetch(url);
-      const image = await imagePixels(await response.blob());
-      cached = { url, codes: unpackAtlas(image.data, dataset.atlas, 4, 1) };
-    }
-    return cached.codes;
-  };
   const panel = {
     last: null,
     async probeAt(x, y) {
@@ -51,7 +41,7 @@ export function probePanel({
       const length = Math.hypot(...direction);
       const building = pickBuilding(x3dElement, x, y, start, direction, rotation);
       const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-      const codes = await frameCodes(frameUrls[index]);
+      const codes = await frameCodes(frameUrls[index], dataset.atlas);
       const table = editor.table;
       const factor = opacity();
       const hit = probeRay(codes, dataset.grid, start, direction, (code) =>

@@ -6,11 +6,10 @@
 // span holds the height, and for a vertical section each height's layer (uneven layers at their
 // heights). A press on a plane in the 3D view drags it along its normal (the camera stays put);
 // each picture drawn goes to onDraw as well, for the 2D map beside the view.
-import { unpackAtlas } from '../../shared/atlasLayout.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { heightToLayer, gridHeight } from '../../shared/levels.js';
 import { viridis } from '../../shared/colorMap.js';
-import { imagePixels } from '../../render/imagePixels.js';
+import { frameCodes } from '../frameCodes.js';
 import { drawLegend } from '../legend.js';
 import { wireDrag } from '../sectionDrag.js';
 
@@ -46,14 +45,13 @@ export function sectionPanel({
     byId('grid-frame').appendChild(node);
     return node;
   });
-  const frameCodes = cachedCodes(dataset.atlas);
   const draw = async () => {
     const shown = controls.placed();
     planes.forEach((node, n) => node.setAttribute('render', String(shown[n] !== null)));
     byId('section-legend-box').hidden = !shown.some(Boolean);
     if (!shown.some(Boolean)) return onDraw({ frame: null, horizontal: null, vertical: null });
     const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-    const codes = await frameCodes(frameUrls[index]);
+    const codes = await frameCodes(frameUrls[index], dataset.atlas);
     panel.frame = index;
     const sections = { frame: index, horizontal: null, vertical: null };
     if (shown[0]) {
@@ -154,18 +152,6 @@ function coalesced(draw) {
       } while (again);
     })().finally(() => (running = null));
     return running;
-  };
-}
-
-/** The frame's codes by URL, the last one kept (a drag redraws the same frame many times). */
-function cachedCodes(atlas) {
-  let cached = { url: null, codes: null };
-  return async (url) => {
-    if (cached.url !== url) {
-      const image = await imagePixels(await (await fetch(url)).blob());
-      cached = { url, codes: unpackAtlas(image.data, atlas, 4, 1) };
-    }
-    return cached.codes;
   };
 }
 
