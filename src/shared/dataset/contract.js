@@ -12,6 +12,10 @@ export const DATASET_FILE = 'dataset.json';
 export const MAX_DIMENSION = 16384;
 export const MAX_VOXELS = 2 ** 31;
 
+/** The store's format (`store.format`) and the coordinate arrays in each of its level groups. */
+export const STORE_FORMAT = 'zarr-v3';
+export const STORE_COORDINATES = ['t', 'z', 'y', 'x'];
+
 export class DatasetError extends Error {
   constructor(message) {
     super(message);
@@ -62,7 +66,9 @@ export function validateDataset(dataset, source = DATASET_FILE) {
   if (names.length > 0) {
     check.that(hasGrid, 'grid', 'a grid (the dataset has variables)', dataset.grid);
     validateGrid(check, dataset.grid);
-    validateAtlas(check, dataset.atlas, dataset.grid);
+    // a dataset whose frames are in the Zarr store alone (a grid too large for one atlas) has none
+    if (!dataset.store || names.some((name) => variables[name]?.frames !== undefined))
+      validateAtlas(check, dataset.atlas, dataset.grid);
   } else if (hasGrid) validateFrame(check, dataset.grid);
   const times = dataset.times ?? [];
   validateTimes(check, times);
@@ -74,7 +80,8 @@ export function validateDataset(dataset, source = DATASET_FILE) {
       value,
     ),
   );
-  for (const name of names) validateVariable(check, name, variables[name], times.length);
+  const store = validateStore(check, dataset.store);
+  for (const name of names) validateVariable(check, name, variables[name], times.length, store);
   for (const name of names) validateDerived(check, name, variables);
   validateBuildings(check, dataset);
   validateStreamlines(check, dataset, times.length);
@@ -94,7 +101,9 @@ export function validateDataset(dataset, source = DATASET_FILE) {
 /** The files a dataset names (relative paths): what Canyon wrote into its folder. */
 export function datasetFiles(dataset) {
   const files = [DATASET_FILE];
-  for (const variable of Object.values(dataset.variables ?? {})) files.push(...variable.frames);
+  for (const variable of Object.values(dataset.variables ?? {}))
+    files.push(...(variable.frames ?? []));
+  if (dataset.store) files.push(...storeFiles(dataset));
   if (dataset.buildings) files.push(dataset.buildings);
   files.push(...(dataset.streamlines ?? []));
   if (dataset.difference?.buildingsB) files.push(dataset.difference.buildingsB);
@@ -226,7 +235,7 @@ function validateTimes(check, times) {
 
 const ENCODINGS = { scalar: 'uint8', vector: 'rgb8' };
 
-function validateVariable(check, name, variable, frameCount) {
+function validateVariable(check, name, variable, frameCount, store) {
   const key = `variables.${name}`;
   check.that(/^[A-Za-z_][\w-]*$/.test(name), key, 'a name of letters, digits, _ and -', name);
   check.that(isObject(variable), key, 'an object', variable);
@@ -262,6 +271,8 @@ function validateVariable(check, name, variable, frameCount) {
       variable.components,
     );
   }
+  if (store) validateStoreArrays(check, key, variable, store);
+  if (store && variable.frames === undefined) return;
   check.that(
     Array.isArray(variable.frames),
     `${key}.frames`,
@@ -275,6 +286,88 @@ function validateVariable(check, name, variable, frameCount) {
     `${variable.frames.length} frame(s)`,
   );
   variable.frames.forEach((frame, t) => check.path(frame, `${key}.frames[${t}]`));
+}
+
+/** `store` (optional): the Zarr v3 store of the codes, bricked, with levels of detail. */
+function validateStore(check, store) {
+  if (store === undefined) return null;
+  check.that(isObject(store), 'store', 'an object { path, format, brick, levels }', store);
+  check.path(store.path, 'store.path');
+  check.that(store.format === STORE_FORMAT, 'store.format', `"${STORE_FORMAT}"`, store.format);
+  check.vector(
+    store.brick,
+    'store.brick',
+    3,
+    (n) => Number.isInteger(n) && n >= 1 && n <= 4096,
+    'whole numbers from 1 to 4096 (voxels along z, y, x)',
+  );
+  check.that(
+    Number.isInteger(store.levels) && store.levels >= 1 && store.levels <= 32,
+    'store.levels',
+    'a whole number from 1 to 32',
+    store.levels,
+  );
+  return store;
+}
+
+/** A variable's `arrays` and `minmax` in the store: one path per level, inside the store. */
+function validateStoreArrays(check, key, variable, store) {
+  for (const field of ['arrays', 'minmax']) {
+    const paths = variable[field];
+    check.that(
+      Array.isArray(paths) && paths.length === store.levels,
+      `${key}.${field}`,
+      `a list of ${store.levels} array path(s) in the store, one per level`,
+      paths,
+    );
+    paths.forEach((file, level) => {
+      check.path(file, `${key}.${field}[${level}]`);
+      check.that(
+        file.startsWith(`${store.path}/`),
+        `${key}.${field}[${level}]`,
+        `a path inside the store (${store.path}/…)`,
+        file,
+      );
+    });
+  }
+}
+
+/**
+ * The files of the Zarr store a dataset names: the groups' and arrays' zarr.json, the coordinate
+ * arrays (one chunk each) and every chunk the arrays may hold (a brick that is all missing has no
+ * file: Zarr reads its fill value), so that a new conversion replaces all of an old store.
+ */
+function storeFiles({ store, grid, times, variables }) {
+  const files = [`${store.path}/zarr.json`];
+  const levels = storeLevelDimensions(grid.dimensions, store.levels);
+  levels.forEach((_, level) => {
+    files.push(`${store.path}/${level}/zarr.json`);
+    for (const name of STORE_COORDINATES)
+      files.push(`${store.path}/${level}/${name}/zarr.json`, `${store.path}/${level}/${name}/c/0`);
+  });
+  for (const variable of Object.values(variables ?? {})) {
+    const component = variable.kind === 'vector' ? '0/' : '';
+    levels.forEach((dimensions, level) => {
+      const [bx, by, bz] = dimensions.map((n, axis) => Math.ceil(n / store.brick[2 - axis]));
+      const { arrays, minmax } = variable;
+      files.push(`${arrays[level]}/zarr.json`, `${minmax[level]}/zarr.json`);
+      for (let t = 0; t < (times ?? []).length; t++) {
+        files.push(`${minmax[level]}/c/${t}/${component}0/0/0/0`);
+        for (let z = 0; z < bz; z++)
+          for (let y = 0; y < by; y++)
+            for (let x = 0; x < bx; x++)
+              files.push(`${arrays[level]}/c/${t}/${component}${z}/${y}/${x}`);
+      }
+    });
+  }
+  return files;
+}
+
+/** [nx, ny, nz] of each of `levels` levels of detail: the grid, then each half the one before. */
+export function storeLevelDimensions(dimensions, levels) {
+  const result = [dimensions];
+  while (result.length < levels) result.push(result.at(-1).map((n) => Math.ceil(n / 2)));
+  return result;
 }
 
 /** The quantities a scalar may be derived as from a vector variable of the same dataset. */
