@@ -8,6 +8,7 @@ import { inspectFiles } from './lib/inspectFiles.js';
 import { InputError } from './lib/InputError.js';
 import { OutputFolder } from './lib/OutputFolder.js';
 import { progressBar } from './lib/progressBar.js';
+import { FORMATS } from './lib/zarr/convertStore.js';
 
 export const HELP = `Usage: npm run convert -- --out DIR --var NAME=SOURCE [--var NAME=SOURCE …] [options]
 
@@ -81,6 +82,12 @@ with the volume, or alone for the wind already in --out)
                          at most 100000 steps: --max-length / --step)
   --direction D          forward, backward or both (default both)
 
+  --format png|zarr      png: one atlas PNG per variable per frame (what the viewer opens);
+                         zarr: a Zarr v3 store (store.zarr) of the same codes, gzip bricks of
+                         64³ with levels of detail, for zarr-python, xarray and HTTP range
+                         readers, and the PNGs too while the atlas fits in 16384² (the viewer
+                         reads no Zarr yet). Default: png, zarr above 512³ voxels per frame
+                         or when the atlas does not fit
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
   --inspect FILE…        what Canyon reads in the files (format, dimensions, variables, axes,
@@ -121,6 +128,7 @@ const OPTIONS = {
   'max-length': { type: 'string' },
   direction: { type: 'string' },
   threads: { type: 'string' },
+  format: { type: 'string' },
   quiet: { type: 'boolean', default: false },
   help: { type: 'boolean', default: false },
   inspect: { type: 'boolean', default: false },
@@ -188,6 +196,7 @@ export function parseConvertArguments(argv) {
       values.threads === undefined
         ? undefined
         : number('threads', values.threads, (v) => Number.isInteger(v) && v > 0),
+    format: values.format === undefined ? undefined : format(values.format),
     quiet: values.quiet,
   };
 }
@@ -226,6 +235,12 @@ function maskBuildings(values) {
       '--mask-buildings: give the volume (--var) and its buildings from a file (--buildings FILE)',
     );
   return true;
+}
+
+function format(text) {
+  if (!FORMATS.includes(text))
+    throw new InputError(`--format ${text}: expected ${FORMATS.join(' or ')}`);
+  return text;
 }
 
 function heightUnit(text) {

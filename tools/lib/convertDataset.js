@@ -15,7 +15,7 @@ import path from 'node:path';
 import { InputError } from './InputError.js';
 import { WorkerPool } from './workerPool.js';
 import { resolveSource } from './sources.js';
-import { atlasLayout } from '../../src/shared/atlasLayout.js';
+import { checkStoreNames, outputFormats, writeStore } from './zarr/convertStore.js';
 import { OutputFolder } from './OutputFolder.js';
 import { readDatasetJson, readFrameCodes } from './datasetReader.js';
 import {
@@ -43,6 +43,8 @@ const WORKER = new URL('./convertWorker.js', import.meta.url);
  * @param {number} [options.dt] seconds between frames (overrides a NetCDF time axis)
  * @param {string} [options.crs] @param {number[]} [options.origin] @param {number[]} [options.spacing]
  * @param {string} [options.name] @param {number} [options.threads]
+ * @param {'png' | 'zarr'} [options.format] what the frames are written as (default: by the grid's
+ *   size, zarr/convertStore.js)
  * @param {(event: object) => void} [hooks.progress] @param {(line: string) => void} [hooks.log]
  *   @param {(line: string) => void} [hooks.warn]
  * @returns {Promise<object>} the dataset.json written
@@ -87,6 +89,8 @@ export async function convertDataset(options, hooks = {}) {
     } else if (previous) {
       // only Canyon's files: the user's own move across when the folder is committed
       for (const file of datasetFiles(previous)) {
+        // (the store has no file for a brick that is all missing)
+        if (previous.store && !fs.existsSync(path.join(options.out, file))) continue;
         fs.mkdirSync(path.dirname(output.path(file)), { recursive: true });
         fs.copyFileSync(path.join(options.out, file), output.path(file));
       }
@@ -235,6 +239,10 @@ function writeStreamlines(dataset, output, given, log) {
       '--streamlines: the dataset has no wind vector; give its components with --wind U,V[,W]',
     );
   const wind = dataset.variables[name];
+  if (!wind.frames)
+    throw new InputError(
+      `--streamlines: the grid (${dataset.grid.dimensions.join('×')}) is too large for the atlas PNGs they are traced in; crop or subsample it`,
+    );
   const { spacing, dimensions } = dataset.grid;
   fs.mkdirSync(output.path(STREAMLINES_FOLDER), { recursive: true });
   let range = given.speedRange ?? null;
@@ -371,7 +379,9 @@ async function convertVolume(options, output, hooks) {
     const grid = reconcileGrids(sources, summaries, options, log);
     if (hooks.maskCells)
       maskRawFrames(sources, summaries, await hooks.maskCells(grid), rawFile, log);
-    const layout = atlasLayout(grid.dimensions);
+    // the atlas PNGs (null: the grid is too large for one) and/or the Zarr store
+    const formats = outputFormats(grid.dimensions, options.format);
+    const layout = formats.png;
 
     // ranges: given, or min/max over all frames ignoring missing values
     const variables = {};
@@ -453,85 +463,113 @@ async function convertVolume(options, output, hooks) {
       }
     }
 
-    // pass 2: encode every frame into its atlas PNG
-    const totalEncodes = frameCount * encodings.length;
-    let encodes = 0;
-    progress({
-      phase: 'encode',
-      done: 0,
-      total: totalEncodes,
-      bytes: bytesRead,
-      seconds: (performance.now() - started) / 1000,
-    });
-    for (const encoding of encodings) fs.mkdirSync(output.path(encoding.name), { recursive: true });
-    const results = await Promise.all(
-      encodings.map((encoding) =>
-        Promise.all(
-          Array.from({ length: frameCount }, async (_, t) => {
-            const result = await pool.run({
-              type: 'encode',
-              kind: encoding.kind,
-              range: encoding.range,
-              layout,
-              // what a page given only the image needs to read it (Figure 2's wind atlas)
-              variable: {
-                name: encoding.name,
-                kind: encoding.kind,
-                units: variables[encoding.name].units ?? null,
-                range: encoding.range,
-                spacing: grid.spacing,
-              },
-              rawFiles: encoding.components.map((name) => rawFile(name, t)),
-              pngFile: output.path(variables[encoding.name].frames[t]),
-            });
-            encodes++;
-            progress({
-              phase: 'encode',
-              done: encodes,
-              total: totalEncodes,
-              bytes: bytesRead,
-              seconds: (performance.now() - started) / 1000,
-            });
-            return result;
-          }),
-        ),
-      ),
-    );
-    encodings.forEach((encoding, n) => {
-      const below = results[n].reduce((sum, r) => sum + r.below, 0);
-      const above = results[n].reduce((sum, r) => sum + r.above, 0);
-      if (below + above > 0) {
-        const [low, high] = encoding.range;
-        warn(
-          `warning: ${encoding.name}: ${below} value(s) below ${low} and ${above} above ${high} ` +
-            `were clamped to the range (widen --range ${encoding.name}=LO:HI to keep them)`,
-        );
-      }
-      variables[encoding.name].clamped = { below, above };
-    });
-
+    if (formats.zarr) checkStoreNames(encodings.map((encoding) => encoding.name));
+    // without the atlas PNGs the frames are in the store alone
+    if (!layout) for (const variable of Object.values(variables)) delete variable.frames;
     const times = frameTimes(sources, frameCount, options.dt);
+    const startTime = sources.find((source) => source.metadata?.startTime)?.metadata.startTime;
     const dataset = {
       format: 'canyon-dataset',
       version: 1,
       name: options.name ?? path.basename(path.resolve(options.out)),
       grid,
-      atlas: layout,
+      ...(layout ? { atlas: layout } : {}),
       times,
-      ...(sources.find((source) => source.metadata?.startTime)
-        ? { startTime: sources.find((source) => source.metadata?.startTime).metadata.startTime }
-        : {}),
+      ...(startTime ? { startTime } : {}),
       variables,
       sources: Object.fromEntries([
         ...sources.map((source) => [source.name, source.label]),
         ...derivedSources(variables),
       ]),
     };
+    const timing = () => ({ bytes: bytesRead, seconds: (performance.now() - started) / 1000 });
+    let results = layout
+      ? await encodePngs(
+          pool,
+          { encodings, frameCount, layout, variables, grid, rawFile },
+          output,
+          {
+            report: (done, total) => progress({ phase: 'encode', done, total, ...timing() }),
+          },
+        )
+      : null;
+    if (formats.zarr) {
+      const store = await writeStore(output.path(), dataset, {
+        pool,
+        encodings,
+        rawFile,
+        report: (done, total) => progress({ phase: 'zarr', done, total, ...timing() }),
+      });
+      log(
+        `zarr: ${dataset.store.path}, ${dataset.store.levels} level(s), ${store.bricks} bricks, ` +
+          `${(store.bytes / 1e6).toFixed(1)} MB`,
+      );
+      results ??= store.results;
+    }
+    reportClamped(encodings, results, variables, warn);
     fs.rmSync(rawFolder, { recursive: true, force: true });
     return dataset;
   } finally {
     await pool?.close();
   }
+}
+
+/**
+ * Pass 2 for the atlas PNGs: every frame of every encoding, on the pool; per encoding, per frame,
+ * the encoder's counts.
+ */
+async function encodePngs(
+  pool,
+  { encodings, frameCount, layout, variables, grid, rawFile },
+  output,
+  { report },
+) {
+  const totalEncodes = frameCount * encodings.length;
+  let encodes = 0;
+  report(0, totalEncodes);
+  for (const encoding of encodings) fs.mkdirSync(output.path(encoding.name), { recursive: true });
+  return Promise.all(
+    encodings.map((encoding) =>
+      Promise.all(
+        Array.from({ length: frameCount }, async (_, t) => {
+          const result = await pool.run({
+            type: 'encode',
+            kind: encoding.kind,
+            range: encoding.range,
+            layout,
+            // what a page given only the image needs to read it (Figure 2's wind atlas)
+            variable: {
+              name: encoding.name,
+              kind: encoding.kind,
+              units: variables[encoding.name].units ?? null,
+              range: encoding.range,
+              spacing: grid.spacing,
+            },
+            rawFiles: encoding.components.map((name) => rawFile(name, t)),
+            pngFile: output.path(variables[encoding.name].frames[t]),
+          });
+          report(++encodes, totalEncodes);
+          return result;
+        }),
+      ),
+    ),
+  );
+}
+
+/** Warns of the values clamped to their range, and notes their counts in each variable. */
+function reportClamped(encodings, results, variables, warn) {
+  encodings.forEach((encoding, n) => {
+    const below = results[n].reduce((sum, r) => sum + r.below, 0);
+    const above = results[n].reduce((sum, r) => sum + r.above, 0);
+    if (below + above > 0) {
+      const [low, high] = encoding.range;
+      warn(
+        `warning: ${encoding.name}: ${below} value(s) below ${low} and ${above} above ${high} ` +
+          `were clamped to the range (widen --range ${encoding.name}=LO:HI to keep them)`,
+      );
+    }
+    variables[encoding.name].clamped = { below, above };
+  });
 }
 
 /**
@@ -745,7 +783,7 @@ function hidesMissing(folder, dataset, hidden) {
   const scalars = Object.keys(dataset.variables ?? {}).filter(
     (variable) => dataset.variables[variable].kind === 'scalar',
   );
-  if (!hidden || scalars.length === 0) return false;
+  if (!hidden || scalars.length === 0 || !dataset.atlas) return false;
   for (const name of scalars) {
     const codes = readFrameCodes(folder, dataset, name, 0);
     for (let n = 0; n < codes.length; n++) if (codes[n] === 0 && !hidden[n]) return false;

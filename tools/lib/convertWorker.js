@@ -4,7 +4,9 @@
 // whatever the format, and are counted in a warning. "encode": turn the raw files of one frame
 // into codes and its atlas PNG a band of image rows at a time (atlasEncoder.js), so a worker
 // holds a band, not a frame. "speed": the wind's speed from its components' raw files into a raw
-// file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar.
+// file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar. "zarr":
+// one frame's codes at every level of detail into the Zarr store, a run of bricks at a time
+// (zarr/pyramidWriter.js).
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
 import { formatNamed } from '../formats/index.js';
@@ -12,6 +14,7 @@ import { finiteSummary } from '../../src/shared/valueEncoding.js';
 import { encodeAtlasPng } from './atlasEncoder.js';
 import { writeSpeedFrame } from './derivedSpeed.js';
 import { collectGarbage } from './collectGarbage.js';
+import { writeFramePyramid } from './zarr/pyramidWriter.js';
 
 /** Bytes spilled between two collections of the read buffers left behind. */
 const GARBAGE_BYTES = 16 * 2 ** 20;
@@ -80,6 +83,7 @@ const TASKS = {
   read,
   encode: async (task) => ({ result: await encode(task), warnings: [] }),
   speed: async (task) => ({ result: writeSpeedFrame(task), warnings: [] }),
+  zarr: async (task) => ({ result: writeFramePyramid(task), warnings: [] }),
 };
 
 parentPort.on('message', async (task) => {
