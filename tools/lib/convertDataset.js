@@ -494,6 +494,7 @@ async function convertVolume(options, output, hooks) {
         )
       : null;
     if (formats.zarr) {
+      const zarrStarted = performance.now();
       const store = await writeStore(output.path(), dataset, {
         pool,
         encodings,
@@ -502,7 +503,7 @@ async function convertVolume(options, output, hooks) {
       });
       log(
         `zarr: ${dataset.store.path}, ${dataset.store.levels} level(s), ${store.bricks} bricks, ` +
-          `${(store.bytes / 1e6).toFixed(1)} MB`,
+          `${(store.bytes / 1e6).toFixed(1)} MB in ${((performance.now() - zarrStarted) / 1000).toFixed(1)} s`,
       );
       results ??= store.results;
     }
