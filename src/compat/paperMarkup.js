@@ -2,7 +2,8 @@
 // in text/html a self-closed <ImageTexture … /> is an open tag that swallows its following
 // siblings, and the figure also puts an Inline and VolumeData inside an unclosed <Shape>. Before
 // x3dom reads the scene, children of leaf elements move back after them, and scene nodes that
-// cannot live in a Shape move out of it, which is what the author meant.
+// cannot live in a Shape move out of it, which is what the author meant. What valid markup puts
+// inside a leaf (a texture's TextureProperties, metadata) stays, so valid pages are left alone.
 
 const LEAVES = new Set([
   'background',
@@ -23,6 +24,12 @@ const LEAVES = new Set([
   'environment',
 ]);
 const NOT_IN_SHAPE = new Set(['inline', 'volumedata', 'transform', 'group', 'shape', 'switch']);
+// what a leaf may hold in valid markup, which stays where it is (x3dom's hand-written volume
+// pages give their atlas TextureProperties; moved out, it no longer applies)
+const TEXTURES = new Set(['imagetexture', 'imagetextureatlas']);
+const belongs = (leaf, child) =>
+  child.localName.startsWith('metadata') ||
+  (TEXTURES.has(leaf.localName) && child.localName === 'textureproperties');
 
 /** Repairs every <x3d> scene of a document; returns how many elements were moved. */
 export function repairPaperMarkup(root) {
@@ -32,6 +39,7 @@ export function repairPaperMarkup(root) {
       if (!LEAVES.has(element.localName) || element.children.length === 0) continue;
       let after = element;
       for (const child of [...element.children]) {
+        if (belongs(element, child)) continue;
         after.after(child);
         after = child;
         moved++;

@@ -282,6 +282,55 @@ test('x3dom compatibility', { skip: browserSkip }, async (t) => {
         near(clear.centre, [0, 128, 0], "the function's colour at its opacity");
       },
     );
+
+    await t.test('a hand-written ComposedShader volume renders as under x3dom alone', async () => {
+      // a ball: codes falling from the middle outward
+      const ball = atlas('ball', (i, j, k) =>
+        Math.max(0, Math.round(255 * (1 - Math.hypot(i - 3.5, j - 3.5, k - 3.5) / 4))),
+      );
+      const shots = {};
+      for (const plain of [false, true]) {
+        const page = await browser.newPage();
+        const errors = [];
+        page.on('pageerror', (error) => errors.push(error.message));
+        page.on('console', (message) => {
+          if (message.type() === 'error' && !/favicon|404/.test(message.text()))
+            errors.push(message.text());
+        });
+        // x3dom alone: Canyon's module answered empty
+        await page.setRequestInterception(true);
+        page.on('request', (request) =>
+          plain && request.url().includes('/src/canyon.js')
+            ? request.respond({ status: 200, contentType: 'text/javascript', body: '' })
+            : request.continue(),
+        );
+        await page.setViewport({ width: 128, height: 128 });
+        await page.goto(
+          `${vite.origin}/test/browser/pages/x3domComposedShader.html?atlas=${encodeURIComponent(ball)}`,
+        );
+        // drawn once the atlas has loaded: the middle is bright
+        let shot;
+        for (let tries = 0; tries < 100; tries++) {
+          const clip = { x: 0, y: 0, width: 128, height: 128 };
+          shot = PNG.sync.read(await page.screenshot({ clip }));
+          if (shot.data[4 * (64 * 128 + 64)] > 100) break;
+          await new Promise((resolve) => setTimeout(resolve, 200));
+        }
+        shots[plain ? 'x3dom' : 'canyon'] = shot;
+        await page.close();
+        assert.deepEqual(errors, [], plain ? 'x3dom alone' : 'with Canyon');
+      }
+      fs.mkdirSync(ANALYTIC_OUTPUT, { recursive: true });
+      fs.writeFileSync(
+        path.join(ANALYTIC_OUTPUT, 'composed-shader.png'),
+        PNG.sync.write(shots.canyon),
+      );
+      let differing = 0;
+      for (let n = 0; n < shots.canyon.data.length; n += 4)
+        if (Math.abs(shots.canyon.data[n] - shots.x3dom.data[n]) > 2) differing++;
+      // the atlas's TextureProperties (NEAREST) stay with it: the ball's voxels show as blocks
+      assert.equal(differing, 0, `${differing} pixels differ from x3dom's own render`);
+    });
   } finally {
     await browser.close();
     await vite.close();
