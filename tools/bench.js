@@ -2,7 +2,7 @@
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
 // default, one JSON line per part with --json. Parts: convert, convert-netcdf, buildings, render,
 // streamlines (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1
-// --frames --rounds).
+// --frames --rounds, and --style opacity|shaded|mip|iso|all with --iso CODE).
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
@@ -28,6 +28,8 @@ const RENDER_OPTIONS = [
   'buildings',
   'frames',
   'rounds',
+  'style',
+  'iso',
 ];
 const { values, positionals } = parseArgs({
   allowPositionals: true,

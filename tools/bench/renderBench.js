@@ -3,6 +3,10 @@
 // the vtk.js peer on the same dataset in the same run (when ../shared/bench/peers is there) so the
 // two can be compared as a ratio: the two are measured in turn over several rounds (--rounds,
 // 5 by default), as the load of a shared machine drifts. Screenshots of both go to .bench/render/.
+// --style shaded|mip|iso|opacity|all draws the volume in those view styles instead (all: the four
+// in turn), on the Madrid slices unless --dataset says otherwise, vtk.js with its equivalents
+// (vtkStyle.js); --iso is the isosurface's value in codes (170 on Madrid, else the window's
+// middle).
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
@@ -11,22 +15,17 @@ import { createServer } from 'vite';
 import { launchBrowser, serve } from '../lib/chromium.js';
 import { madridDataset } from '../lib/madridDataset.js';
 import { SAMPLE_DATASET } from '../sample.js';
+import { measureVtkStyle } from './vtkStyle.js';
+import { renderOptions } from './renderOptions.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const peers = path.resolve(root, '../shared/bench/peers');
+const STYLES = ['opacity', 'shaded', 'mip', 'iso'];
 
 /** One Canyon measurement: { msPerFrame: { median, p95, n }, … }. */
 export async function measureCanyon(options) {
-  const {
-    dataset,
-    size = '800x600',
-    sd = '0.5',
-    window = '1:255',
-    opacity = '0.05',
-    buildings = '1',
-    frames = '10',
-    screenshot = null,
-  } = options;
+  const { dataset, size, sd, window, opacity, buildings, frames, style, iso, screenshot } =
+    renderOptions(options);
   const [width, height] = size.split('x').map(Number);
   const vite = await createServer({
     root,
@@ -47,6 +46,8 @@ export async function measureCanyon(options) {
       window,
       opacity,
       buildings,
+      style,
+      ...(iso === undefined ? {} : { iso }),
     });
     await page.goto(
       `http://127.0.0.1:${vite.httpServer.address().port}/tools/bench/render.html?${query}`,
@@ -62,6 +63,8 @@ export async function measureCanyon(options) {
       buildings: buildings === '1',
       window,
       opacity: Number(opacity),
+      style,
+      ...(style === 'iso' ? { isoCode: Number(iso) } : {}),
       msPerFrame: result,
     };
   } finally {
@@ -71,8 +74,8 @@ export async function measureCanyon(options) {
   }
 }
 
-/** The vtk.js peer on the same dataset, from a writable copy of ../shared/bench/peers. */
-function measurePeer(work, options) {
+/** A writable copy of ../shared/bench/peers in `work`, npm-installed once; null without it. */
+function peersInstall(work) {
   if (!fs.existsSync(path.join(peers, 'run.mjs'))) return null;
   const copy = path.join(work, 'peers');
   if (!fs.existsSync(path.join(copy, 'node_modules'))) {
@@ -82,23 +85,19 @@ function measurePeer(work, options) {
       stdio: 'ignore',
     });
   }
-  const args = [
-    'run.mjs',
-    path.resolve(options.dataset),
-    '--size',
-    options.size ?? '800x600',
-    '--sd',
-    options.sd ?? '0.5',
-    '--frames',
-    options.frames ?? '10',
-    '--buildings',
-    options.buildings ?? '1',
-    '--window',
-    options.window ?? '1:255',
-    '--opacity',
-    options.opacity ?? '0.05',
-  ];
-  if (options.screenshot) args.push('--screenshot', options.screenshot);
+  return copy;
+}
+
+/** The vtk.js peer on the same dataset: its own run.mjs, or in a view style vtkStyle.js. */
+async function measurePeer(work, options) {
+  const copy = peersInstall(work);
+  if (!copy) return null;
+  const chosen = renderOptions(options);
+  if (chosen.style !== 'opacity') return measureVtkStyle(copy, chosen);
+  const args = ['run.mjs', path.resolve(chosen.dataset)];
+  for (const name of ['size', 'sd', 'frames', 'buildings', 'window', 'opacity'])
+    args.push(`--${name}`, chosen[name]);
+  if (chosen.screenshot) args.push('--screenshot', chosen.screenshot);
   const output = execFileSync(process.execPath, args, { cwd: copy, encoding: 'utf8' });
   return JSON.parse(output.trim().split('\n').at(-1));
 }
@@ -126,7 +125,7 @@ async function alternate(options, rounds, screenshots) {
     const peer =
       options.peer === false
         ? null
-        : measurePeer(screenshots.folder, {
+        : await measurePeer(screenshots.folder, {
             ...options,
             screenshot: first ? screenshots.peer : null,
           });
@@ -149,10 +148,82 @@ async function alternate(options, rounds, screenshots) {
   return result;
 }
 
+/** A measurement's row in the summary: the medians and p95s, and the ratio to vtk.js. */
+function summaryEntry(measured) {
+  const entry = {
+    canyonMedianMs: measured.msPerFrame.median,
+    canyonP95Ms: measured.msPerFrame.p95,
+  };
+  if (measured.peer)
+    Object.assign(entry, {
+      vtkMedianMs: measured.peer.msPerFrame.median,
+      vtkP95Ms: measured.peer.msPerFrame.p95,
+      ratio: measured.ratioToPeer,
+      ratioPerRound: measured.ratioPerRound.join(' '),
+    });
+  return entry;
+}
+
+/** The view styles `--style` names, its --iso checked: one of STYLES, or all of them. */
+function chosenStyles(style, iso) {
+  const styles = style === 'all' ? STYLES : [style];
+  if (!STYLES.includes(styles[0]))
+    throw new Error(`--style ${style}: expected one of ${[...STYLES, 'all'].join(', ')}`);
+  if (iso !== undefined && !(Number(iso) > 0 && Number(iso) <= 255))
+    throw new Error(`--iso ${iso}: expected the isosurface's value as a code, above 0 up to 255`);
+  return styles;
+}
+
+/**
+ * --style: each chosen view style in turn on the Madrid slices or --dataset, Canyon and vtk.js
+ * alternating as everywhere else. Madrid's defaults: the window 150:180 and the isosurface at
+ * code 170, around the warm air near the ground (above the fourth level the air is 164–167
+ * everywhere, so the window's middle, 165, would be a surface of noise filling the upper half);
+ * elsewhere the window 1:255 and the isosurface at its middle.
+ */
+async function styleBench({ style, iso, dataset, window, ...options }, rounds, folder) {
+  const styles = chosenStyles(style, iso);
+  let chosen = dataset;
+  let codes = window;
+  let isoCode = iso;
+  if (!chosen) {
+    chosen = await madridDataset(path.join(folder, 'madrid'));
+    if (!chosen)
+      throw new Error(
+        '--style draws the Madrid slices, but ../shared/data/madrid-aqm/greyscale is not there: pass --dataset DIR',
+      );
+    codes ??= '150:180';
+    isoCode ??= '170';
+  }
+  codes ??= '1:255';
+  const [low, high] = codes.split(':').map(Number);
+  isoCode ??= String((low + high) / 2);
+  const name = path.basename(path.resolve(chosen));
+  const result = { dataset: name, window: codes, buildings: options.buildings ?? '1', rounds };
+  for (const drawn of styles) {
+    const label = `${name}-${drawn}`;
+    const measured = await alternate(
+      { ...options, dataset: chosen, window: codes, style: drawn, iso: isoCode },
+      rounds,
+      {
+        folder,
+        canyon: path.join(folder, `${label}-canyon.png`),
+        peer: path.resolve(folder, `${label}-vtk.png`),
+      },
+    );
+    result[drawn] = {
+      ...(drawn === 'iso' ? { isoCode: Number(isoCode) } : {}),
+      ...summaryEntry(measured),
+    };
+  }
+  return result;
+}
+
 export async function renderBench({ work = '.bench', rounds = 5, ...options } = {}) {
   const folder = path.join(work, 'render');
   fs.mkdirSync(folder, { recursive: true });
   const count = Math.max(1, Number(rounds));
+  if (options.style) return { part: 'render', ...(await styleBench(options, count, folder)) };
   if (options.dataset) {
     const measured = await alternate(options, count, {
       folder,
@@ -173,17 +244,7 @@ export async function renderBench({ work = '.bench', rounds = 5, ...options } = 
         canyon: path.join(folder, `${label}-canyon.png`),
         peer: path.resolve(folder, `${label}-vtk.png`),
       });
-      const entry = {
-        canyonMedianMs: measured.msPerFrame.median,
-        canyonP95Ms: measured.msPerFrame.p95,
-      };
-      if (measured.peer)
-        Object.assign(entry, {
-          vtkMedianMs: measured.peer.msPerFrame.median,
-          ratio: measured.ratioToPeer,
-          ratioPerRound: measured.ratioPerRound.join(' '),
-        });
-      result[label] = entry;
+      result[label] = summaryEntry(measured);
     }
   }
   return result;

@@ -1,11 +1,16 @@
 // The render benchmark's page: one frame of a dataset (?dataset=URL) with the standard bench
 // view and transfer function of ../shared/bench/peers (the vtk.js peer draws the same), its
 // buildings when ?buildings=1, at ?w × ?h; with ?preset=URL an 18-point preset instead (the
-// golden images use it for the seed paper's own function). window.runBench(n) draws n frames synchronously,
-// reading a pixel back after each so the GPU work is counted, and returns median and p95 ms.
+// golden images use it for the seed paper's own function). ?style= opacity (the default), shaded,
+// mip or iso draws the volume as the viewer does (src/shared/viewStyles.js: each a composition
+// around the one opacity map, id `style`, that gets the function); ?iso= is the isosurface's
+// value in codes (1..255, as the window is and as the vtk.js peer takes it; default the middle
+// of the window). window.runBench(n) draws n frames synchronously, reading a pixel back after
+// each so the GPU work is counted, and returns median and p95 ms.
 import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
 import { datasetSceneMarkup } from '../../src/shared/sceneMarkup.js';
 import { parsePreset, tableFromPoints } from '../../src/shared/transferPoints.js';
+import { decodeValue } from '../../src/shared/valueEncoding.js';
 
 const query = new URLSearchParams(location.search);
 const base = query.get('dataset').replace(/\/?$/, '/');
@@ -14,20 +19,27 @@ const height = Number(query.get('h') ?? 600);
 const [low, high] = (query.get('window') ?? '1:255').split(':').map(Number);
 const opacity = Number(query.get('opacity') ?? 0.05);
 const presetUrl = query.get('preset');
+const style = query.get('style') ?? 'opacity';
+const isoCode = Number(query.get('iso') ?? (low + high) / 2);
+const variable = query.get('variable') ?? 'temperature';
 
 const dataset = await (await fetch(`${base}dataset.json`)).json();
 // ?preset=URL: an 18-point preset over the window, scaled by ?opacity; else the bench function
 const preset = presetUrl ? parsePreset(await (await fetch(presetUrl)).json(), presetUrl) : null;
+// the scene takes the isosurface in the variable's units: the value the code stands for
+const range = dataset.variables[variable]?.range ?? [0, 1];
 document.body.innerHTML = `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false">${datasetSceneMarkup(
   dataset,
   base,
   {
-    variable: query.get('variable') ?? 'temperature',
+    variable,
     frame: Number(query.get('frame') ?? 0),
     width,
     height,
     buildings: query.get('buildings') !== '0',
     sampleDistance: Number(query.get('sd') ?? 0.5),
+    style,
+    iso: style === 'iso' ? decodeValue(isoCode, range) : null,
   },
 )}</x3d>`;
 
