@@ -2,8 +2,12 @@
 // playback never waits, with progress, and decoded on demand for the histogram. The renderer
 // reads the same URLs, which the browser then has in its cache; this keeps only whether each
 // arrived (and the small histograms), not the images, so memory does not grow with the frames.
-import { codeHistogram } from './histogram.js';
+import { codeHistogram, codeCounts } from './histogram.js';
 import { imagePixels } from '../render/imagePixels.js';
+import { isZarrFrame, zarrFrameVolume } from '../shared/zarr/zarrFrames.js';
+
+// a store frame's histogram is counted on a coarse level: the shape of the distribution, quickly
+const HISTOGRAM_LEVEL = 2;
 
 export class Frames {
   /**
@@ -32,10 +36,15 @@ export class Frames {
     await Promise.all(Array.from({ length: concurrency }, worker));
   }
 
-  /** Resolves when a frame has come (into the browser's cache); rejects when it cannot. */
+  /**
+   * Resolves when a frame has come (into the browser's cache); rejects when it cannot. A store's
+   * frames are not fetched ahead: the renderer reads their bricks level by level.
+   */
   arrival(url) {
     if (!this.arrivals.has(url)) {
-      const loading = this.fetchBlob(url).then(() => true);
+      const loading = isZarrFrame(url)
+        ? Promise.resolve(true)
+        : this.fetchBlob(url).then(() => true);
       this.arrivals.set(url, loading);
       loading.then(
         () => {
@@ -64,6 +73,11 @@ export class Frames {
   /** The code histogram of frame `index` (missing voxels left out). */
   histogram(index) {
     const url = this.urls[index];
+    if (!this.histograms.has(url) && isZarrFrame(url))
+      this.histograms.set(
+        url,
+        zarrFrameVolume(url, HISTOGRAM_LEVEL).then(({ codes }) => codeCounts(codes)),
+      );
     if (!this.histograms.has(url)) {
       this.histograms.set(
         url,

@@ -14,6 +14,14 @@ export function codeHistogram(rgba) {
   return counts;
 }
 
+/** Counts of each code 1..255 in codes one per voxel (0, missing, left out). */
+export function codeCounts(codes) {
+  const counts = new Float64Array(256);
+  for (const code of codes) counts[code]++;
+  counts[0] = 0;
+  return counts;
+}
+
 /** Draws log-scaled bars of the codes in [low, high] across a canvas. */
 export function drawHistogram(canvas, counts, [low, high]) {
   const context = canvas.getContext('2d');

@@ -16,7 +16,9 @@ import { windPanel } from './panels/windPanel.js';
 import { layersPanel, variablePicker } from './panels/layersPanel.js';
 import { secondPanel, secondPicker } from './panels/secondPanel.js';
 import { stylePanel } from './panels/stylePanel.js';
+import { detailPanel } from './panels/detailPanel.js';
 import { blendsSecond } from '../shared/viewStyles.js';
+import { variableFrames } from '../shared/dataset/frames.js';
 import { cameraPanel } from './panels/cameraPanel.js';
 import { probePanel } from './panels/probePanel.js';
 import { plotsPanel } from './panels/plotsPanel.js';
@@ -98,6 +100,8 @@ async function main() {
     }, 150);
   };
   const url = (frame) => new URL(frame, base).href;
+  // the variable's frames: PNG atlases, or frames of the dataset's Zarr store
+  const frameUrls = variableFrames(dataset, variable).map(url);
 
   const reopen = (changes) => {
     const query = stateToQuery({ ...current, ...changes });
@@ -151,7 +155,7 @@ async function main() {
         base: base.href,
         first: variable,
         name: second,
-        frameUrls: dataset.variables[second].frames.map(url),
+        frameUrls: variableFrames(dataset, second).map(url),
         state,
         onChange: (points, window) => {
           Object.assign(current, { secondPoints: points, secondWindow: window });
@@ -173,9 +177,9 @@ async function main() {
   let section = null;
   let sectionFrame = -1;
   const { time, frames } = timePanel({
-    frameUrls: entry.frames.map(url),
+    frameUrls,
     atlas: dataset.atlas,
-    times: dataset.times ?? entry.frames.map((_, n) => n),
+    times: dataset.times ?? frameUrls.map((_, n) => n),
     startTime: dataset.startTime ?? null,
     position: state.time,
     volume,
@@ -195,7 +199,7 @@ async function main() {
   windPanel({
     wind,
     variable: windVariable,
-    frameUrls: windVariable?.frames.map(url) ?? [],
+    frameUrls: windVariable?.frames?.map(url) ?? [],
     frame: Math.floor(time.position),
     seeding: state.seeding,
     onChange: (seeding) => {
@@ -227,12 +231,12 @@ async function main() {
     },
   });
   current.camera = state.camera;
-  plots = plotsPanel({ dataset, variable, frameUrls: entry.frames.map(url), time });
+  plots = plotsPanel({ dataset, variable, frameUrls, time });
   const probe = probePanel({
     x3dElement,
     dataset,
     variable,
-    frameUrls: entry.frames.map(url),
+    frameUrls,
     time,
     editor,
     opacity: () => current.opacity,
@@ -248,7 +252,7 @@ async function main() {
     x3dElement,
     dataset,
     variable,
-    frameUrls: entry.frames.map(url),
+    frameUrls,
     time,
     height: state.section,
     vertical: state.vsection,
@@ -272,12 +276,13 @@ async function main() {
     x3dElement,
     volume,
     wind,
-    frames: entry.frames.length,
+    frames: frameUrls.length,
     show: (position) => time.seek(position),
     navigation,
     name: () => `${dataset.name ?? 'Canyon'}-${variable}${second ? `-${second}` : ''}`,
   });
-  const count = entry.frames.length;
+  const detail = detailPanel({ volume });
+  const count = frameUrls.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
   window.canyonViewer = {
     editor,
@@ -293,6 +298,7 @@ async function main() {
     movie,
     section,
     sectionMap,
+    detail,
     state: current,
   };
 }

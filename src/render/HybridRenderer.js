@@ -429,7 +429,9 @@ export class HybridRenderer {
     const styles = this.styleProgram(description);
     const prepared = prepareStyles(styles, {
       textures: this.textures,
-      sampleDistance: description.sampleDistance,
+      // a store's coarser level: each step of its voxels crosses 2^level of the grid's, and the
+      // transfer function's opacity is per grid voxel
+      sampleDistance: description.sampleDistance * (atlas.voxelScale ?? 1),
       frame: description.frame ?? 0,
       blend: description.blend,
     });
@@ -445,6 +447,10 @@ export class HybridRenderer {
     const volumes = this.useTexture3D ? this.textures.volume(atlas, layout) : null;
     const nextVolumes = volumes && blend ? this.textures.volume(next, layout) : volumes;
     const texture3D = Boolean(volumes && nextVolumes);
+    if (!texture3D && !(atlas.texture && next.texture))
+      throw new Error(
+        `${description.url}: a frame of a Zarr store draws only through 3D textures (not with ?canyon-atlas-2d)`,
+      );
     if (description.missing !== 'mask' && description.missing !== 'occluded')
       showError(
         this.x3dElem,
@@ -536,5 +542,8 @@ export class HybridRenderer {
     gl.disable(gl.CULL_FACE);
     gl.bindVertexArray(null);
     volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
+    // what a store's frame is drawn at: its level of detail, and the finest it will reach
+    volume._canyonDetail =
+      atlas.level === undefined ? null : { level: atlas.level, finest: atlas.finestLevel };
   }
 }

@@ -1,10 +1,13 @@
-// GPU textures for volumes: atlas frames (PNG atlases, or NRRD volumes packed into one; decoded
+// GPU textures for volumes: atlas frames (PNG atlases, or NRRD volumes packed into one, or a
+// frame of a Zarr store, level by level, as 3D textures only; decoded
 // once into red = code, green = validity, so that missing voxels never bleed through filtering;
 // on WebGL2 also copied into 3D textures, one fetch a sample, with and without the validity),
 // transfer functions (from an image, a texture's pixels or a table, classified for the current
 // opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that
 // playing frames does not reload them, and loaded in the background.
 import { readPngText } from '../shared/pngText.js';
+import { isZarrFrame } from '../shared/zarr/zarrFrames.js';
+import { loadZarrFrame } from './zarrTextures.js';
 import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
 import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
 import { imagePixels } from './imagePixels.js';
@@ -84,6 +87,7 @@ export class VolumeTextures {
   }
 
   async load(entry) {
+    if (isZarrFrame(entry.url)) return loadZarrFrame(this, entry);
     const response = await fetch(entry.url);
     if (!response.ok)
       throw new Error(`cannot load the atlas ${entry.url} (HTTP ${response.status})`);
@@ -198,6 +202,18 @@ export class VolumeTextures {
     }
     const codes = new Uint8Array(voxels.length / 2);
     for (let n = 0; n < codes.length; n++) codes[n] = voxels[2 * n + 1] === 0 ? 0 : voxels[2 * n];
+    entry.volume = this.volumeTextures(voxels, codes, [tileWidth, tileHeight, depth]);
+    entry.coded = null;
+    return entry.volume;
+  }
+
+  /**
+   * The 3D textures of a volume (its interleaved code and validity, and its codes alone, both
+   * i + nx (j + ny k)): `mask`, `occluded` (missing voxels filled from the air beside them) and
+   * whether it is `complete` (no voxel missing).
+   */
+  volumeTextures(voxels, codes, [width, height, depth]) {
+    const gl = this.gl;
     const texture3D = (internal, format, data) => {
       const texture = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_3D, texture);
@@ -206,8 +222,8 @@ export class VolumeTextures {
         gl.TEXTURE_3D,
         0,
         internal,
-        tileWidth,
-        tileHeight,
+        width,
+        height,
         depth,
         0,
         format,
@@ -220,25 +236,29 @@ export class VolumeTextures {
         gl.texParameteri(gl.TEXTURE_3D, wrap, gl.CLAMP_TO_EDGE);
       return texture;
     };
-    entry.volume = {
+    return {
       mask: texture3D(gl.RG8, gl.RG, voxels),
-      occluded: texture3D(gl.R8, gl.RED, fillMissing(codes, [tileWidth, tileHeight, depth])),
+      occluded: texture3D(gl.R8, gl.RED, fillMissing(codes, [width, height, depth])),
       // no missing voxel at all: the code texture is exact without any mask
       complete: !codes.includes(0),
     };
-    entry.coded = null;
-    return entry.volume;
   }
 
   evict() {
     while (this.atlases.size > MAX_FRAMES) {
       const [url, entry] = this.atlases.entries().next().value;
-      if (entry.texture) this.gl.deleteTexture(entry.texture);
-      if (entry.volume) {
-        this.gl.deleteTexture(entry.volume.mask);
-        this.gl.deleteTexture(entry.volume.occluded);
-      }
+      this.release(entry);
       this.atlases.delete(url);
+    }
+  }
+
+  /** Frees an entry's textures (it may still be loading: a store's finer levels then stop). */
+  release(entry) {
+    entry.released = true;
+    if (entry.texture) this.gl.deleteTexture(entry.texture);
+    if (entry.volume) {
+      this.gl.deleteTexture(entry.volume.mask);
+      this.gl.deleteTexture(entry.volume.occluded);
     }
   }
 

@@ -10,6 +10,7 @@ import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './vie
 import { gridHeight } from './levels.js';
 import { fromGridFrame } from './gridRotation.js';
 import { blendsSecond, viewStyleMarkup } from './viewStyles.js';
+import { storeOnly, variableFrames } from './dataset/frames.js';
 
 /** Text safe inside a double-quoted XML/HTML attribute. */
 export function attribute(value) {
@@ -111,7 +112,6 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
         centre: camera.target,
       }
     : overview;
-  const atlas = dataset.atlas;
   const url = (relative) => attribute(`${base}${relative}`);
   const buildingsInline =
     buildings && dataset.buildings
@@ -134,9 +134,20 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 ${buildingsInline}${buildingsB}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <${drawn.element} id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}${drawn.attributes}>
-<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(atlas)}></imagetextureatlas>
+${voxelsMarkup(dataset, variable, frame, url)}
 ${drawn.markup}
-</${drawn.element}>${windMarkup(dataset, wind, url, size, atlas)}</transform></transform></transform></scene>`;
+</${drawn.element}>${windMarkup(dataset, wind, url, size)}</transform></transform></transform></scene>`;
+}
+
+/**
+ * The voxels of a variable's frame: its PNG atlas, or its frame of the dataset's Zarr store (an
+ * ImageTexture3D, drawn level by level).
+ */
+function voxelsMarkup(dataset, name, frame, url) {
+  const source = url(variableFrames(dataset, name)[frame]);
+  if (storeOnly(dataset, name))
+    return `<imagetexture3d containerField="voxels" url="${source}"></imagetexture3d>`;
+  return `<imagetextureatlas containerField="voxels" url="${source}" ${atlasAttributes(dataset.atlas)}></imagetextureatlas>`;
 }
 
 /** The second variable's BlendedVolumeStyle, drawn over the first sample by sample. */
@@ -145,13 +156,14 @@ function blendMarkup(dataset, second, frame, url) {
   if (entry?.kind !== 'scalar')
     throw new Error(`the dataset has no scalar variable "${second}" to draw with the first`);
   return `<blendedvolumestyle id="blend" weightFunction1="ONE_MINUS_ALPHA1" weightFunction2="CONSTANT" weightConstant2="1">
-<imagetextureatlas containerField="voxels" url="${url(entry.frames[frame])}" ${atlasAttributes(dataset.atlas)}></imagetextureatlas>
+${voxelsMarkup(dataset, second, frame, url)}
 <opacitymapvolumestyle id="style-b" containerField="renderStyle"></opacitymapvolumestyle></blendedvolumestyle>`;
 }
 
-function windMarkup(dataset, wind, url, size, atlas) {
+function windMarkup(dataset, wind, url, size) {
   const name = Object.keys(dataset.variables).find((n) => dataset.variables[n].kind === 'vector');
-  if (!wind || !name) return '';
+  // the streamlines read a PNG atlas of the wind (a store's vectors are not read yet)
+  if (!wind || !name || storeOnly(dataset, name)) return '';
   const attributes = Object.entries(wind)
     .map(([key, value]) => {
       if (!/^[A-Za-z][\w-]*$/.test(key)) throw new TypeError(`scene markup: bad attribute ${key}`);
@@ -160,7 +172,7 @@ function windMarkup(dataset, wind, url, size, atlas) {
     .join('');
   return `
 <volumedata id="wind" dimensions="${numbers(size)}"${levelsAttribute(dataset.grid)}${attributes}>
-<imagetextureatlas containerField="voxels" url="${url(dataset.variables[name].frames[0])}" ${atlasAttributes(atlas)}></imagetextureatlas>
+${voxelsMarkup(dataset, name, 0, url)}
 <streamlineflowstyle id="windStyle"></streamlineflowstyle>
 </volumedata>`;
 }

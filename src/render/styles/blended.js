@@ -46,6 +46,10 @@ export const blendedStyle = {
     const next = blend > 0 && nextUrl !== url ? textures.atlas(nextUrl) : atlas;
     if (atlas.state === 'error') throw new Error(`BlendedVolumeStyle: ${atlas.error}`);
     if (atlas.state !== 'ready' || next.state !== 'ready') return null;
+    if (!atlas.texture || !next.texture)
+      throw new Error(
+        "BlendedVolumeStyle: its voxels must be PNG atlases (a Zarr store frame is drawn only as a VolumeData's own voxels)",
+      );
     const layout = resolveLayout(style.atlas, atlas);
     if (typeof layout === 'string') throw new Error(`${url}: ${layout}`);
     return { atlas, next, layout, blend: next === atlas ? 0 : blend };

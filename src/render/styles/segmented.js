@@ -29,6 +29,8 @@ export const segmentedStyle = {
     const atlas = textures.atlas(url);
     if (atlas.state === 'error') throw new Error(`SegmentedVolumeData: ${atlas.error}`);
     if (atlas.state !== 'ready') return null;
+    if (!atlas.texture)
+      throw new Error('SegmentedVolumeData: its segmentIdentifiers must be a PNG atlas');
     const layout = resolveLayout(style.atlas, atlas);
     if (typeof layout === 'string') throw new Error(`${url}: ${layout}`);
     return { atlas, layout };

@@ -1,0 +1,79 @@
+// A dataset whose frames are in its Zarr store alone opens in the viewer with no choice made: the
+// coarsest level first, refined to the grid, and then the same picture as the PNG atlases of the
+// same data (the hybrid building test's geometry included: the block is missing in both); the
+// probe reads the store's codes; the footer says the level of detail.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { PNG } from 'pngjs';
+import { browserSkip, launchBrowser } from '../helpers/browser.js';
+import { startVite } from '../helpers/viteServer.js';
+import { openViewer } from '../helpers/viewerPage.js';
+import { REPOSITORY } from '../helpers/sharedData.js';
+import { storeDatasets } from '../helpers/storeDataset.js';
+
+// under public/datasets (git-ignored), so that the dev server serves it from the page's origin
+const folder = path.join(REPOSITORY, `public/datasets/.store-${process.pid}`);
+
+/** The view, the legend put aside, once the volume has drawn the latest change. */
+async function view(page) {
+  await page.evaluate(async () => {
+    document.getElementById('legend-box').style.visibility = 'hidden';
+    const volume = window.canyonViewer.volume;
+    const drawn = volume._canyonDrawn;
+    volume._nameSpace.doc.needRender = true;
+    for (let n = 0; n < 100 && volume._canyonDrawn === drawn; n++)
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+  });
+  return PNG.sync.read(await (await page.$('#scene canvas')).screenshot({ type: 'png' }));
+}
+
+test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, async () => {
+  fs.rmSync(folder, { recursive: true, force: true });
+  process.on('exit', () => fs.rmSync(folder, { recursive: true, force: true }));
+  storeDatasets(folder);
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  const address = (name) =>
+    `${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/&hide=wind`;
+  try {
+    const png = await openViewer(browser, address('png'));
+    const expected = await view(png.page);
+    await png.page.close();
+
+    const { page, errors } = await openViewer(browser, address('store'));
+    await page.waitForFunction(() => window.canyonViewer.volume._canyonDetail?.level === 0, {
+      timeout: 60000,
+    });
+    const facts = await page.evaluate(() => ({
+      node: document.querySelector('#volume > imagetexture3d') !== null,
+      detail: (window.canyonViewer.detail.update(), document.getElementById('detail').textContent),
+    }));
+    assert.deepEqual(facts, { node: true, detail: 'full detail' });
+    const actual = await view(page);
+    let differing = 0;
+    for (let n = 0; n < actual.data.length; n += 4)
+      if ([0, 1, 2].some((c) => Math.abs(actual.data[n + c] - expected.data[n + c]) > 2))
+        differing++;
+    assert.ok(
+      differing <= actual.data.length / 4 / 1000,
+      `${differing} pixels differ from the PNG atlases' picture`,
+    );
+    // the probe reads the store: looking at the middle of the view it finds a value in kelvin
+    const probed = await page.evaluate(async () => {
+      const canvas = document.querySelector('#scene canvas');
+      const result = await window.canyonViewer.probe.probeAt(canvas.width / 2, canvas.height / 2);
+      return result && { kind: result.kind, value: result.value };
+    });
+    assert.ok(
+      probed && (probed.kind === 'building' || Number.isFinite(probed.value)),
+      JSON.stringify(probed),
+    );
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});

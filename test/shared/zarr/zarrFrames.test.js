@@ -1,0 +1,80 @@
+// A store frame, as the renderer and the tools take it: the dataset's frames named in the store,
+// its levels of detail from the store's OME-Zarr multiscales (the converter's output, served over
+// HTTP), level 0 equal to the PNG atlas's codes, and the GPU side loading the coarsest level first,
+// then each finer one, as far as the budget allows.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { PNG } from 'pngjs';
+import { temporaryFolder } from '../../helpers/temporary.js';
+import { storeDatasets } from '../../helpers/storeDataset.js';
+import { serve } from '../../../tools/lib/chromium.js';
+import { variableFrames } from '../../../src/shared/dataset/frames.js';
+import { zarrFrameVolume, zarrLevels } from '../../../src/shared/zarr/zarrFrames.js';
+import { unpackAtlas } from '../../../src/shared/atlasLayout.js';
+import { loadZarrFrame } from '../../../src/render/zarrTextures.js';
+
+const folder = temporaryFolder();
+const { png, store } = storeDatasets(folder);
+const dataset = JSON.parse(fs.readFileSync(path.join(store, 'dataset.json'), 'utf8'));
+
+test('a store-only variable names its frames in the store', () => {
+  assert.deepEqual(variableFrames(dataset, 'temperature'), [
+    'store.zarr#temperature/0',
+    'store.zarr#temperature/1',
+  ]);
+});
+
+test('the levels halve the grid, and level 0 holds the PNG frame codes', async () => {
+  const server = await serve({ '/': folder });
+  try {
+    const base = `${server.origin}/store/`;
+    const levels = await zarrLevels(`${base}store.zarr`, 'temperature');
+    assert.deepEqual(
+      levels.map((level) => level.dimensions),
+      [
+        [130, 40, 12],
+        [65, 20, 6],
+        [33, 10, 3],
+      ],
+    );
+    const { codes } = await zarrFrameVolume(`${base}store.zarr#temperature/1`, 0);
+    const withPng = JSON.parse(fs.readFileSync(path.join(png, 'dataset.json'), 'utf8'));
+    const image = PNG.sync.read(
+      fs.readFileSync(path.join(png, withPng.variables.temperature.frames[1])),
+    );
+    assert.deepEqual(codes, unpackAtlas(image.data, withPng.atlas, 4, 1));
+  } finally {
+    await server.close();
+  }
+});
+
+test('on the GPU: the coarsest level first, then finer ones within the budget', async () => {
+  const server = await serve({ '/': folder });
+  try {
+    const shown = [];
+    const textures = {
+      gl: { getParameter: () => 2048, getError: () => 0, deleteTexture() {}, OUT_OF_MEMORY: 1285 },
+      volumeTextures: (voxels, codes, dimensions) => ({ dimensions }),
+      onChange: (entry) =>
+        shown.push([entry.level, entry.volume.dimensions, entry.layout.numberOfSlices]),
+    };
+    const url = `${server.origin}/store/store.zarr#temperature/0`;
+    await loadZarrFrame(textures, { url });
+    assert.deepEqual(shown, [
+      [2, [33, 10, 3], 3],
+      [1, [65, 20, 6], 6],
+      [0, [130, 40, 12], 12],
+    ]);
+    // a budget a quarter of which holds level 1 but not level 0 (3 bytes a voxel)
+    shown.length = 0;
+    await loadZarrFrame(textures, { url }, 4 * 3 * 65 * 20 * 6);
+    assert.deepEqual(
+      shown.map(([level]) => level),
+      [2, 1],
+    );
+  } finally {
+    await server.close();
+  }
+});
