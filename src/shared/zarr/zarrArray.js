@@ -1,9 +1,10 @@
-// Reads Zarr v3 arrays over HTTP (or any fetch), as Canyon's converter writes them and as
-// zarr-python and xarray do: regular chunk grids, the default chunk key encoding, the bytes codec
-// (either byte order) with gzip (inflated by the platform's DecompressionStream) or no
-// compression; uint8, int/uint 16 and 32, float32 and float64 values. A chunk that is not there
-// is the fill value, as the specification says. Shared by the renderer (frames on the GPU) and
-// the viewer's tools (a frame's codes).
+// Reads Zarr arrays over HTTP (or any fetch), as Canyon's converter writes them and as
+// zarr-python and xarray do: v3 (zarr.json) and v2 (.zarray, .zattrs), regular chunk grids, C
+// order, either byte order; compressed with gzip or zlib (inflated by the platform's
+// DecompressionStream), zstd or blosc (numcodecs' WebAssembly, loaded only for a store that needs
+// it: xarray's defaults), or not at all; integer and float values. A chunk that is not there is
+// the fill value, as the specification says. Shared by the renderer (frames on the GPU) and the
+// viewer's tools (a frame's codes).
 
 const TYPES = {
   uint8: Uint8Array,
@@ -14,6 +15,21 @@ const TYPES = {
   int32: Int32Array,
   float32: Float32Array,
   float64: Float64Array,
+  int64: BigInt64Array,
+  uint64: BigUint64Array,
+};
+// v2's dtypes ("<f4", "|u1", ">i2") as v3's data types
+const V2_TYPES = {
+  u1: 'uint8',
+  i1: 'int8',
+  u2: 'uint16',
+  i2: 'int16',
+  u4: 'uint32',
+  i4: 'int32',
+  f4: 'float32',
+  f8: 'float64',
+  i8: 'int64',
+  u8: 'uint64',
 };
 
 /** The bytes at a URL, or null where there are none (404: a chunk never written). */
@@ -24,9 +40,29 @@ async function fetchBytes(url) {
   return new Uint8Array(await response.arrayBuffer());
 }
 
-async function gunzip(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+async function inflate(bytes, format) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream(format));
   return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+// the WebAssembly decoders, each loaded once, when a store first needs it
+const WASM = {
+  zstd: () => import('numcodecs/zstd'),
+  blosc: () => import('numcodecs/blosc'),
+};
+const loaded = new Map();
+
+/** Decompresses chunk bytes with one codec ({ name, configuration }). */
+async function decompress(bytes, codec) {
+  if (codec.name === 'gzip') return inflate(bytes, 'gzip');
+  if (codec.name === 'zlib') return inflate(bytes, 'deflate');
+  if (!loaded.has(codec.name))
+    loaded.set(
+      codec.name,
+      WASM[codec.name]().then((m) => m.default),
+    );
+  const Codec = await loaded.get(codec.name);
+  return new Uint8Array(await Codec.fromConfig(codec.configuration ?? {}).decode(bytes));
 }
 
 /**
@@ -35,15 +71,56 @@ async function gunzip(bytes) {
  */
 export async function openZarrArray(url, { read = fetchBytes } = {}) {
   const folder = url.replace(/\/+$/, '');
-  const bytes = await read(`${folder}/zarr.json`);
-  if (!bytes) throw new Error(`${folder}: no zarr.json (not a Zarr v3 array)`);
-  let metadata;
-  try {
-    metadata = JSON.parse(new TextDecoder().decode(bytes));
-  } catch {
-    throw new Error(`${folder}/zarr.json is not JSON`);
-  }
-  return new ZarrArray(folder, metadata, read);
+  const json = async (name) => {
+    const bytes = await read(`${folder}/${name}`);
+    if (!bytes) return null;
+    try {
+      return JSON.parse(new TextDecoder().decode(bytes));
+    } catch {
+      throw new Error(`${folder}/${name} is not JSON`);
+    }
+  };
+  const metadata = await json('zarr.json');
+  if (metadata) return new ZarrArray(folder, metadata, read);
+  const v2 = await json('.zarray');
+  if (!v2) throw new Error(`${folder}: no zarr.json or .zarray (not a Zarr array)`);
+  return new ZarrArray(
+    folder,
+    fromV2(v2, (await json('.zattrs')) ?? {}, `${folder}/.zarray`),
+    read,
+  );
+}
+
+/** A v2 array's .zarray and .zattrs as the v3 metadata this reader takes. */
+export function fromV2(zarray, zattrs, where) {
+  const match = /^([<>|])([uif]\d)$/.exec(zarray.dtype ?? '');
+  if (!match || !V2_TYPES[match[2]])
+    throw new Error(`${where}: dtype "${zarray.dtype}" is not read`);
+  if (zarray.order && zarray.order !== 'C')
+    throw new Error(`${where}: order "${zarray.order}" is not read (C only)`);
+  if (zarray.filters?.length)
+    throw new Error(
+      `${where}: filters (${zarray.filters.map((f) => f.id).join(', ')}) are not read`,
+    );
+  const compressor = zarray.compressor;
+  return {
+    zarr_format: 3,
+    node_type: 'array',
+    shape: zarray.shape,
+    data_type: V2_TYPES[match[2]],
+    chunk_grid: { name: 'regular', configuration: { chunk_shape: zarray.chunks } },
+    chunk_key_encoding: {
+      name: 'v2',
+      configuration: { separator: zarray.dimension_separator ?? '.' },
+    },
+    fill_value: zarray.fill_value,
+    codecs: [
+      { name: 'bytes', configuration: { endian: match[1] === '>' ? 'big' : 'little' } },
+      ...(compressor ? [{ name: compressor.id, configuration: compressor }] : []),
+    ],
+    attributes: zattrs,
+    dimension_names: zattrs._ARRAY_DIMENSIONS ?? null,
+  };
 }
 
 export class ZarrArray {
@@ -61,7 +138,7 @@ export class ZarrArray {
     this.read = read;
     this.shape = metadata.shape;
     this.chunks = metadata.chunk_grid.configuration.chunk_shape;
-    this.fill = Number(metadata.fill_value ?? 0) || 0;
+    this.fill = fillValue(metadata.fill_value, this.Type);
     this.dimensions = metadata.dimension_names ?? null;
     this.attributes = metadata.attributes ?? {};
     this.separator = metadata.chunk_key_encoding?.configuration?.separator ?? '/';
@@ -75,7 +152,7 @@ export class ZarrArray {
     let bytes = await this.read(`${this.folder}/${key}`);
     const count = this.chunks.reduce((a, b) => a * b, 1);
     if (!bytes) return new this.Type(count).fill(this.fill);
-    if (this.codecs.gzip) bytes = await gunzip(bytes);
+    for (const codec of this.codecs.compressors) bytes = await decompress(bytes, codec);
     const size = this.Type.BYTES_PER_ELEMENT;
     if (bytes.length !== count * size)
       throw new Error(
@@ -126,15 +203,36 @@ export class ZarrArray {
 
 /** The codecs this reader applies, or an error naming the one it cannot. */
 function checkedCodecs(codecs, where) {
-  const names = codecs.map((codec) => codec.name);
-  const known = ['bytes', 'gzip'];
-  const unknown = names.find((name) => !known.includes(name));
+  const compressors = ['gzip', 'zlib', 'zstd', 'blosc'];
+  const unknown = codecs.find(
+    (codec) => codec.name !== 'bytes' && !compressors.includes(codec.name),
+  );
   if (unknown)
     throw new Error(
-      `${where}: codec "${unknown}" is not read (Canyon reads bytes and gzip); write the store with gzip`,
+      `${where}: codec "${unknown.name}" is not read (Canyon reads bytes, gzip, zlib, zstd and blosc)`,
     );
   const bytes = codecs.find((codec) => codec.name === 'bytes');
-  return { gzip: names.includes('gzip'), bigEndian: bytes?.configuration?.endian === 'big' };
+  return {
+    // bytes to bytes, applied in reverse when reading
+    compressors: codecs.filter((codec) => compressors.includes(codec.name)).reverse(),
+    bigEndian: bytes?.configuration?.endian === 'big',
+  };
+}
+
+/** The fill value as a number of the array's type ("NaN" and the infinities as JSON spells them). */
+function fillValue(value, Type) {
+  const number =
+    value === 'NaN'
+      ? NaN
+      : value === 'Infinity'
+        ? Infinity
+        : value === '-Infinity'
+          ? -Infinity
+          : Number(value ?? 0);
+  if (Type === BigInt64Array || Type === BigUint64Array)
+    return BigInt(Number.isFinite(number) ? number : 0);
+  if (Type === Float32Array || Type === Float64Array) return number;
+  return Number.isFinite(number) ? number : 0;
 }
 
 function swapBytes(bytes, size) {

@@ -85,9 +85,15 @@ test('big-endian floats without compression', async () => {
 test('what cannot be read is named', async () => {
   const meta = {
     ...array([1, 1, 1, 1], [1, 1, 1, 1]),
-    codecs: [{ name: 'bytes' }, { name: 'blosc' }],
+    codecs: [{ name: 'sharding_indexed' }],
   };
   const files = new Map([['s/a/zarr.json', Buffer.from(JSON.stringify(meta))]]);
-  await assert.rejects(openZarrArray('s/a', { read: store(files) }), /codec "blosc" is not read/);
-  await assert.rejects(openZarrArray('s/b', { read: store(files) }), /s\/b: no zarr.json/);
+  await assert.rejects(
+    openZarrArray('s/a', { read: store(files) }),
+    /codec "sharding_indexed" is not read/,
+  );
+  await assert.rejects(
+    openZarrArray('s/b', { read: store(files) }),
+    /s\/b: no zarr.json or .zarray/,
+  );
 });
