@@ -7,7 +7,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import test from 'node:test';
 import { PNG } from 'pngjs';
-import { browserSkip, launchBrowser } from '../helpers/browser.js';
+import { browserSkip, launchBrowser, serve } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import assert from 'node:assert/strict';
 import {
@@ -20,7 +20,7 @@ import {
   near,
 } from '../helpers/analyticPage.js';
 import { codesOfNrrd, readNrrd } from '../../src/shared/nrrd.js';
-import { REPOSITORY } from '../helpers/sharedData.js';
+import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 
 // x3dom 1.8.3's ray: 85 samples, each √2/85 of texture space; the analytic ray crosses 1 of it
 const X3DOM_SAMPLES = 85 / Math.SQRT2;
@@ -331,6 +331,46 @@ test('x3dom compatibility', { skip: browserSkip }, async (t) => {
       // the atlas's TextureProperties (NEAREST) stay with it: the ball's voxels show as blocks
       assert.equal(differing, 0, `${differing} pixels differ from x3dom's own render`);
     });
+
+    const teapot = sharedData('atlas/lebarba_teapot.raw.png');
+    await t.test(
+      "x3dom's opacity-map page shape: factors 6 and 1.2, a canvas function, a red teapot",
+      { skip: teapot.skip },
+      async () => {
+        const data = await serve({ '/': path.dirname(teapot.file) });
+        const page = await browser.newPage();
+        const errors = [];
+        page.on('pageerror', (error) => errors.push(error.message));
+        await page.setViewport({ width: 400, height: 400 });
+        const atlasUrl = `${data.origin}/${path.basename(teapot.file)}`;
+        await page
+          .goto(
+            `${vite.origin}/test/browser/pages/x3domOpacity.html?atlas=${encodeURIComponent(atlasUrl)}`,
+          )
+          .then(() => page.waitForFunction('window.drawn === true', { timeout: 90000 }))
+          .finally(() => data.close());
+        const clip = { x: 0, y: 0, width: 400, height: 400 };
+        const png = PNG.sync.read(await page.screenshot({ clip }));
+        fs.writeFileSync(path.join(ANALYTIC_OUTPUT, 'x3dom-opacity.png'), PNG.sync.write(png));
+        await page.close();
+        assert.deepEqual(errors, []);
+        let red = 0;
+        let grey = 0;
+        let brightest = 0;
+        for (let n = 0; n < png.data.length; n += 4) {
+          const [r, g, b] = png.data.subarray(n, n + 3);
+          if (r > 20 && r > 2 * Math.max(g, b)) red++;
+          else if (Math.min(r, g, b) > 20) grey++;
+          brightest = Math.max(brightest, r);
+        }
+        // the canvas's red: the teapot shows, and no grey slab as the ramp would draw
+        assert.ok(red > 500, `${red} red pixels`);
+        assert.equal(grey, 0, `${grey} grey pixels`);
+        // translucent, as x3dom's 6/85 a sample makes it (Canyon's meaning of 6, six times each
+        // voxel's opacity, saturates the shell)
+        assert.ok(brightest < 150, `the brightest red is ${brightest}`);
+      },
+    );
   } finally {
     await browser.close();
     await vite.close();
