@@ -7,12 +7,11 @@ import zlib from 'node:zlib';
 /**
  * The brick `b` of a run ({ codes, width }, `brick`³ voxels × channels): its codes and, per
  * channel, [min, max] of the valid codes ([0, 0] when there is none); codes is null when the
- * brick holds only missing voxels.
+ * brick holds only missing voxels. `codes` (channels × brick³) receives them, and is reused.
  */
-export function cutBrick(run, b, brick, channels) {
+export function cutBrick(run, b, brick, channels, codes = new Uint8Array(channels * brick ** 3)) {
   const volume = brick * brick * brick;
   const runVolume = brick * brick * run.width;
-  const codes = new Uint8Array(volume * channels);
   const ranges = [];
   let any = false;
   for (let c = 0; c < channels; c++) {

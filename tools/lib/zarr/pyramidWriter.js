@@ -3,7 +3,9 @@
 // runs along x, level 0's read from the spilled float32 frame (one read per row of a run), and
 // each coarser level's run is reduced from the finer runs it covers as soon as they are done
 // (levelReduction.js), then written and dropped. So a worker holds about two runs per level
-// whatever the grid: a few tens of MB for a vector's three components.
+// whatever the grid: a few tens of MB for a vector's three components. At most one run per level
+// is alive at a time, so each level's buffer is reused from run to run: the task leaves little
+// garbage behind for V8 to free late.
 import fs from 'node:fs';
 import { encodeScalarField, encodeVectorField } from '../../../src/shared/valueEncoding.js';
 import { storeLevelDimensions } from '../../../src/shared/dataset/contract.js';
@@ -39,6 +41,7 @@ export function writeFramePyramid(task) {
     levels,
     fds,
     written: { bricks: 0, bytes: 0, below: 0, above: 0 },
+    buffers: { fields: [], mixed: null, levels: [], brick: null },
     // per level: channels × bricks z × y × x × [min, max]
     ranges: levels.map(
       ({ bricks }) => new Uint8Array(channels * bricks[0] * bricks[1] * bricks[2] * 2),
@@ -63,6 +66,13 @@ export function writeFramePyramid(task) {
     state.written.bytes += bytes.length;
   });
   return state.written;
+}
+
+/** The reused codes of `level`'s run, `length` of them (its first run is the longest). */
+function levelBuffer(state, level, length) {
+  const { brick, channels, buffers } = state;
+  buffers.levels[level] ??= new Uint8Array(channels * brick * brick * runBricks(level) * brick);
+  return buffers.levels[level].subarray(0, length);
 }
 
 function runBricks(level) {
@@ -94,8 +104,10 @@ function readRun(state, [bx, by, bz], count) {
   const voxels = brick * brick * width;
   const x0 = bx * brick;
   const columns = Math.min(width, nx - x0);
-  const fields = fds.map((fd) => {
-    const field = new Float32Array(voxels).fill(NaN);
+  const full = brick * brick * RUN_BRICKS * brick;
+  const fields = fds.map((fd, c) => {
+    state.buffers.fields[c] ??= new Float32Array(full);
+    const field = state.buffers.fields[c].subarray(0, voxels).fill(NaN);
     const bytes = new Uint8Array(field.buffer);
     for (let k = 0; k < brick && bz * brick + k < nz; k++)
       for (let j = 0; j < brick && by * brick + j < ny; j++) {
@@ -104,17 +116,18 @@ function readRun(state, [bx, by, bz], count) {
       }
     return field;
   });
+  const codes = levelBuffer(state, 0, channels * voxels);
+  state.buffers.mixed ??= channels === 3 ? new Uint8Array(3 * full) : null;
   const encoded =
     channels === 1
-      ? encodeScalarField(fields[0], state.range)
-      : encodeVectorField(fields, state.range);
+      ? encodeScalarField(fields[0], state.range, codes)
+      : encodeVectorField(fields, state.range, state.buffers.mixed.subarray(0, 3 * voxels));
   // (the padding past the grid is NaN: missing, not counted as clamped)
   state.written.below += encoded.below;
   state.written.above += encoded.above;
-  if (channels === 1) return { codes: encoded.codes, width };
+  if (channels === 1) return { codes, width };
   // the vector's codes come interleaved (R, G, B per voxel): a run keeps each channel whole
   const mixed = encoded.codes;
-  const codes = new Uint8Array(voxels * 3);
   for (let n = 0; n < voxels; n++) {
     codes[n] = mixed[3 * n];
     codes[voxels + n] = mixed[3 * n + 1];
@@ -127,7 +140,7 @@ function readRun(state, [bx, by, bz], count) {
 function reduceChildren(state, level, [bx, by, bz], count) {
   const { brick, channels, levels } = state;
   const width = count * brick;
-  const run = { codes: new Uint8Array(channels * brick * brick * width), width };
+  const run = { codes: levelBuffer(state, level, channels * brick * brick * width).fill(0), width };
   const finer = levels[level - 1];
   const [fbx, fby, fbz] = finer.bricks;
   const step = runBricks(level - 1);
@@ -156,7 +169,8 @@ function writeRun(state, level, [bx, by, bz], count, run) {
   const [nbx, nby, nbz] = levels[level].bricks;
   const ranges = state.ranges[level];
   for (let b = 0; b < count; b++) {
-    const { codes, ranges: brickRanges } = cutBrick(run, b, brick, channels);
+    state.buffers.brick ??= new Uint8Array(channels * brick ** 3);
+    const { codes, ranges: brickRanges } = cutBrick(run, b, brick, channels, state.buffers.brick);
     brickRanges.forEach(([min, max], c) => {
       const at = 2 * (((c * nbz + bz) * nby + by) * nbx + bx + b);
       ranges[at] = min;
