@@ -3,6 +3,7 @@
 // is validated against the contract before anything of it is used, so a damaged or hostile file
 // ends in one message naming the key.
 import { DATASET_FILE, validateDataset } from '../shared/dataset/contract.js';
+import { storeAsDataset } from '../shared/zarr/storeDataset.js';
 
 /**
  * The sites a page trusts besides its own, from
@@ -20,9 +21,11 @@ export function allowedOrigins(document) {
  * @param {string[]} [options.allowed] other origins the page trusts
  * @param {(origin: string) => Promise<boolean>} [options.confirm] asks the user whether to open a
  *   dataset of another site; without it such a dataset is refused
- * @returns {Promise<object>} the validated dataset
+ * @param {object} [options.ranges] { NAME: [low, high] }: the ranges of a Zarr store's variables
+ * @returns {Promise<object>} the validated dataset, or a Zarr store (a folder ending in .zarr)
+ *   described as one
  */
-export async function loadDataset(base, { pageOrigin, allowed = [], confirm } = {}) {
+export async function loadDataset(base, { pageOrigin, allowed = [], confirm, ranges = {} } = {}) {
   if (base.protocol !== 'http:' && base.protocol !== 'https:' && base.origin !== pageOrigin)
     throw new Error(`Cannot open ${base.href}: a dataset address is an http(s) folder`);
   if (base.origin !== pageOrigin && !allowed.includes(base.origin)) {
@@ -33,6 +36,9 @@ export async function loadDataset(base, { pageOrigin, allowed = [], confirm } = 
           'Open it only if you trust that site.',
       );
   }
+  // a Zarr store written by others (xarray): opened as it is, no dataset.json
+  if (/\.zarr\/$/.test(base.pathname))
+    return storeAsDataset(base.href.replace(/\/$/, ''), { ranges });
   const url = new URL(DATASET_FILE, base);
   let response;
   try {

@@ -29,6 +29,8 @@ export const DEFAULT_STATE = Object.freeze({
   // how the volume is drawn (a key of VIEW_STYLES), and the isosurface's value in units
   style: 'opacity',
   iso: null,
+  // the ranges of a Zarr store's variables, { NAME: [low, high] } (range=NAME:LO:HI, repeated)
+  ranges: {},
 });
 
 const SEEDINGS = ['plane', 'grid', 'random'];
@@ -70,6 +72,8 @@ export function stateToQuery(state) {
     query.set('window', state.window.map((v) => round(v, 2)).join(','));
   if (state.style && state.style !== DEFAULT_STATE.style) query.set('style', state.style);
   if (state.style === 'iso' && Number.isFinite(state.iso)) query.set('iso', String(state.iso));
+  for (const [name, [low, high]] of Object.entries(state.ranges ?? {}))
+    query.append('range', `${name}:${low}:${high}`);
   if (state.second) query.set('with', state.second);
   if (state.second && state.secondPoints) query.set('tf2', encodePoints(state.secondPoints));
   if (state.second && state.secondWindow?.join() !== DEFAULT_STATE.window.join())
@@ -102,7 +106,7 @@ export function stateToQuery(state) {
  */
 export function queryToState(search) {
   const query = new URLSearchParams(search);
-  const state = { ...DEFAULT_STATE, hidden: [] };
+  const state = { ...DEFAULT_STATE, hidden: [], ranges: {} };
   const problems = [];
   const number = (name, check) => {
     if (!query.has(name)) return undefined;
@@ -119,6 +123,15 @@ export function queryToState(search) {
   state.opacity = number('opacity', (v) => v >= 0 && v <= 10) ?? state.opacity;
   state.light = number('light', (v) => v >= 0 && v <= 10) ?? state.light;
   if (query.get('with')) state.second = query.get('with');
+  state.ranges = {};
+  for (const text of query.getAll('range')) {
+    const [name, low, high] = text.split(':');
+    if (name && Number(low) < Number(high)) state.ranges[name] = [Number(low), Number(high)];
+    else
+      problems.push(
+        `range=${text} is not NAME:LOW:HIGH with LOW < HIGH; the first frame's is used`,
+      );
+  }
   if (query.has('style')) {
     if (query.get('style') in VIEW_STYLES) state.style = query.get('style');
     else

@@ -72,6 +72,7 @@ async function main() {
     pageOrigin: location.origin,
     allowed: allowedOrigins(document),
     confirm: (origin) => confirmInBanner(byId('banner'), origin),
+    ranges: state.ranges,
   });
   const { scalars, variable } = chooseVariable(dataset, state.variable, base);
   const chosen = chooseSecond(scalars, variable, state.second);
@@ -285,6 +286,7 @@ async function main() {
   const count = frameUrls.length;
   status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
   window.canyonViewer = {
+    dataset,
     editor,
     editorB,
     time,

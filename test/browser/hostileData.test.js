@@ -117,9 +117,7 @@ test(
           const policy = await page.evaluate(
             () => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content,
           );
-          // scripts of the page's site only: no 'unsafe-inline' nor 'unsafe-eval' (WebAssembly
-          // may be compiled, for the Zarr decoders)
-          assert.match(policy ?? '', /script-src 'self'( 'wasm-unsafe-eval')?(;|$)/, address);
+          assert.match(policy ?? '', /script-src 'self'(;|$)/, address);
         }
         await page.close();
       });

@@ -1,10 +1,13 @@
 // Reads Zarr arrays over HTTP (or any fetch), as Canyon's converter writes them and as
 // zarr-python and xarray do: v3 (zarr.json) and v2 (.zarray, .zattrs), regular chunk grids, C
 // order, either byte order; compressed with gzip or zlib (inflated by the platform's
-// DecompressionStream), zstd or blosc (numcodecs' WebAssembly, loaded only for a store that needs
-// it: xarray's defaults), or not at all; integer and float values. A chunk that is not there is
+// DecompressionStream), zstd (fzstd) or blosc (blosc.js; xarray's defaults), or not at all; integer
+// and float values. A chunk that is not there is
 // the fill value, as the specification says. Shared by the renderer (frames on the GPU) and the
 // viewer's tools (a frame's codes).
+
+import { decompress as zstd } from 'fzstd';
+import { bloscDecompress } from './blosc.js';
 
 const TYPES = {
   uint8: Uint8Array,
@@ -45,24 +48,12 @@ async function inflate(bytes, format) {
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
 
-// the WebAssembly decoders, each loaded once, when a store first needs it
-const WASM = {
-  zstd: () => import('numcodecs/zstd'),
-  blosc: () => import('numcodecs/blosc'),
-};
-const loaded = new Map();
-
 /** Decompresses chunk bytes with one codec ({ name, configuration }). */
 async function decompress(bytes, codec) {
   if (codec.name === 'gzip') return inflate(bytes, 'gzip');
   if (codec.name === 'zlib') return inflate(bytes, 'deflate');
-  if (!loaded.has(codec.name))
-    loaded.set(
-      codec.name,
-      WASM[codec.name]().then((m) => m.default),
-    );
-  const Codec = await loaded.get(codec.name);
-  return new Uint8Array(await Codec.fromConfig(codec.configuration ?? {}).decode(bytes));
+  if (codec.name === 'zstd') return zstd(bytes);
+  return bloscDecompress(bytes);
 }
 
 /**
@@ -162,6 +153,18 @@ export class ZarrArray {
     const values = new this.Type(aligned.buffer, aligned.byteOffset, count);
     if (this.codecs.bigEndian && size > 1) swapBytes(new Uint8Array(values.buffer), size);
     return values;
+  }
+
+  /** Every value of a small array (a coordinate), C order. */
+  async all() {
+    const out = new this.Type(this.shape.reduce((a, b) => a * b, 1));
+    if (this.shape.length !== 1)
+      throw new Error(`${this.folder}: all() reads one-dimensional arrays`);
+    const [n] = this.shape;
+    const [c] = this.chunks;
+    for (let b = 0; b * c < n; b++)
+      out.set((await this.chunk([b])).subarray(0, Math.min(c, n - b * c)), b * c);
+    return out;
   }
 
   /**

@@ -4,9 +4,17 @@
 // store's OME-Zarr multiscales for that variable, finest first (level 0 the grid, each next
 // half). Opened arrays are kept per store, so each zarr.json is read once.
 import { openZarrArray } from './zarrArray.js';
+import { encodeValue } from '../valueEncoding.js';
 
 const FRAME = /^(.*\.zarr)\/?#([A-Za-z_][\w-]*)\/(\d+)$/;
 const stores = new Map();
+// the ranges over which a foreign store's values become codes (src/shared/zarr/storeDataset.js)
+const ranges = new Map();
+
+/** The range over which the values of a store's variable (not codes already) become codes. */
+export function setStoreRange(store, variable, range) {
+  ranges.set(`${store}#${variable}`, range);
+}
 
 /** Whether a URL names a frame of a Zarr store. */
 export function isZarrFrame(url) {
@@ -33,9 +41,10 @@ export function zarrLevels(store, variable) {
     const levels = kept.root.then(async (root) => {
       const scales = root.attributes?.ome?.multiscales ?? root.attributes?.multiscales ?? [];
       const scale = scales.find((entry) => entry.name === variable) ?? null;
-      if (!scale) throw new Error(`${store}: its multiscales name no variable "${variable}"`);
+      // a store without levels (written by others): the variable's array alone
+      const paths = scale ? scale.datasets.map(({ path }) => path) : [variable];
       return Promise.all(
-        scale.datasets.map(async ({ path }) => {
+        paths.map(async (path) => {
           const array = await openZarrArray(`${store}/${path}`);
           const [nz, ny, nx] = array.shape.slice(-3);
           return { path, array, dimensions: [nx, ny, nz] };
@@ -53,15 +62,34 @@ export async function zarrFrameVolume(url, level = 0) {
   const { store, variable, time } = parseZarrFrame(url);
   const levels = await zarrLevels(store, variable);
   const chosen = levels[Math.min(level, levels.length - 1)];
-  if (chosen.array.shape.length !== 4)
+  const { array } = chosen;
+  const dimensions = array.shape.length;
+  if (dimensions !== 3 && dimensions !== 4)
     throw new Error(
-      `${store}/${chosen.path}: a scalar's frames are (t, z, y, x), not ${chosen.array.shape.length}-dimensional`,
+      `${store}/${chosen.path}: a scalar's frames are (t, z, y, x) or (z, y, x), not ${dimensions}-dimensional`,
     );
-  return { codes: await chosen.array.volume([time]), dimensions: chosen.dimensions };
+  const values = await array.volume(dimensions === 4 ? [time] : []);
+  if (values instanceof Uint8Array) return { codes: values, dimensions: chosen.dimensions };
+  // values, not codes: coded over the range the dataset gave; NaN and a CF missing value are
+  // missing (not Zarr's fill value, which is 0 for many arrays whose zeros are data)
+  const range = ranges.get(`${store}#${variable}`);
+  if (!range) throw new Error(`${store}/${chosen.path}: its values need a range to be drawn`);
+  const missing = [array.attributes.missing_value, array.attributes._FillValue]
+    .map(Number)
+    .filter(Number.isFinite);
+  const codes = new Uint8Array(values.length);
+  for (let n = 0; n < values.length; n++) {
+    const value = Number(values[n]);
+    codes[n] = missing.includes(value) ? 0 : encodeValue(value, range);
+  }
+  return { codes, dimensions: chosen.dimensions };
 }
 
 async function readRoot(store) {
-  const response = await fetch(`${store}/zarr.json`);
+  let response = await fetch(`${store}/zarr.json`);
+  // a v2 store: its group's attributes
+  if (response.status === 404) response = await fetch(`${store}/.zattrs`);
+  if (response.status === 404) return { attributes: {} };
   if (!response.ok) throw new Error(`cannot read the store ${store} (HTTP ${response.status})`);
   try {
     return await response.json();

@@ -17,7 +17,10 @@ import sys, numpy as np, xarray as xr
 t, z, y, x = np.meshgrid(np.arange(2), np.arange(3), np.arange(4), np.arange(5), indexing="ij")
 theta = (t + z / 10 + y / 100 + x / 1000).astype("float32")
 theta[1, 2, 3, 4] = np.nan
-ds = xr.Dataset({"theta": (("time", "z", "y", "x"), theta)})
+# a large chunk: Blosc's several blocks, each split into one stream per byte of the type
+k, j, i = np.meshgrid(np.arange(32), np.arange(64), np.arange(96), indexing="ij")
+big = np.sin(i / 7.0 + j / 11.0) * 10 + k
+ds = xr.Dataset({"theta": (("time", "z", "y", "x"), theta), "big": (("k", "j", "i"), big.astype("float32"))})
 ds.to_zarr(sys.argv[1] + "/v3.zarr", mode="w", zarr_format=3)
 ds.to_zarr(sys.argv[1] + "/v2.zarr", mode="w", zarr_format=2)
 `;
@@ -38,5 +41,16 @@ test('xarray stores with its default codecs', { skip }, async (t) => {
             if (z === 2 && y === 3 && x === 4) assert.ok(Number.isNaN(value));
             else assert.ok(Math.abs(value - (1 + z / 10 + y / 100 + x / 1000)) < 1e-6);
           }
+      const big = await (
+        await openZarrArray(path.join(folder, `${version}.zarr`, 'big'), { read })
+      ).volume();
+      let worst = 0;
+      for (let k = 0; k < 32; k++)
+        for (let j = 0; j < 64; j++)
+          for (let i = 0; i < 96; i++) {
+            const expected = Math.fround(Math.sin(i / 7 + j / 11) * 10 + k);
+            worst = Math.max(worst, Math.abs(big[(k * 64 + j) * 96 + i] - expected));
+          }
+      assert.ok(worst < 1e-5, `the large chunk: off by ${worst}`);
     });
 });
