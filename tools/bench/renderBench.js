@@ -37,6 +37,10 @@ export async function measureCanyon(options) {
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage();
+    // what the page said, to name why it never got ready (an edit that broke a module, say)
+    const said = [];
+    page.on('pageerror', (error) => said.push(error.message));
+    page.on('console', (message) => message.type() === 'error' && said.push(message.text()));
     await page.setViewport({ width, height });
     const query = new URLSearchParams({
       dataset: `${data.origin}/`,
@@ -52,7 +56,11 @@ export async function measureCanyon(options) {
     await page.goto(
       `http://127.0.0.1:${vite.httpServer.address().port}/tools/bench/render.html?${query}`,
     );
-    await page.waitForFunction('window.ready === true', { timeout: 180000 });
+    await page.waitForFunction('window.ready === true', { timeout: 180000 }).catch(() => {
+      throw new Error(
+        `the Canyon bench page drew nothing in 180 s (${style}, ${dataset}); it said: ${said.join('; ') || 'nothing'}`,
+      );
+    });
     const result = await page.evaluate((n) => window.runBench(n), Number(frames));
     if (screenshot) await page.screenshot({ path: screenshot });
     return {
