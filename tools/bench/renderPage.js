@@ -53,7 +53,8 @@ const ready = () => {
   if (!style || !volume) return requestAnimationFrame(ready);
   if (preset) {
     style.setTransferFunction(tableFromPoints(preset.points, [low, high]));
-    document.getElementById('style').setAttribute('opacityFactor', String(opacity));
+    // the viewer's global opacity (Canyon's per-voxel factor; the markup attribute means x3dom's)
+    style.setOpacityFactor(opacity);
   } else style.setTransferFunction(benchTransferFunction(low, high, opacity));
   const poll = () =>
     (volume._canyonDrawn ?? 0) > 1 ? (window.ready = true) : requestAnimationFrame(poll);
