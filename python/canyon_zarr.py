@@ -51,7 +51,7 @@ def to_canyon(
     crs=None,
     name=None,
 ):
-    """Writes `ds` as the Canyon dataset folder `path` (replaced if it is one already).
+    """Writes `ds` as the Canyon dataset folder `path` (new or empty: nothing is replaced).
 
     variables: the scalars (default: every data variable not in `wind`); wind: the names of the
     u, v (and w) components of the vector "wind", whose speed becomes "wind_speed" unless
@@ -84,13 +84,24 @@ def to_canyon(
     grid = _grid(ds, axes, (nx, ny, nz), spacing, origin, crs)
     times = list(times) if times is not None else _times(ds, axes, frames)
     dataset = _dataset_json(path, name, grid, times, encodings)
-    if os.path.isdir(path):
-        shutil.rmtree(path)
-    os.makedirs(path)
-    _write_store(os.path.join(path, STORE_FOLDER), dataset, encodings)
-    with open(os.path.join(path, "dataset.json"), "w", encoding="utf-8") as file:
-        json.dump(dataset, file, indent=2)
-        file.write("\n")
+    if os.path.exists(path) and (not os.path.isdir(path) or os.listdir(path)):
+        raise ValueError(f"to_canyon: {path} exists and is not an empty folder; give a new one")
+    # written beside the target and renamed into place when complete, as the converter does
+    parent, base = os.path.split(os.path.abspath(path))
+    partial = os.path.join(parent, f".{base}.partial-{os.getpid()}")
+    shutil.rmtree(partial, ignore_errors=True)
+    os.makedirs(partial)
+    try:
+        _write_store(os.path.join(partial, STORE_FOLDER), dataset, encodings)
+        with open(os.path.join(partial, "dataset.json"), "w", encoding="utf-8") as file:
+            json.dump(dataset, file, indent=2)
+            file.write("\n")
+        if os.path.isdir(path):
+            os.rmdir(path)
+        os.rename(partial, path)
+    except BaseException:
+        shutil.rmtree(partial, ignore_errors=True)
+        raise
     return dataset
 
 
