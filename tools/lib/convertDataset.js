@@ -159,6 +159,10 @@ async function buildingsOnGrid(grid, options, output, hooks) {
 }
 
 async function addBuildings(dataset, options, output, hooks) {
+  if (options.buildings === 'mask' && dataset.grid?.dimensions && !dataset.atlas)
+    throw new InputError(
+      `--buildings mask: the blocks are made from the volume's PNG frames, and this grid (${dataset.grid.dimensions.join('×')}) is too large for them; give the buildings from a file`,
+    );
   fs.writeFileSync(output.path(DATASET_FILE), datasetJsonText(dataset));
   const result = await buildingsOnGrid(dataset.grid, options, output, hooks);
   if (!dataset.grid) dataset.grid = result.grid;
