@@ -9,7 +9,8 @@
 // MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
 // missing voxels the opaque scene hides, filled beside the air so nothing bleeds); LEVELS
 // (unevenly spaced slices: a table turns the height in the box into the slice coordinate);
-// JITTER (each ray's first step a partial one of a length varying over the pixels).
+// JITTER (each ray's first step a partial one of a length varying over the pixels); SKIP_EMPTY
+// (a block of voxels whose codes the transfer function shows none of is stepped over whole).
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -29,6 +30,9 @@ uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
 uniform sampler2D u_levelMap;
 uniform float u_levelMapSize;
+uniform sampler3D u_blocks;
+uniform vec3 u_blockCount;
+uniform vec2 u_visible;
 
 out vec4 fragColor;
 
@@ -124,6 +128,23 @@ float jitter(vec2 pixel) {
   return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
 }
 
+#ifdef SKIP_EMPTY
+// The whole steps from a position to leave its block, negative when the transfer function shows
+// some of the block's codes (u_blocks: [min, max] per block, with a voxel's apron): then the
+// block is sampled and not looked up again until the ray leaves it.
+float blockSteps(vec3 position, vec3 stepTC) {
+  vec3 block = min(floor(position * u_blockCount), u_blockCount - 1.0);
+  // the ray's distance, in steps, to the block's far faces
+  vec3 far = (block + step(0.0, stepTC)) / u_blockCount;
+  vec3 along = (far - position) / stepTC;
+  float leave = min(min(stepTC.x != 0.0 ? along.x : 1e9, stepTC.y != 0.0 ? along.y : 1e9),
+                    stepTC.z != 0.0 ? along.z : 1e9);
+  leave = max(1.0, ceil(leave));
+  vec2 range = texelFetch(u_blocks, ivec3(block), 0).rg;
+  return range.y >= u_visible.x && range.x <= u_visible.y ? -leave : leave;
+}
+#endif
+
 void main() {
   vec2 screen = gl_FragCoord.xy / u_viewportSize;
   vec2 ndc = screen * 2.0 - 1.0;
@@ -167,8 +188,24 @@ void main() {
   float steps = floor(path + 1e-3);
   float rest = max(path - steps, 0.0);
   vec3 position = start + 0.5 * stepTC;
+#ifdef SKIP_EMPTY
+  float nextCheck = 0.0;
+#endif
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || styleDone(state)) break;
+#ifdef SKIP_EMPTY
+    if (float(n) >= nextCheck) {
+      float blockAhead = blockSteps(position, stepTC);
+      nextCheck = float(n) + abs(blockAhead);
+      if (blockAhead > 0.0) {
+        // an empty block: jump to where the ray leaves it (the loop's own step adds one)
+        float jump = min(blockAhead, steps - float(n));
+        n += int(jump) - 1;
+        position += jump * stepTC;
+        continue;
+      }
+    }
+#endif
     styleSample(state, Sample(sampleFrame(position, voxels), position, rayDirection));
     position += stepTC;
   }

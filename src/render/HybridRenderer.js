@@ -14,6 +14,8 @@ import { resolveLayout } from './atlasLayout.js';
 import { sceneLights } from './sceneLights.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
+// the texture unit of the empty-space blocks (the styles' units are 2 and 7 to 14)
+const BLOCK_UNIT = 15;
 
 /** Hooks every x3dom canvas created from now on (call before x3dom initialises). */
 export function installHybridRenderer(x3dom) {
@@ -100,6 +102,10 @@ export class HybridRenderer {
     // atlas path (for comparisons and tests)
     this.useTexture3D = !(
       typeof location !== 'undefined' && /[?&]canyon-atlas-2d\b/.test(location.search)
+    );
+    // ?canyon-no-skip samples every step, empty blocks too (for comparisons and tests)
+    this.skipEmpty = !(
+      typeof location !== 'undefined' && /[?&]canyon-no-skip\b/.test(location.search)
     );
     this.redirect = false;
     this.frames = 0;
@@ -463,6 +469,19 @@ export class HybridRenderer {
     const mask = !(texture3D && unmasked);
     const kind = mask ? 'mask' : 'occluded';
     const levels = this.levels(description, layout);
+    // empty blocks are stepped over when one opacity map classifies (a second volume or a
+    // shading style would see what it hides) on even slices through 3D textures
+    const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
+    const skipping =
+      this.skipEmpty &&
+      only &&
+      texture3D &&
+      !levels &&
+      volumes.blocks &&
+      nextVolumes === volumes &&
+      prepared[0].visible
+        ? { blocks: volumes.blocks, count: volumes.blockCount, visible: prepared[0].visible }
+        : null;
     const { program, uniforms } = this.program(
       'volumeFragment',
       {
@@ -472,6 +491,7 @@ export class HybridRenderer {
         MASK_MISSING: mask,
         LEVELS: Boolean(levels),
         JITTER: description.jitter !== false,
+        SKIP_EMPTY: Boolean(skipping),
         ...styles.defines,
       },
       'boxVertex',
@@ -496,7 +516,7 @@ export class HybridRenderer {
       this.bindTexture(1, next.texture, uniforms.u_atlasNext);
     }
     // the styles' textures on the units the ray caster leaves free
-    const units = [2, 7, 8, 9, 10, 11, 12, 13, 14, 15];
+    const units = [2, 7, 8, 9, 10, 11, 12, 13, 14];
     bindStyles(styles, prepared, {
       gl,
       uniforms,
@@ -509,6 +529,13 @@ export class HybridRenderer {
         gl.uniform1i(location, unit);
       },
     });
+    if (skipping) {
+      gl.activeTexture(gl.TEXTURE0 + BLOCK_UNIT);
+      gl.bindTexture(gl.TEXTURE_3D, skipping.blocks);
+      gl.uniform1i(uniforms.u_blocks, BLOCK_UNIT);
+      gl.uniform3fv(uniforms.u_blockCount, skipping.count);
+      gl.uniform2fv(uniforms.u_visible, skipping.visible);
+    }
     if (uniforms.u_lightCount) {
       const { count, vectors, colours, spots } = lights();
       gl.uniform1i(uniforms.u_lightCount, count);

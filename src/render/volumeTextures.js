@@ -12,6 +12,7 @@ import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
 import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
 import { imagePixels } from './imagePixels.js';
 import { fillMissing } from '../shared/missingFill.js';
+import { blockRanges } from '../shared/blockRanges.js';
 import { levelMap } from '../shared/levels.js';
 import {
   classifiedTable,
@@ -236,9 +237,29 @@ export class VolumeTextures {
         gl.texParameteri(gl.TEXTURE_3D, wrap, gl.CLAMP_TO_EDGE);
       return texture;
     };
+    const filled = fillMissing(codes, [width, height, depth]);
+    // the codes each block of 8³ can show (the filled ones: the mask's valid codes and more)
+    const blocks = blockRanges(filled, [width, height, depth]);
+    const blockTexture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_3D, blockTexture);
+    this.unpackPlain(1);
+    gl.texImage3D(
+      gl.TEXTURE_3D,
+      0,
+      gl.RG8,
+      ...blocks.count,
+      0,
+      gl.RG,
+      gl.UNSIGNED_BYTE,
+      blocks.ranges,
+    );
+    for (const filter of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
+      gl.texParameteri(gl.TEXTURE_3D, filter, gl.NEAREST);
     return {
       mask: texture3D(gl.RG8, gl.RG, voxels),
-      occluded: texture3D(gl.R8, gl.RED, fillMissing(codes, [width, height, depth])),
+      occluded: texture3D(gl.R8, gl.RED, filled),
+      blocks: blockTexture,
+      blockCount: blocks.count,
       // no missing voxel at all: the code texture is exact without any mask
       complete: !codes.includes(0),
     };
@@ -256,10 +277,12 @@ export class VolumeTextures {
   release(entry) {
     entry.released = true;
     if (entry.texture) this.gl.deleteTexture(entry.texture);
-    if (entry.volume) {
-      this.gl.deleteTexture(entry.volume.mask);
-      this.gl.deleteTexture(entry.volume.occluded);
-    }
+    if (entry.volume) this.deleteVolume(entry.volume);
+  }
+
+  deleteVolume(volume) {
+    for (const texture of [volume.mask, volume.occluded, volume.blocks])
+      this.gl.deleteTexture(texture);
   }
 
   /** The table of a volume's uneven levels (src/shared/levels.js) as a float texture, kept. */
@@ -357,7 +380,7 @@ export class VolumeTextures {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    const classified = { key, texture, entries, factor };
+    const classified = { key, texture, entries, factor, values };
     entry.classified.set(style.id, classified);
     return classified;
   }

@@ -44,10 +44,7 @@ function show(textures, entry, codes, [nx, ny, nz], level, finest) {
   const gl = textures.gl;
   if (gl.getError() === gl.OUT_OF_MEMORY)
     throw new Error(`the GPU has no memory left for ${entry.url} at level ${level}`);
-  if (entry.volume) {
-    gl.deleteTexture(entry.volume.mask);
-    gl.deleteTexture(entry.volume.occluded);
-  }
+  if (entry.volume) textures.deleteVolume(entry.volume);
   Object.assign(entry, {
     volume,
     texture: null,

@@ -122,3 +122,26 @@ export function codeToTableEntry(low, high, entries, factor = 1) {
     max: (entries - 0.5) * factor,
   };
 }
+
+/**
+ * The codes (normalised, 0..1) a classified, resampled table shows at all: [low, high], or null
+ * when it shows none. Conservative: one table entry and a code of margin either way, and the
+ * clamped ends run to 0 or 1. The ray caster skips blocks of voxels whose codes lie outside it.
+ * @param {Float32Array} values the resampled table (RGBA per entry, alpha the opacity of a step)
+ * @param {object} toEntry codeToTableEntry() of the window, entries and factor
+ */
+export function visibleCodeRange(values, toEntry) {
+  let first = Infinity;
+  let last = -Infinity;
+  for (let e = 0; e < values.length / 4; e++)
+    if (values[4 * e + 3] > 0) {
+      first = Math.min(first, e);
+      last = Math.max(last, e);
+    }
+  if (first > last) return null;
+  const code = (entry) => (entry - toEntry.offset) / toEntry.scale;
+  const margin = 1 / 255;
+  const low = first <= Math.floor(toEntry.min) + 1 ? 0 : code(first - 1) - margin;
+  const high = last >= Math.floor(toEntry.max) - 1 ? 1 : code(last + 2) + margin;
+  return [Math.max(0, low), Math.min(1, high)];
+}

@@ -343,3 +343,40 @@ test('ray-start jitter', { skip: browserSkip }, async (t) => {
     await vite.close();
   }
 });
+
+test('empty-space skipping changes no pixel', { skip: browserSkip }, async () => {
+  const vite = await startVite();
+  const browser = await launchBrowser();
+  try {
+    // a ball of code 200 in air of code 50, which the table leaves clear: whole blocks of 8³
+    // voxels are stepped over
+    const ball = atlasOf('ball', [32, 32, 32], [8, 4], (i, j, k) =>
+      Math.hypot(i - 15.5, j - 15.5, k - 15.5) < 9 ? 200 : 50,
+    );
+    const table = Array.from({ length: 256 }, (_, code) =>
+      code < 100 ? [0, 0, 0, 0] : [255, 128, 0, ALPHA_BYTE],
+    ).flat();
+    const render = (noSkip) =>
+      centrePixel(browser, vite.origin, {
+        atlas: ball,
+        slices: '32',
+        across: '8',
+        down: '4',
+        table: JSON.stringify(table),
+        ...(noSkip ? { 'canyon-no-skip': '1' } : {}),
+      });
+    const [skipped, every] = [await render(false), await render(true)];
+    for (const [x, y] of [
+      [32, 32],
+      [26, 30],
+      [38, 35],
+      [20, 32],
+      [44, 44],
+    ])
+      assert.deepEqual(skipped.pixel(x, y), every.pixel(x, y), `pixel ${x}, ${y}`);
+    assert.ok(skipped.centre[0] > 100, `the ball shows: ${skipped.centre}`);
+  } finally {
+    await browser.close();
+    await vite.close();
+  }
+});

@@ -79,3 +79,17 @@ test('benchTransferFunction matches the peer harness: transparent 0, ramp over t
   assert.deepEqual([...table.slice(4 * 200, 4 * 201)], [255, 0, 0, 13], 'above: red, 0.05');
   assert.equal(table[4 * 165 + 1], 255, 'green in the middle');
 });
+
+test('the visible codes of a table: its opaque entries, the clamped ends to 0 and 1', async () => {
+  const { visibleCodeRange, codeToTableEntry } =
+    await import('../../src/shared/transferFunctions.js');
+  // 256 entries, window 0..255: entry e is code e; codes 100..150 visible
+  const values = new Float32Array(256 * 4);
+  for (let e = 100; e <= 150; e++) values[4 * e + 3] = 0.1;
+  const [low, high] = visibleCodeRange(values, codeToTableEntry(0, 255, 256));
+  assert.ok(low <= 100 / 255 && low > 95 / 255, `low ${low * 255}`);
+  assert.ok(high >= 150 / 255 && high < 155 / 255, `high ${high * 255}`);
+  values[4 * 255 + 3] = 0.1;
+  assert.equal(visibleCodeRange(values, codeToTableEntry(0, 255, 256))[1], 1);
+  assert.equal(visibleCodeRange(new Float32Array(16), codeToTableEntry(0, 255, 4)), null);
+});

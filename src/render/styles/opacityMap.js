@@ -3,7 +3,11 @@
 // length, bound with the window that maps codes onto it. Its GLSL is shaders/styles/opacityMap.glsl.
 // With x3dom's factors in the markup the table holds x3dom's samples, and the shader corrects
 // them to each ray's step: x3domSteps is x3dom's steps per unit of texture space (0: Canyon's).
-import { X3DOM_STEP_LENGTH, codeToTableEntry } from '../../shared/transferFunctions.js';
+import {
+  X3DOM_STEP_LENGTH,
+  codeToTableEntry,
+  visibleCodeRange,
+} from '../../shared/transferFunctions.js';
 
 export const opacityMapStyle = {
   kind: 'opacityMap',
@@ -26,7 +30,15 @@ export const opacityMapStyle = {
   prepare({ textures, sampleDistance }, style) {
     const transferFunction = textures.transferFunction(style);
     if (transferFunction.state !== 'ready') return null;
-    return { table: textures.classified(transferFunction, style, sampleDistance) };
+    const table = textures.classified(transferFunction, style, sampleDistance);
+    // the codes it shows at all, for the ray caster's empty-space skipping (kept per window)
+    const key = style.window.join();
+    if (table.visibleKey !== key) {
+      const toEntry = codeToTableEntry(...style.window, table.entries, table.factor);
+      table.visible = visibleCodeRange(table.values, toEntry);
+      table.visibleKey = key;
+    }
+    return { table, visible: table.visible };
   },
   bind(binder, { table }, style) {
     bindTable(binder, table, style.window);
