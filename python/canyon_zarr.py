@@ -340,6 +340,8 @@ def _write_store(store, dataset, encodings):
             if level + 1 < len(levels):
                 # read back what was written: each level is computed once, in blocks
                 codes = _coarser(da.from_zarr(array))
+    # every node's metadata in the root's zarr.json, as the converter writes it
+    zarr.consolidate_metadata(store)
 
 
 def _write_codes(group, e, variable, level, codes):

@@ -44,7 +44,8 @@ def read_xarray(store, dataset):
         import xarray as xr
     except ImportError as error:
         return {"skipped": f"xarray is not installed ({error})"}
-    level = xr.open_zarr(store, group="0", consolidated=False)
+    # through the consolidated metadata in the root's zarr.json (xarray's default)
+    level = xr.open_zarr(store, group="0")
     rows = {}
     for name, variable in dataset["variables"].items():
         if variable["kind"] != "scalar":

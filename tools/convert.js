@@ -85,9 +85,10 @@ with the volume, or alone for the wind already in --out)
   --format png|zarr      png: one atlas PNG per variable per frame (what the viewer opens);
                          zarr: a Zarr v3 store (store.zarr) of the same codes, gzip bricks of
                          64³ with levels of detail, for zarr-python, xarray and HTTP range
-                         readers, and the PNGs too while the atlas fits in 16384² (the viewer
-                         reads no Zarr yet). Default: png, zarr above 512³ voxels per frame
-                         or when the atlas does not fit
+                         readers and the viewer's levels of detail, and the PNGs too while
+                         the atlas fits in 16384² (streamlines and a second variable read
+                         them). Default: png, zarr above 512³ voxels per frame or when the
+                         atlas does not fit
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
   --inspect FILE…        what Canyon reads in the files (format, dimensions, variables, axes,

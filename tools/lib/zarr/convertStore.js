@@ -15,8 +15,8 @@ export const FORMATS = ['png', 'zarr'];
 /**
  * What a conversion writes: { png: the atlas layout or null, zarr: whether it writes the store }.
  * --format png writes the atlas PNGs alone (refused for a grid whose atlas a GPU cannot hold);
- * --format zarr the store and, while the atlas fits (the viewer reads only PNG frames so far),
- * the PNGs too. The default is png, or zarr above ZARR_DEFAULT_VOXELS or when the atlas is too
+ * --format zarr the store and, while the atlas fits, the PNGs too (streamlines, a second
+ * variable and --buildings mask read them). The default is png, or zarr above ZARR_DEFAULT_VOXELS or when the atlas is too
  * large.
  */
 export function outputFormats(dimensions, format) {
@@ -32,8 +32,7 @@ export function outputFormats(dimensions, format) {
   const chosen = format ?? (layout && voxels <= ZARR_DEFAULT_VOXELS ? 'png' : 'zarr');
   if (chosen === 'png' && !layout)
     throw new InputError(
-      `--format png: ${tooLarge.message}; or give --format zarr, which bricks any grid (the viewer ` +
-        'does not read it yet)',
+      `--format png: ${tooLarge.message}; or give --format zarr, which bricks any grid`,
     );
   return { png: layout, zarr: chosen === 'zarr' };
 }

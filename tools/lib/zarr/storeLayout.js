@@ -70,19 +70,24 @@ export function storeKeys(dimensions, names) {
 export function writeStoreMetadata(folder, dataset) {
   const { store, grid, variables } = dataset;
   const root = path.join(folder, store.path);
-  writeZarrJson(root, groupMetadata(rootAttributes(dataset)));
+  // every node's metadata also goes into the root's zarr.json (zarr-python's consolidated
+  // metadata), so xarray opens a level without listing folders, which HTTP cannot
+  const nodes = {};
+  const put = (relative, metadata) => {
+    nodes[relative] = metadata;
+    writeZarrJson(path.join(root, relative), metadata);
+  };
   const levels = storeLevelDimensions(grid.dimensions, store.levels);
   levels.forEach((size, level) => {
-    const group = path.join(root, String(level));
-    writeZarrJson(group, groupMetadata({ 'canyon:level': level }));
-    writeCoordinates(group, dataset, level, size);
+    put(String(level), groupMetadata({ 'canyon:level': level }));
+    writeCoordinates(root, put, dataset, level, size);
     for (const [name, variable] of Object.entries(variables)) {
       const vector = variable.kind === 'vector';
       const frames = dataset.times.length;
       const [nx, ny, nz] = size;
       const bricks = [nz, ny, nx].map((n) => Math.ceil(n / BRICK));
-      writeZarrJson(
-        path.join(folder, variable.arrays[level]),
+      put(
+        variable.arrays[level].slice(store.path.length + 1),
         arrayMetadata({
           shape: [frames, ...(vector ? [3] : []), nz, ny, nx],
           chunks: [1, ...(vector ? [3] : []), BRICK, BRICK, BRICK],
@@ -92,8 +97,8 @@ export function writeStoreMetadata(folder, dataset) {
         }),
       );
       const shape = [frames, ...(vector ? [3] : []), ...bricks, 2];
-      writeZarrJson(
-        path.join(folder, variable.minmax[level]),
+      put(
+        variable.minmax[level].slice(store.path.length + 1),
         arrayMetadata({
           shape,
           chunks: [1, ...shape.slice(1)],
@@ -106,6 +111,15 @@ export function writeStoreMetadata(folder, dataset) {
         }),
       );
     }
+  });
+  writeRoot(root, dataset, nodes);
+}
+
+/** The root group last, with every other node's metadata inline. */
+function writeRoot(root, dataset, nodes) {
+  writeZarrJson(root, {
+    ...groupMetadata(rootAttributes(dataset)),
+    consolidated_metadata: { kind: 'inline', must_understand: false, metadata: nodes },
   });
 }
 
@@ -196,7 +210,7 @@ function rootAttributes({ store, grid, times, startTime, variables }) {
 }
 
 /** The level's coordinate arrays, one uncompressed float64 chunk each. */
-function writeCoordinates(group, { grid, times, startTime }, level, [nx, ny, nz]) {
+function writeCoordinates(root, put, { grid, times, startTime }, level, [nx, ny, nz]) {
   const f = 2 ** level;
   const centres = (n, origin, step) =>
     Array.from({ length: n }, (_, i) => origin + (i + 0.5) * f * step);
@@ -208,9 +222,9 @@ function writeCoordinates(group, { grid, times, startTime }, level, [nx, ny, nz]
   };
   for (const name of STORE_COORDINATES) {
     const { values, ...attributes } = axes[name];
-    const folder = path.join(group, name);
-    writeZarrJson(
-      folder,
+    const relative = `${level}/${name}`;
+    put(
+      relative,
       arrayMetadata({
         shape: [values.length],
         chunks: [Math.max(1, values.length)],
@@ -223,7 +237,7 @@ function writeCoordinates(group, { grid, times, startTime }, level, [nx, ny, nz]
         },
       }),
     );
-    writeChunk(folder, [0], Buffer.from(new Float64Array(values).buffer));
+    writeChunk(path.join(root, relative), [0], Buffer.from(new Float64Array(values).buffer));
   }
 }
 
