@@ -55,7 +55,8 @@ test('on the GPU: the coarsest level first, then finer ones within the budget', 
   try {
     const shown = [];
     const textures = {
-      gl: { getParameter: () => 2048, getError: () => 0, deleteTexture() {}, OUT_OF_MEMORY: 1285 },
+      gl: { getParameter: () => 2048, getError: () => 0, OUT_OF_MEMORY: 1285 },
+      deleteVolume() {},
       volumeTextures: (voxels, codes, dimensions) => ({ dimensions }),
       onChange: (entry) =>
         shown.push([entry.level, entry.volume.dimensions, entry.layout.numberOfSlices]),
