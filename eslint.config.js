@@ -11,6 +11,7 @@ export default [
       'test/output/',
       '.bench/',
       'scratch/',
+      'python/.venv/',
     ],
   },
   js.configs.recommended,
