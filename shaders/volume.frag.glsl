@@ -30,6 +30,8 @@ uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
 uniform sampler2D u_levelMap;
 uniform float u_levelMapSize;
+// the level map's slice coordinate in this texture's (1 but for a store's coarser level)
+uniform float u_levelScale;
 uniform sampler3D u_blocks;
 uniform vec3 u_blockCount;
 uniform vec2 u_visible;
@@ -57,7 +59,7 @@ float levelCoordinate(float height) {
   float below = floor(x);
   float a = texelFetch(u_levelMap, ivec2(int(below), 0), 0).r;
   float b = texelFetch(u_levelMap, ivec2(int(min(below + 1.0, u_levelMapSize - 1.0)), 0), 0).r;
-  return mix(a, b, x - below);
+  return mix(a, b, x - below) * u_levelScale;
 }
 #endif
 

@@ -403,19 +403,26 @@ export class HybridRenderer {
     return program;
   }
 
-  /** The level map of a volume with uneven levels, or null (a wrong count is reported). */
-  levels(description, layout) {
+  /**
+   * The level map of a volume with uneven levels and the scale of its slice coordinate, or null
+   * (a wrong count is reported). A coarser level of a Zarr store (2^L grid slices a slice) keeps
+   * the grid's map: its slice s spans the grid's slices 2^L s to 2^L (s + 1), so a slice
+   * coordinate t of the grid is t · n / (2^L n') of the level's, n and n' their slice counts.
+   */
+  levels(description, layout, atlas) {
     const { levels } = description;
     if (levels.length === 0) return null;
     const increasing = levels.every((h, k) => Number.isFinite(h) && h > (k ? levels[k - 1] : 0));
-    if (levels.length !== layout.numberOfSlices || !increasing) {
+    const slices = layout.numberOfSlices;
+    const reduced = atlas.voxelScale ?? 1;
+    if (Math.ceil(levels.length / reduced) !== slices || !increasing) {
       showError(
         this.x3dElem,
-        `a VolumeData's levels must be ${layout.numberOfSlices} increasing heights above the box's bottom (one per slice), not ${levels.length}; its slices are drawn evenly spaced`,
+        `a VolumeData's levels must be ${slices} increasing heights above the box's bottom (one per slice), not ${levels.length}; its slices are drawn evenly spaced`,
       );
       return null;
     }
-    return this.textures.levelMap(levels);
+    return { ...this.textures.levelMap(levels), scale: levels.length / (reduced * slices) };
   }
 
   drawVolume(description, { modelToClip, clipToModel, lights }, volume) {
@@ -468,7 +475,7 @@ export class HybridRenderer {
       description.missing === 'occluded' || (volumes?.complete && nextVolumes?.complete);
     const mask = !(texture3D && unmasked);
     const kind = mask ? 'mask' : 'occluded';
-    const levels = this.levels(description, layout);
+    const levels = this.levels(description, layout, atlas);
     // empty blocks are stepped over when one opacity map classifies (a second volume or a
     // shading style would see what it hides) on even slices through 3D textures
     const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
@@ -501,6 +508,7 @@ export class HybridRenderer {
     if (levels) {
       this.bindTexture(6, levels.texture, uniforms.u_levelMap);
       gl.uniform1f(uniforms.u_levelMapSize, levels.entries);
+      gl.uniform1f(uniforms.u_levelScale, levels.scale);
     }
     if (texture3D) {
       for (const [unit, texture, location] of [

@@ -77,3 +77,56 @@ test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, 
     await vite.close();
   }
 });
+
+test(
+  'uneven layers stay at their heights at every level of a store',
+  { skip: browserSkip, timeout: 300000 },
+  async () => {
+    const uneven = path.join(REPOSITORY, `public/datasets/.store-levels-${process.pid}`);
+    fs.rmSync(uneven, { recursive: true, force: true });
+    process.on('exit', () => fs.rmSync(uneven, { recursive: true, force: true }));
+    storeDatasets(uneven, 1);
+    // stretched layers: 1 m at the ground, growing upward (12 of them, centres above the bottom)
+    const levels = [];
+    for (let k = 0, face = 0, dz = 1; k < 12; k++, face += dz, dz *= 1.25)
+      levels.push(face + dz / 2);
+    for (const name of ['png', 'store']) {
+      const file = path.join(uneven, name, 'dataset.json');
+      const dataset = JSON.parse(fs.readFileSync(file, 'utf8'));
+      dataset.grid.levels = levels;
+      fs.writeFileSync(file, JSON.stringify(dataset));
+    }
+    const vite = await startVite();
+    const browser = await launchBrowser();
+    const address = (name) =>
+      `${vite.origin}/?dataset=datasets/${path.basename(uneven)}/${name}/&hide=wind`;
+    try {
+      const png = await openViewer(browser, address('png'));
+      const expected = await view(png.page);
+      await png.page.close();
+      const page = await browser.newPage();
+      const said = [];
+      page.on('console', (message) => message.type() === 'error' && said.push(message.text()));
+      await page.setViewport({ width: 1200, height: 800 });
+      await page.goto(address('store'));
+      await page.waitForFunction(() => window.canyonViewer?.volume?._canyonDetail?.level === 0, {
+        timeout: 120000,
+      });
+      const actual = await view(page);
+      let differing = 0;
+      for (let n = 0; n < actual.data.length; n += 4)
+        if ([0, 1, 2].some((c) => Math.abs(actual.data[n + c] - expected.data[n + c]) > 2))
+          differing++;
+      assert.ok(differing <= actual.data.length / 4 / 1000, `${differing} pixels differ`);
+      // the coarser levels drew on the grid's level map: nothing was refused on the way
+      assert.deepEqual(
+        said.filter((text) => /levels/.test(text)),
+        [],
+      );
+      await page.close();
+    } finally {
+      await browser.close();
+      await vite.close();
+    }
+  },
+);
