@@ -23,10 +23,12 @@ export async function storeAsDataset(store, { ranges = {} } = {}) {
   const dimensions = first.dimension_names ?? [];
   const [zName, yName, xName] = dimensions.slice(-3);
   const [nz, ny, nx] = first.shape.slice(-3);
-  const coordinate = async (name, size) =>
-    arrays[name]?.shape?.[0] === size && arrays[name].shape.length === 1
-      ? Array.from(await values(store, name)).map(Number)
-      : null;
+  const coordinate = async (name, size) => {
+    const meta = arrays[name];
+    if (meta?.shape?.length !== 1 || meta.shape[0] !== size) return null;
+    const scale = metresPer(meta.attributes?.units, `${store}/${name}`);
+    return Array.from(await values(store, name)).map((v) => Number(v) * scale);
+  };
   const axes = await Promise.all(
     [
       [xName, nx],
@@ -40,6 +42,8 @@ export async function storeAsDataset(store, { ranges = {} } = {}) {
   const variables = {};
   for (const [name, meta] of data) {
     if (meta.shape.slice(-3).join() !== first.shape.slice(-3).join()) continue;
+    // a name is part of each frame's URL and of the address: letters, digits, _ and - only
+    if (!/^[A-Za-z_][\w-]*$/.test(name)) continue;
     const range = ranges[name] ?? (await firstFrameRange(store, name, meta));
     setStoreRange(store, name, range);
     variables[name] = {
@@ -51,6 +55,10 @@ export async function storeAsDataset(store, { ranges = {} } = {}) {
       missing: 0,
     };
   }
+  if (Object.keys(variables).length === 0)
+    throw new Error(
+      `${store}: no variable to draw with a name of letters, digits, _ and - (found ${data.map(([name]) => name).join(', ')})`,
+    );
   return {
     format: 'canyon-dataset',
     version: 1,
@@ -61,6 +69,32 @@ export async function storeAsDataset(store, { ranges = {} } = {}) {
     // the store is the dataset's folder itself: its frames are #NAME/T there
     store: { path: '', format: 'foreign-zarr', levels: 1 },
   };
+}
+
+// lengths in metres per unit, as CF writes them
+const METRES = {
+  m: 1,
+  metre: 1,
+  meter: 1,
+  metres: 1,
+  meters: 1,
+  km: 1000,
+  kilometre: 1000,
+  kilometer: 1000,
+};
+
+/**
+ * Metres per unit of a coordinate: 1 without units; refused for angles (a latitude-longitude
+ * grid) and anything else that is no length (pressure or sigma levels), which Canyon cannot place.
+ */
+function metresPer(units, where) {
+  if (units === undefined || units === null || units === '') return 1;
+  const scale = METRES[String(units).trim().toLowerCase()];
+  if (scale === undefined)
+    throw new Error(
+      `${where} is in "${units}", not metres: Canyon draws grids in metres (project a latitude-longitude grid, or give heights rather than pressure or model levels)`,
+    );
+  return scale;
 }
 
 /** Each array's metadata by path (v3 metadata, v2's made v3-like), from the consolidated metadata. */

@@ -54,3 +54,40 @@ test('xarray stores with its default codecs', { skip }, async (t) => {
       assert.ok(worst < 1e-5, `the large chunk: off by ${worst}`);
     });
 });
+
+// a grid in kilometres with uneven heights, and one on latitude and longitude
+const GRIDS = `
+import sys, numpy as np, xarray as xr
+t = np.zeros((3, 4, 5), "float32") + 300
+km = xr.Dataset({"theta": (("z", "y", "x"), t)}, coords={
+  "x": ("x", 0.5 + np.arange(5), {"units": "km"}), "y": ("y", 1.0 + 2 * np.arange(4), {"units": "km"}),
+  "z": ("z", [1.0, 3.0, 7.0], {"units": "m"})})
+km.to_zarr(sys.argv[1] + "/km.zarr", mode="w")
+deg = xr.Dataset({"theta": (("z", "lat", "lon"), t)}, coords={
+  "lon": ("lon", np.arange(5) * 0.1, {"units": "degrees_east"}), "lat": ("lat", np.arange(4) * 0.1, {"units": "degrees_north"})})
+deg.to_zarr(sys.argv[1] + "/deg.zarr", mode="w")
+`;
+
+test('a store as a dataset: its grid in metres, or refused in degrees', { skip }, async () => {
+  const { storeAsDataset } = await import('../../../src/shared/zarr/storeDataset.js');
+  const { serve } = await import('../../../tools/lib/chromium.js');
+  const folder = temporaryFolder();
+  const result = runPython(['-W', 'ignore', '-c', GRIDS, folder]);
+  assert.equal(result.status, 0, result.stderr);
+  const server = await serve({ '/': folder });
+  try {
+    const dataset = await storeAsDataset(`${server.origin}/km.zarr`);
+    assert.deepEqual(dataset.grid.dimensions, [5, 4, 3]);
+    assert.deepEqual(dataset.grid.spacing.slice(0, 2), [1000, 2000]);
+    assert.deepEqual(dataset.grid.origin.slice(0, 2), [0, 0]);
+    // centres 1, 3, 7 m: the bottom face 1 m under the first, each centre above it
+    assert.deepEqual(dataset.grid.levels, [1, 3, 7]);
+    assert.equal(dataset.grid.origin[2], 0);
+    await assert.rejects(
+      storeAsDataset(`${server.origin}/deg.zarr`),
+      /lon is in "degrees_east", not metres/,
+    );
+  } finally {
+    await server.close();
+  }
+});
