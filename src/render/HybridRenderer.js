@@ -391,9 +391,21 @@ export class HybridRenderer {
     return array;
   }
 
-  /** The style program of a volume; what it cannot draw is said over the scene. */
+  /**
+   * The style program of a volume, built once per style tree (not every frame: the key leaves
+   * out the tables' bytes); what it cannot draw is
+   * said over the scene when it is built. A table set from script is keyed by its revision.
+   */
   styleProgram(description) {
+    const key = JSON.stringify(description.style, (name, value) =>
+      ArrayBuffer.isView(value) ? undefined : value,
+    );
+    this.stylePrograms ??= new Map();
+    const kept = this.stylePrograms.get(key);
+    if (kept) return kept;
     const program = styleProgram(description.style, CHUNKS);
+    if (this.stylePrograms.size >= 32) this.stylePrograms.clear();
+    this.stylePrograms.set(key, program);
     for (const problem of program.problems) showError(this.x3dElem, problem);
     for (const name of description.unknown ?? [])
       showError(
