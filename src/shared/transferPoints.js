@@ -31,16 +31,7 @@ const THERMAL = [
  * opacity rising (quadratically) from clear to strong, so that warm air stands out; code 255 as the last point.
  */
 export function defaultPoints() {
-  const points = [[0, 0, 0, 0]];
-  for (let i = 0; i < MOVABLE_POINTS; i++) {
-    const x = (i / (MOVABLE_POINTS - 1)) * (THERMAL.length - 1);
-    const n = Math.min(THERMAL.length - 2, Math.floor(x));
-    const f = x - n;
-    const colour = THERMAL[n].map((v, c) => Math.round(v + f * (THERMAL[n + 1][c] - v)));
-    points.push([...colour, Math.round(8 + 247 * (i / (MOVABLE_POINTS - 1)) ** 1.5)]);
-  }
-  points.push([...points[MOVABLE_POINTS]]);
-  return points;
+  return palettePoints(THERMAL, (f) => Math.round(8 + 247 * f ** 1.5));
 }
 
 // pale yellow through orange to deep magenta, for a variable drawn over another
@@ -58,13 +49,21 @@ const PLUME = [
  * default does not use.
  */
 export function overlayPoints() {
+  return palettePoints(PLUME, (f) => (f < 0.5 ? 0 : Math.round(255 * ((f - 0.5) / 0.5) ** 1.5)));
+}
+
+/**
+ * 18 points: missing transparent, the sixteen movable ones through a palette (linear between its
+ * colours) with opacity(f) over f = 0..1 across them, and code 255 as the last movable one.
+ */
+function palettePoints(palette, opacity) {
   const points = [[0, 0, 0, 0]];
   for (let i = 0; i < MOVABLE_POINTS; i++) {
     const f = i / (MOVABLE_POINTS - 1);
-    const x = f * (PLUME.length - 1);
-    const n = Math.min(PLUME.length - 2, Math.floor(x));
-    const colour = PLUME[n].map((v, c) => Math.round(v + (x - n) * (PLUME[n + 1][c] - v)));
-    points.push([...colour, f < 0.5 ? 0 : Math.round(255 * ((f - 0.5) / 0.5) ** 1.5)]);
+    const x = f * (palette.length - 1);
+    const n = Math.min(palette.length - 2, Math.floor(x));
+    const colour = palette[n].map((v, c) => Math.round(v + (x - n) * (palette[n + 1][c] - v)));
+    points.push([...colour, opacity(f)]);
   }
   points.push([...points[MOVABLE_POINTS]]);
   return points;
