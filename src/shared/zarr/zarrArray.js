@@ -9,6 +9,9 @@
 import { decompress as zstd } from 'fzstd';
 import { bloscDecompress } from './blosc.js';
 
+// the most voxels a page reads as one volume (a gigabyte of codes)
+const MAX_VOLUME = 2 ** 30;
+
 const TYPES = {
   uint8: Uint8Array,
   int8: Int8Array,
@@ -177,6 +180,10 @@ export class ZarrArray {
       throw new Error(`${this.folder}: not a volume after ${leading.length} indices`);
     const [nz, ny, nx] = inner;
     const [cz, cy, cx] = this.chunks.slice(leading.length);
+    if (nz * ny * nx > MAX_VOLUME)
+      throw new Error(
+        `${this.folder}: a volume of ${nx} × ${ny} × ${nz} is too large to read whole in a page; convert it (npm run convert -- --format zarr) for its levels of detail`,
+      );
     const out = new this.Type(nz * ny * nx);
     const at = leading.map((index, n) => Math.floor(index / this.chunks[n]));
     const within = leading.map((index, n) => index % this.chunks[n]);
