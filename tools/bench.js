@@ -1,8 +1,11 @@
 #!/usr/bin/env node
 // npm run bench [-- PART] [--json]: runs the benchmarks and prints their numbers, a table by
 // default, one JSON line per part with --json. Parts: convert, convert-netcdf, buildings, render,
-// streamlines (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1
-// --frames --rounds, and --style opacity|shaded|mip|iso|all with --iso CODE).
+// streamlines, scale (render takes --dataset DIR --size WxH --sd --window LO:HI --opacity --buildings 0|1
+// --frames --rounds, and --style opacity|shaded|mip|iso|all with --iso CODE). scale is not run by
+// default (it writes gigabytes and takes long): `npm run bench -- scale` generates the procedural
+// 250×250×25, 1000×1000×200 and 2048×2048×512 datasets, --sizes 250,1000 picks some of them
+// and --frames N (default 12) sets their frame count to shorten a run.
 import { parseArgs } from 'node:util';
 import os from 'node:os';
 import { convertBench } from './bench/convertBench.js';
@@ -10,6 +13,7 @@ import { convertNetcdfBench } from './bench/convertNetcdfBench.js';
 import { buildingsBench } from './bench/buildingsBench.js';
 import { renderBench } from './bench/renderBench.js';
 import { streamlinesBench } from './bench/streamlinesBench.js';
+import { scaleBench } from './bench/scaleBench.js';
 
 const PARTS = {
   convert: convertBench,
@@ -17,7 +21,10 @@ const PARTS = {
   buildings: buildingsBench,
   render: renderBench,
   streamlines: streamlinesBench,
+  scale: scaleBench,
 };
+// parts run only when named
+const ON_REQUEST = ['scale'];
 
 const RENDER_OPTIONS = [
   'dataset',
@@ -35,13 +42,17 @@ const { values, positionals } = parseArgs({
   allowPositionals: true,
   options: {
     json: { type: 'boolean' },
+    sizes: { type: 'string' },
     ...Object.fromEntries(RENDER_OPTIONS.map((name) => [name, { type: 'string' }])),
   },
 });
 const renderOptions = Object.fromEntries(
   RENDER_OPTIONS.filter((name) => values[name] !== undefined).map((name) => [name, values[name]]),
 );
-const chosen = positionals.length > 0 ? positionals : Object.keys(PARTS);
+const chosen =
+  positionals.length > 0
+    ? positionals
+    : Object.keys(PARTS).filter((part) => !ON_REQUEST.includes(part));
 for (const part of chosen) {
   if (!PARTS[part]) {
     process.stderr.write(
@@ -53,7 +64,11 @@ for (const part of chosen) {
 const machine = `${os.cpus()[0]?.model ?? 'cpu'} × ${os.availableParallelism()}, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
 if (!values.json) process.stdout.write(`Canyon benchmarks on ${machine}\n\n`);
 for (const part of chosen) {
-  const result = await PARTS[part](part === 'render' ? renderOptions : {});
+  const options = {
+    render: renderOptions,
+    scale: { sizes: values.sizes, frames: values.frames },
+  };
+  const result = await PARTS[part](options[part] ?? {});
   if (values.json) process.stdout.write(`${JSON.stringify({ ...result, machine })}\n`);
   else {
     const rows = Object.entries(result)

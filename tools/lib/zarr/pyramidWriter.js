@@ -5,7 +5,9 @@
 // (levelReduction.js), then written and dropped. So a worker holds about two runs per level
 // whatever the grid: a few tens of MB for a vector's three components. At most one run per level
 // is alive at a time, so each level's buffer is reused from run to run: the task leaves little
-// garbage behind for V8 to free late.
+// garbage behind for V8 to free late. A caller with no raw frame (the scale benchmark's
+// procedural source, tools/bench/scaleField.js) passes `levelZero` instead of `rawFiles`: a
+// function that fills each level-0 run's values; everything from the codes on is the same.
 import fs from 'node:fs';
 import { encodeScalarField, encodeVectorField } from '../../../src/shared/valueEncoding.js';
 import { storeLevelDimensions } from '../../../src/shared/dataset/contract.js';
@@ -20,6 +22,12 @@ export const RUN_BRICKS = 8;
 /**
  * @param {object} task
  * @param {string[]} task.rawFiles the frame's float32 files, one per component
+ * @param {(field: Float32Array, component: number, first: number[], width: number) => void}
+ *   [task.levelZero] instead of rawFiles: fills one component of the level-0 run whose first
+ *   voxel is `first` ([x, y, z]): `field` is brick × brick × width values (z, y, x; x fastest),
+ *   NaN (missing) beforehand, and only its voxels inside the grid are filled
+ * @param {number} [task.components] with levelZero: the components it fills (default: a
+ *   scalar's 1, a vector's 3)
  * @param {'scalar' | 'vector'} task.kind @param {[number, number]} task.range
  * @param {number} task.t the frame @param {number[]} task.dimensions [nx, ny, nz]
  * @param {number} task.brick @param {string[]} task.arrays each level's array folder
@@ -34,7 +42,7 @@ export function writeFramePyramid(task) {
     size,
     bricks: size.map((n) => Math.ceil(n / brick)),
   }));
-  const fds = task.rawFiles.map((file) => fs.openSync(file, 'r'));
+  const fds = task.levelZero ? [] : task.rawFiles.map((file) => fs.openSync(file, 'r'));
   const state = {
     ...task,
     channels,
@@ -48,7 +56,7 @@ export function writeFramePyramid(task) {
     ),
   };
   try {
-    checkRawSizes(state);
+    if (!task.levelZero) checkRawSizes(state);
     const top = levels.length - 1;
     const [nbx, nby, nbz] = levels[top].bricks;
     const count = runBricks(top);
@@ -96,24 +104,18 @@ function buildRun(state, level, first, count) {
   return run;
 }
 
-/** Level 0: the codes of the run's voxels, read from the raw frame a row at a time. */
+/** Level 0: the codes of the run's voxels, from the raw frame a row at a time or levelZero. */
 function readRun(state, [bx, by, bz], count) {
-  const { brick, channels, dimensions, fds } = state;
-  const [nx, ny, nz] = dimensions;
+  const { brick, channels } = state;
   const width = count * brick;
   const voxels = brick * brick * width;
-  const x0 = bx * brick;
-  const columns = Math.min(width, nx - x0);
   const full = brick * brick * RUN_BRICKS * brick;
-  const fields = fds.map((fd, c) => {
+  const components = state.levelZero ? (state.components ?? channels) : state.fds.length;
+  const fields = Array.from({ length: components }, (_, c) => {
     state.buffers.fields[c] ??= new Float32Array(full);
     const field = state.buffers.fields[c].subarray(0, voxels).fill(NaN);
-    const bytes = new Uint8Array(field.buffer);
-    for (let k = 0; k < brick && bz * brick + k < nz; k++)
-      for (let j = 0; j < brick && by * brick + j < ny; j++) {
-        const at = ((bz * brick + k) * ny + by * brick + j) * nx + x0;
-        readFully(fd, bytes, (k * brick + j) * width * 4, columns * 4, at * 4);
-      }
+    if (state.levelZero) state.levelZero(field, c, [bx * brick, by * brick, bz * brick], width);
+    else readRawRows(state, state.fds[c], field, [bx, by, bz], width);
     return field;
   });
   const codes = levelBuffer(state, 0, channels * voxels);
@@ -134,6 +136,19 @@ function readRun(state, [bx, by, bz], count) {
     codes[2 * voxels + n] = mixed[3 * n + 2];
   }
   return { codes, width };
+}
+
+/** One component of a level-0 run read from its raw file, a row of the run at a time. */
+function readRawRows({ brick, dimensions }, fd, field, [bx, by, bz], width) {
+  const [nx, ny, nz] = dimensions;
+  const x0 = bx * brick;
+  const columns = Math.min(width, nx - x0);
+  const bytes = new Uint8Array(field.buffer);
+  for (let k = 0; k < brick && bz * brick + k < nz; k++)
+    for (let j = 0; j < brick && by * brick + j < ny; j++) {
+      const at = ((bz * brick + k) * ny + by * brick + j) * nx + x0;
+      readFully(fd, bytes, (k * brick + j) * width * 4, columns * 4, at * 4);
+    }
 }
 
 /** A coarser level's run, from the finer runs that cover it. */
