@@ -65,6 +65,19 @@ function brickCounts({ resident, loading, wanted }) {
   return `${resident} resident, ${loading} loading, ${wanted} wanted`;
 }
 
+/** Why the page cannot load the dataset's PNG atlas (larger than its GPU's 2D textures), or null. */
+async function atlasTooLarge(page, dataset, routes) {
+  if (!dataset.atlas || routes['/store.zarr/']) return null;
+  const largest = await page.evaluate(() => {
+    const gl = globalThis.document.createElement('canvas').getContext('webgl2');
+    return gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  });
+  const { width, height } = dataset.atlas;
+  return Math.max(width, height) > largest
+    ? `the PNG path does not load: its ${width}×${height} atlas is more than this GPU's ${largest}-pixel textures`
+    : null;
+}
+
 /** Waits for the page's detail to complete, or says what the page said when it does not. */
 async function waitComplete(page, said, label) {
   await page
@@ -93,6 +106,8 @@ async function measurePage(vitePort, { routes, dataset, label, screenshot }) {
     // the watcher of scalePage.js, in place before the page's scripts start the scene
     await page.evaluateOnNewDocument(`import('/tools/bench/scalePage.js')`);
     await page.goto(`http://127.0.0.1:${vitePort}/tools/bench/render.html?${query}`);
+    const tooLarge = await atlasTooLarge(page, dataset, routes);
+    if (tooLarge) return { failed: tooLarge };
     await waitComplete(page, said, label);
     const times = await page.evaluate(() => globalThis.scaleTimes);
     const state = await page.evaluate(() => globalThis.scaleState());

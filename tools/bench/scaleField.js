@@ -130,7 +130,8 @@ export function scaleLayers(dimensions, t, k0, k1, out) {
 /** code(i, j, k): the code of a voxel at frame `t`, as the store must hold it (for the tests). */
 export function scaleCoder(dimensions, t) {
   const { fillRow } = scaleField(dimensions, t);
-  const value = new Float64Array(1);
+  // float32, as the pyramid writer holds a run's values before encoding them
+  const value = new Float32Array(1);
   return (i, j, k) => {
     fillRow(value, 0, i, 1, j, k);
     return encodeValue(value[0], SCALE_RANGE);
