@@ -10,7 +10,9 @@
 // missing voxels the opaque scene hides, filled beside the air so nothing bleeds); LEVELS
 // (unevenly spaced slices: a table turns the height in the box into the slice coordinate);
 // JITTER (each ray's first step a partial one of a length varying over the pixels); SKIP_EMPTY
-// (a block of voxels whose codes the transfer function shows none of is stepped over whole).
+// (a block of voxels whose codes the transfer function shows none of is stepped over whole);
+// BRICKED (the volume streamed as bricks of several levels of detail through an indirection
+// table, sampleBricks; with TEXTURE_3D, the pool its u_volume).
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -35,12 +37,23 @@ uniform float u_levelScale;
 uniform sampler3D u_blocks;
 uniform vec3 u_blockCount;
 uniform vec2 u_visible;
+#ifdef BRICKED
+uniform highp usampler3D u_bricks;
+uniform highp usampler3D u_bricksNext;
+uniform float u_brickSize;
+uniform vec3 u_poolSize;
+// the steps a ray may take from the last sample (the coarsest level of the bricks there)
+float brickStride = 1.0;
+#endif
 
 out vec4 fragColor;
 
 #include <rayBox>
 #include <depthReconstruction>
 #include <sampleAtlas>
+#ifdef BRICKED
+#include <sampleBricks>
+#endif
 #include <transferFunction>
 
 // a sample of the volume: (code-weighted sum, validity) as sampleFrame gives it, where it was
@@ -74,7 +87,20 @@ vec3 volumeCoordinate(vec3 position) {
 // position: texture coordinates of the volume (0..1 over the box)
 vec2 sampleFrame(vec3 position, vec3 voxels) {
   position = volumeCoordinate(position);
-#if defined(TEXTURE_3D) && !defined(MASK_MISSING)
+#ifdef BRICKED
+  float stride;
+  vec2 value = sampleBricks(u_volume, u_bricks, position, voxels, u_brickSize, u_poolSize, stride);
+#ifdef FRAME_BLEND
+  float strideNext;
+  value = mix(value, sampleBricks(u_volumeNext, u_bricksNext, position, voxels, u_brickSize, u_poolSize, strideNext), u_frameBlend);
+  stride = min(stride, strideNext);
+#endif
+#ifndef MASK_MISSING
+  // the filled codes: valid wherever a brick is drawn
+  value = vec2(value.x, value.x > 0.0 ? 1.0 : 0.0);
+#endif
+  brickStride = stride;
+#elif defined(TEXTURE_3D) && !defined(MASK_MISSING)
   // codes only, the missing voxels beside valid ones filled: valid everywhere a ray goes
   float code = textureLod(u_volume, position, 0.0).r;
 #ifdef FRAME_BLEND
@@ -192,6 +218,25 @@ void main() {
   vec3 position = start + 0.5 * stepTC;
 #ifdef SKIP_EMPTY
   float nextCheck = 0.0;
+#endif
+#ifdef BRICKED
+  // strides of as many steps as the bricks' level allows (1 at full resolution, so a fully
+  // refined volume is sampled where a whole texture would be), the last one partial
+  float done = 0.0;
+  float stride = 1.0;
+  for (int n = 0; n < MAX_STEPS; n++) {
+    float left = path - done;
+    if (left < 1e-3 || styleDone(state)) break;
+    float advance = left >= stride - 1e-3 ? stride : left;
+    vec3 at = start + (done + 0.5 * advance) * stepTC;
+    Sample s = Sample(sampleFrame(at, voxels), at, rayDirection);
+    if (advance == 1.0) styleSample(state, s);
+    else styleSampleLast(state, s, advance);
+    done += advance;
+    stride = brickStride;
+  }
+  fragColor = styleEnd(state);
+  return;
 #endif
   for (int n = 0; n < MAX_STEPS; n++) {
     if (float(n) >= steps || styleDone(state)) break;

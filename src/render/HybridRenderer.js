@@ -12,6 +12,8 @@ import { VOLUMES } from '../../nodes/index.js';
 import { styleProgram, prepareStyles, bindStyles } from './styles/styleProgram.js';
 import { resolveLayout } from './atlasLayout.js';
 import { sceneLights } from './sceneLights.js';
+import { showBrickIndicator } from './brickIndicator.js';
+import { overlayBox } from './sceneOverlay.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
 // the texture unit of the empty-space blocks (the styles' units are 2 and 7 to 14)
@@ -47,16 +49,7 @@ export function showError(x3dElem, message, key = null) {
     console.error(`Canyon: ${message}`);
     return;
   }
-  let box = x3dElem.querySelector(':scope > .canyon-errors');
-  if (!box) {
-    box = document.createElement('div');
-    box.className = 'canyon-errors';
-    box.setAttribute('role', 'alert');
-    box.style.cssText =
-      'position:absolute;left:8px;top:8px;right:8px;z-index:10;font:13px system-ui,sans-serif;color:#fff;pointer-events:none';
-    if (getComputedStyle(x3dElem).position === 'static') x3dElem.style.position = 'relative';
-    x3dElem.appendChild(box);
-  }
+  const box = overlayBox(x3dElem, 'canyon-errors', { role: 'alert' }, 'left:8px;top:8px;right:8px');
   if ([...box.children].some((line) => line.textContent === message)) return;
   const earlier = key && [...box.children].find((line) => line.dataset.key === key);
   if (earlier) {
@@ -469,17 +462,25 @@ export class HybridRenderer {
     const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
     const maxSteps = STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
     const blend = next !== atlas;
-    const volumes = this.useTexture3D ? this.textures.volume(atlas, layout) : null;
-    const nextVolumes = volumes && blend ? this.textures.volume(next, layout) : volumes;
-    const texture3D = Boolean(volumes && nextVolumes);
-    if (!texture3D && !(atlas.texture && next.texture))
-      throw new Error(
-        `${description.url}: a frame of a Zarr store draws only through 3D textures (not with ?canyon-atlas-2d)`,
-      );
     if (description.missing !== 'mask' && description.missing !== 'occluded')
       showError(
         this.x3dElem,
         `a VolumeData's missing="${description.missing}" is neither "mask" nor "occluded"; its missing voxels are masked`,
+      );
+    // empty blocks are stepped over when one opacity map classifies (a second volume or a
+    // shading style would see what it hides) one frame (a blend sees both)
+    const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
+    const visible = this.skipEmpty && only && !blend ? prepared[0].visible : [0, 1];
+    const bricked = atlas.bricks
+      ? this.brickViews(description, atlas, next, { modelToClip, clipToModel }, visible, volume)
+      : null;
+    if (atlas.bricks && !bricked) return;
+    const volumes = this.useTexture3D && !bricked ? this.textures.volume(atlas, layout) : null;
+    const nextVolumes = volumes && blend ? this.textures.volume(next, layout) : volumes;
+    const texture3D = Boolean(bricked || (volumes && nextVolumes));
+    if (!texture3D && !(atlas.texture && next.texture))
+      throw new Error(
+        `${description.url}: a frame of a Zarr store draws only through 3D textures (not with ?canyon-atlas-2d)`,
       );
     // missing voxels hidden by the opaque scene need no mask, nor frames without any (the 2D
     // atlas path always masks)
@@ -488,12 +489,10 @@ export class HybridRenderer {
     const mask = !(texture3D && unmasked);
     const kind = mask ? 'mask' : 'occluded';
     const levels = this.levels(description, layout, atlas);
-    // empty blocks are stepped over when one opacity map classifies (a second volume or a
-    // shading style would see what it hides) on even slices through 3D textures
-    const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
     const skipping =
       this.skipEmpty &&
       only &&
+      !bricked &&
       texture3D &&
       !levels &&
       volumes.blocks &&
@@ -511,6 +510,7 @@ export class HybridRenderer {
         LEVELS: Boolean(levels),
         JITTER: description.jitter !== false,
         SKIP_EMPTY: Boolean(skipping),
+        BRICKED: Boolean(bricked),
         ...styles.defines,
       },
       'boxVertex',
@@ -522,7 +522,8 @@ export class HybridRenderer {
       gl.uniform1f(uniforms.u_levelMapSize, levels.entries);
       gl.uniform1f(uniforms.u_levelScale, levels.scale);
     }
-    if (texture3D) {
+    if (bricked) this.bindBricks(bricked, kind, uniforms);
+    else if (texture3D) {
       for (const [unit, texture, location] of [
         [4, volumes[kind], uniforms.u_volume],
         [5, nextVolumes[kind], uniforms.u_volumeNext],
@@ -590,7 +591,79 @@ export class HybridRenderer {
     gl.bindVertexArray(null);
     volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
     // what a store's frame is drawn at: its level of detail, and the finest it will reach
-    volume._canyonDetail =
-      atlas.level === undefined ? null : { level: atlas.level, finest: atlas.finestLevel };
+    volume._canyonDetail = bricked
+      ? bricked.detail
+      : atlas.level === undefined
+        ? null
+        : { level: atlas.level, finest: atlas.finestLevel };
   }
+
+  /**
+   * The bricks of a streamed frame and the one it blends into for this view (brickStream.js),
+   * or null while they have nothing to draw; the page's indicator says what is resident.
+   */
+  brickViews(description, atlas, next, { modelToClip, clipToModel }, visible, volume) {
+    const gl = this.gl;
+    const stream = atlas.bricks;
+    const frames =
+      next !== atlas && next.bricks === stream ? [atlas.time, next.time] : [atlas.time];
+    const prefetch = [];
+    for (const url of [description.nextUrl, ...description.prefetch]) {
+      const entry = url && this.textures.atlas(url);
+      if (entry?.bricks === stream && !frames.includes(entry.time)) prefetch.push(entry.time);
+    }
+    const matrix = modelToClip.toGL();
+    // the eye in model coordinates: where the clip space's w vanishes (none: orthographic)
+    const eye = eyeOf(clipToModel.toGL());
+    const camera = {
+      modelToClip: matrix,
+      boxSize: description.boxSize,
+      viewport: [this.targets.width, this.targets.height],
+      eye,
+      key: `${Array.from(matrix, (v) => v.toPrecision(5)).join()}|${this.targets.width}x${this.targets.height}`,
+    };
+    const kind = description.missing === 'occluded' ? 'occluded' : 'mask';
+    const views = stream.draw(gl, { frames, prefetch, camera, visible, kind });
+    if (!views) {
+      showBrickIndicator(this.x3dElem, volume, null);
+      return null;
+    }
+    const [shown] = views;
+    const detail = {
+      level: shown.levels[1],
+      finest: 0,
+      levels: shown.levels,
+      bricks: {
+        ...shown.bricks,
+        complete: views.every((view) => view.bricks.complete),
+      },
+    };
+    showBrickIndicator(this.x3dElem, volume, detail);
+    return { stream, views, detail };
+  }
+
+  bindBricks({ stream, views }, kind, uniforms) {
+    const gl = this.gl;
+    const pool = stream.pool.texture(kind);
+    const tables = [views[0].texture, (views[1] ?? views[0]).texture];
+    for (const [unit, target, texture, location] of [
+      [4, gl.TEXTURE_3D, pool, uniforms.u_volume],
+      [5, gl.TEXTURE_3D, pool, uniforms.u_volumeNext],
+      [0, gl.TEXTURE_3D, tables[0], uniforms.u_bricks],
+      [1, gl.TEXTURE_3D, tables[1], uniforms.u_bricksNext],
+    ]) {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(target, texture);
+      gl.uniform1i(location, unit);
+    }
+    gl.uniform1f(uniforms.u_brickSize, stream.grid.brick);
+    gl.uniform3fv(uniforms.u_poolSize, stream.pool.size);
+  }
+}
+
+/** The eye of a view in model coordinates (clip-to-model, column-major), null when orthographic. */
+function eyeOf(m) {
+  // the clip-space point (0, 0, -1, 0) is the eye of a perspective projection
+  const [x, y, z, w] = [0, 1, 2, 3].map((i) => -m[8 + i]);
+  return Math.abs(w) < 1e-12 ? null : [x / w, y / w, z / w];
 }

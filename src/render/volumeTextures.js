@@ -8,6 +8,7 @@
 import { readPngText } from '../shared/pngText.js';
 import { isZarrFrame } from '../shared/zarr/zarrFrames.js';
 import { loadZarrFrame } from './zarrTextures.js';
+import { openBrickStream } from './bricks/brickStream.js';
 import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
 import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
 import { imagePixels } from './imagePixels.js';
@@ -283,6 +284,30 @@ export class VolumeTextures {
   deleteVolume(volume) {
     for (const texture of [volume.mask, volume.occluded, volume.blocks])
       this.gl.deleteTexture(texture);
+  }
+
+  /**
+   * The brick stream of a store's variable (src/render/bricks/brickStream.js), opened once, or
+   * null when its arrays do not stream (read whole instead).
+   */
+  brickStream(store, variable) {
+    const key = `${store}#${variable}`;
+    this.streams ??= new Map();
+    if (!this.streams.has(key)) {
+      const opened = openBrickStream(store, variable).then((stream) => {
+        if (stream)
+          stream.onChange = (error) =>
+            this.onChange(
+              error
+                ? { state: 'error', kind: 'bricks', error: `${store}: ${error.message}` }
+                : { state: 'ready', kind: 'bricks' },
+            );
+        return stream;
+      });
+      opened.catch(() => this.streams.delete(key));
+      this.streams.set(key, opened);
+    }
+    return this.streams.get(key);
   }
 
   /** The table of a volume's uneven levels (src/shared/levels.js) as a float texture, kept. */

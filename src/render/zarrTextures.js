@@ -1,20 +1,37 @@
-// A frame of a Zarr store on the GPU (src/shared/zarr/zarrFrames.js): its coarsest level first,
+// A frame of a Zarr store on the GPU (src/shared/zarr/zarrFrames.js). A Canyon store (uint8
+// codes in cubic bricks with their ranges) streams brick by brick at the level of detail the view
+// needs (src/render/bricks/brickStream.js): the entry then only names its stream and frame.
+// Others (a store written by xarray) are read whole, level by level: its coarsest level first,
 // so the first image comes at once, then each finer level in turn up to the finest that fits
 // the GPU's 3D textures and the page's budget for one frame, each replacing the one before and
 // redrawn. Only 3D textures are made (a level may be larger than any 2D atlas): the entry's
 // layout is nominal (one row of slices), for the ray caster's voxel counts. A frame let go of
 // (evicted) stops refining.
 import { zarrFrameVolume, zarrLevels, parseZarrFrame } from '../shared/zarr/zarrFrames.js';
+import { DEFAULT_BUDGET } from './bricks/brickPool.js';
 
-// the GPU memory a page gives its volumes; a frame may take a quarter (it, the next one blended
-// with it, and two prefetched)
-export const DEFAULT_BUDGET = 512 * 2 ** 20;
+// a frame read whole may take a quarter of the page's GPU memory for volumes (it, the next one
+// blended with it, and two prefetched)
 // bytes on the GPU per voxel: the code and validity (RG8) and the filled codes (R8)
 const BYTES_PER_VOXEL = 3;
 
 /** Loads `entry` (a VolumeTextures atlas entry of a store frame) level by level. */
 export async function loadZarrFrame(textures, entry, budget = DEFAULT_BUDGET) {
-  const { store, variable } = parseZarrFrame(entry.url);
+  const { store, variable, time } = parseZarrFrame(entry.url);
+  const stream = await textures.brickStream(store, variable);
+  if (stream) {
+    const [nx, ny, nz] = stream.grid.grid;
+    Object.assign(entry, {
+      bricks: stream,
+      time,
+      width: nx * nz,
+      height: ny,
+      layout: { numberOfSlices: nz, slicesOverX: nz, slicesOverY: 1, width: nx * nz, height: ny },
+      state: 'ready',
+    });
+    textures.onChange(entry);
+    return;
+  }
   const levels = await zarrLevels(store, variable);
   const gl = textures.gl;
   const largest = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE);

@@ -43,7 +43,7 @@ test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, 
     await png.page.close();
 
     const { page, errors } = await openViewer(browser, address('store'));
-    await page.waitForFunction(() => window.canyonViewer.volume._canyonDetail?.level === 0, {
+    await page.waitForFunction(() => window.canyonViewer.volume._canyonDetail?.bricks?.complete, {
       timeout: 60000,
     });
     const facts = await page.evaluate(() => ({
@@ -56,6 +56,10 @@ test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, 
     for (let n = 0; n < actual.data.length; n += 4)
       if ([0, 1, 2].some((c) => Math.abs(actual.data[n + c] - expected.data[n + c]) > 2))
         differing++;
+    if (process.env.CANYON_DEBUG) {
+      fs.writeFileSync('/tmp/store-actual.png', PNG.sync.write(actual));
+      fs.writeFileSync('/tmp/store-expected.png', PNG.sync.write(expected));
+    }
     assert.ok(
       differing <= actual.data.length / 4 / 1000,
       `${differing} pixels differ from the PNG atlases' picture`,
@@ -109,9 +113,10 @@ test(
       page.on('console', (message) => message.type() === 'error' && said.push(message.text()));
       await page.setViewport({ width: 1200, height: 800 });
       await page.goto(address('store'));
-      await page.waitForFunction(() => window.canyonViewer?.volume?._canyonDetail?.level === 0, {
-        timeout: 120000,
-      });
+      await page.waitForFunction(
+        () => window.canyonViewer?.volume?._canyonDetail?.bricks?.complete,
+        { timeout: 120000 },
+      );
       const actual = await view(page);
       let differing = 0;
       for (let n = 0; n < actual.data.length; n += 4)
