@@ -78,18 +78,47 @@ async function atlasTooLarge(page, dataset, routes) {
     : null;
 }
 
-/** Waits for the page's detail to complete, or says what the page said when it does not. */
+/**
+ * Waits for the page's detail to complete. Past the timeout a page that has drawn is measured as
+ * it is (its completeMs says so); one that never drew fails with what the page said (less the
+ * 404s of chunks never written, which are missing bricks).
+ */
 async function waitComplete(page, said, label) {
-  await page
+  const done = await page
     .waitForFunction('globalThis.scaleTimes?.complete != null', {
       timeout: PAGE_TIMEOUT_MS,
       polling: 200,
     })
-    .catch((error) => {
-      throw new Error(
-        `${label}: the scale page did not complete in ${PAGE_TIMEOUT_MS / 1000} s (${error.message.split('\n')[0]}); it said: ${said.join('; ') || 'nothing'}`,
-      );
-    });
+    .then(() => true)
+    .catch(() => false);
+  if (done || (await page.evaluate(() => globalThis.scaleTimes?.firstImage != null))) return;
+  const errors = said.filter((text) => !text.includes('404'));
+  throw new Error(
+    `${label}: the scale page drew nothing in ${PAGE_TIMEOUT_MS / 1000} s; it said: ${errors.join('; ') || 'nothing'}`,
+  );
+}
+
+/** The page's numbers once its detail is complete (or the wait is over). */
+async function pageNumbers(page, dataset) {
+  const times = await page.evaluate(() => globalThis.scaleTimes);
+  const state = await page.evaluate(() => globalThis.scaleState());
+  const still = await page.evaluate((n) => globalThis.scaleFrames(n, false), TIMED_FRAMES);
+  const orbiting = await page.evaluate((n) => globalThis.scaleFrames(n, true), TIMED_FRAMES);
+  const { JSHeapUsedSize } = await page.metrics();
+  const gpu = gpuBytes(dataset, state.detail);
+  return {
+    firstImageMs: Math.round(times.firstImage),
+    completeMs:
+      times.complete === null
+        ? `not within ${PAGE_TIMEOUT_MS / 1000} s`
+        : Math.round(times.complete),
+    level: state.detail ? `${state.detail.level} (finest ${state.detail.finest})` : 'atlas',
+    stillMs: `${still.median.toFixed(1)} (p95 ${still.p95.toFixed(1)})`,
+    orbitMs: `${orbiting.median.toFixed(1)} (p95 ${orbiting.p95.toFixed(1)})`,
+    ...(state.detail?.bricks ? { bricks: brickCounts(state.detail.bricks) } : {}),
+    [gpu.est ? 'gpuMBEstimate' : 'gpuMB']: +(gpu.bytes / MB).toFixed(1),
+    jsHeapMB: +(JSHeapUsedSize / MB).toFixed(1),
+  };
 }
 
 /** One dataset in the page (routes: what the data server serves): the numbers of the header. */
@@ -109,23 +138,9 @@ async function measurePage(vitePort, { routes, dataset, label, screenshot }) {
     const tooLarge = await atlasTooLarge(page, dataset, routes);
     if (tooLarge) return { failed: tooLarge };
     await waitComplete(page, said, label);
-    const times = await page.evaluate(() => globalThis.scaleTimes);
-    const state = await page.evaluate(() => globalThis.scaleState());
-    const still = await page.evaluate((n) => globalThis.scaleFrames(n, false), TIMED_FRAMES);
-    const orbiting = await page.evaluate((n) => globalThis.scaleFrames(n, true), TIMED_FRAMES);
-    const { JSHeapUsedSize } = await page.metrics();
+    const numbers = await pageNumbers(page, dataset);
     if (screenshot) await page.screenshot({ path: screenshot });
-    const gpu = gpuBytes(dataset, state.detail);
-    return {
-      firstImageMs: Math.round(times.firstImage),
-      completeMs: Math.round(times.complete),
-      level: state.detail ? `${state.detail.level} (finest ${state.detail.finest})` : 'atlas',
-      stillMs: `${still.median.toFixed(1)} (p95 ${still.p95.toFixed(1)})`,
-      orbitMs: `${orbiting.median.toFixed(1)} (p95 ${orbiting.p95.toFixed(1)})`,
-      ...(state.detail?.bricks ? { bricks: brickCounts(state.detail.bricks) } : {}),
-      [gpu.est ? 'gpuMBEstimate' : 'gpuMB']: +(gpu.bytes / MB).toFixed(1),
-      jsHeapMB: +(JSHeapUsedSize / MB).toFixed(1),
-    };
+    return numbers;
   } finally {
     await browser.close();
     await data.close();
