@@ -5,7 +5,8 @@
 // The node parses and checks its fields and hands the renderer a plain description; it owns no
 // GL code. Script API: setFrames(urls), setFrame(index, blend), setSampleDistance(voxels).
 // `missing` says how missing voxels are treated: "mask" (the default) or "occluded". `levels`
-// places unevenly spaced slices at their heights (src/shared/levels.js).
+// places unevenly spaced slices at their heights (src/shared/levels.js). A Zarr store's frame
+// (`store.zarr#VARIABLE/T` as the voxels' url) streams in bricks within `gpuBudget` MB.
 export const VOLUMES = new Set();
 
 export function defineVolumeData(x3dom) {
@@ -32,6 +33,9 @@ export function defineVolumeData(x3dom) {
       // a Canyon extension: each ray starts a varying fraction of a step in, so that a fixed
       // step leaves no wood-grain rings (false: every ray starts the same, as x3dom's do)
       this.addField_SFBool(context, 'jitter', true);
+      // a Canyon extension: the GPU memory (MB) a streamed store's bricks may take (the brick
+      // pool, shared by its frames); the view draws coarser bricks rather than exceed it
+      this.addField_SFFloat(context, 'gpuBudget', 512);
       this._frames = null;
       this._frame = 0;
       this._blend = 0;
@@ -105,6 +109,7 @@ export function defineVolumeData(x3dom) {
           missing: this._vf.missing,
           levels: Array.from(this._vf.levels ?? []),
           jitter: this._vf.jitter !== false,
+          budget: Math.max(1, this._vf.gpuBudget) * 2 ** 20,
           style,
           unknown: (this._unknown ??= unknownChildren(this._xmlNode)),
         };

@@ -623,7 +623,14 @@ export class HybridRenderer {
       key: `${Array.from(matrix, (v) => v.toPrecision(5)).join()}|${this.targets.width}x${this.targets.height}`,
     };
     const kind = description.missing === 'occluded' ? 'occluded' : 'mask';
-    const views = stream.draw(gl, { frames, prefetch, camera, visible, kind });
+    const views = stream.draw(gl, {
+      frames,
+      prefetch,
+      camera,
+      visible,
+      kind,
+      budget: description.budget,
+    });
     if (!views) {
       showBrickIndicator(this.x3dElem, volume, null);
       return null;
@@ -636,6 +643,7 @@ export class HybridRenderer {
       bricks: {
         ...shown.bricks,
         complete: views.every((view) => view.bricks.complete),
+        limited: views.some((view) => view.bricks.limited),
       },
     };
     showBrickIndicator(this.x3dElem, volume, detail);

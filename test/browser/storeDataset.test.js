@@ -6,28 +6,19 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { PNG } from 'pngjs';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { openViewer } from '../helpers/viewerPage.js';
+import {
+  bricksComplete,
+  differingPixels,
+  openViewer,
+  viewerPicture as view,
+} from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { storeDatasets } from '../helpers/storeDataset.js';
 
 // under public/datasets (git-ignored), so that the dev server serves it from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.store-${process.pid}`);
-
-/** The view, the legend put aside, once the volume has drawn the latest change. */
-async function view(page) {
-  await page.evaluate(async () => {
-    document.getElementById('legend-box').style.visibility = 'hidden';
-    const volume = window.canyonViewer.volume;
-    const drawn = volume._canyonDrawn;
-    volume._nameSpace.doc.needRender = true;
-    for (let n = 0; n < 100 && volume._canyonDrawn === drawn; n++)
-      await new Promise((resolve) => requestAnimationFrame(resolve));
-  });
-  return PNG.sync.read(await (await page.$('#scene canvas')).screenshot({ type: 'png' }));
-}
 
 test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, async () => {
   fs.rmSync(folder, { recursive: true, force: true });
@@ -43,23 +34,14 @@ test('a dataset of a Zarr store alone', { skip: browserSkip, timeout: 300000 }, 
     await png.page.close();
 
     const { page, errors } = await openViewer(browser, address('store'));
-    await page.waitForFunction(() => window.canyonViewer.volume._canyonDetail?.bricks?.complete, {
-      timeout: 60000,
-    });
+    await bricksComplete(page);
     const facts = await page.evaluate(() => ({
       node: document.querySelector('#volume > imagetexture3d') !== null,
       detail: (window.canyonViewer.detail.update(), document.getElementById('detail').textContent),
     }));
     assert.deepEqual(facts, { node: true, detail: 'full detail' });
     const actual = await view(page);
-    let differing = 0;
-    for (let n = 0; n < actual.data.length; n += 4)
-      if ([0, 1, 2].some((c) => Math.abs(actual.data[n + c] - expected.data[n + c]) > 2))
-        differing++;
-    if (process.env.CANYON_DEBUG) {
-      fs.writeFileSync('/tmp/store-actual.png', PNG.sync.write(actual));
-      fs.writeFileSync('/tmp/store-expected.png', PNG.sync.write(expected));
-    }
+    const differing = differingPixels(actual, expected);
     assert.ok(
       differing <= actual.data.length / 4 / 1000,
       `${differing} pixels differ from the PNG atlases' picture`,
@@ -113,15 +95,9 @@ test(
       page.on('console', (message) => message.type() === 'error' && said.push(message.text()));
       await page.setViewport({ width: 1200, height: 800 });
       await page.goto(address('store'));
-      await page.waitForFunction(
-        () => window.canyonViewer?.volume?._canyonDetail?.bricks?.complete,
-        { timeout: 120000 },
-      );
+      await bricksComplete(page);
       const actual = await view(page);
-      let differing = 0;
-      for (let n = 0; n < actual.data.length; n += 4)
-        if ([0, 1, 2].some((c) => Math.abs(actual.data[n + c] - expected.data[n + c]) > 2))
-          differing++;
+      const differing = differingPixels(actual, expected);
       assert.ok(differing <= actual.data.length / 4 / 1000, `${differing} pixels differ`);
       // the coarser levels drew on the grid's level map: nothing was refused on the way
       assert.deepEqual(

@@ -24,23 +24,37 @@ export function storeDatasets(folder, frames = 2) {
         }
     writeEulagDump(path.join(folder, `T_${t}.txt`), values, STORE_GRID);
   }
-  const png = path.join(folder, 'png');
-  convertOk(
-    png,
-    '--var',
-    `temperature=${folder}/T_*.txt`,
-    '--format',
-    'zarr',
-    '--range',
-    'temperature=299:307',
-  );
-  const store = path.join(folder, 'store');
-  fs.cpSync(png, store, { recursive: true });
-  const file = path.join(store, 'dataset.json');
-  const dataset = JSON.parse(fs.readFileSync(file, 'utf8'));
-  for (const variable of Object.values(dataset.variables)) delete variable.frames;
-  delete dataset.atlas;
-  fs.writeFileSync(file, JSON.stringify(dataset, null, 1));
-  fs.rmSync(path.join(store, 'temperature'), { recursive: true, force: true });
+  const png = convertTemperatures(folder);
+  const store = storeOnlyCopy(png, path.join(folder, 'store'));
   return { png, store };
+}
+
+/**
+ * Converts the dumps T_*.txt in `folder` (the temperature, 299 to 307 K) with their store into
+ * `folder`/png, with more of the converter's options; returns that folder.
+ */
+export function convertTemperatures(folder, ...options) {
+  const png = path.join(folder, 'png');
+  const input = `temperature=${folder}/T_*.txt`;
+  convertOk(png, '--var', input, '--format', 'zarr', '--range', 'temperature=299:307', ...options);
+  return png;
+}
+
+/** A copy of a converted dataset (`from`) at `to` whose frames are in its store alone. */
+export function storeOnlyCopy(from, to) {
+  return editedCopy(from, to, (dataset) => {
+    for (const variable of Object.values(dataset.variables)) delete variable.frames;
+    delete dataset.atlas;
+    fs.rmSync(path.join(to, 'temperature'), { recursive: true, force: true });
+  });
+}
+
+/** A copy of a dataset folder with its dataset.json changed by `change(dataset)`. */
+export function editedCopy(from, to, change) {
+  fs.cpSync(from, to, { recursive: true });
+  const file = path.join(to, 'dataset.json');
+  const dataset = JSON.parse(fs.readFileSync(file, 'utf8'));
+  change(dataset);
+  fs.writeFileSync(file, JSON.stringify(dataset, null, 1));
+  return to;
 }

@@ -30,5 +30,6 @@ function brickText({ levels: [coarsest, finest], bricks }) {
   const held = `${bricks.resident} bricks on the GPU (${Math.round(bricks.gpuBytes / 2 ** 20)} MB), ${bricks.loading} loading`;
   const drawn = coarsest === finest ? `level ${finest}` : `levels ${coarsest}–${finest}`;
   if (!bricks.complete) return [`detail: ${drawn}, refining…`, held];
+  if (bricks.limited) return [`detail: ${drawn} (the finest the GPU budget allows)`, held];
   return [coarsest === 0 ? 'full detail' : `detail: ${drawn}, as the view needs`, held];
 }

@@ -13,10 +13,11 @@ import { fillMissing } from '../../shared/missingFill.js';
  * @param {object} grid brickGrid() @param {number} level @param {number[]} b the brick
  * @param {(b: number[]) => Uint8Array | null} codesOf a brick's codes at this level (B³, x
  *   fastest, as the store's chunk), or null when it has not been loaded
+ * @param {boolean} filled whether to make the `occluded` layout too
  * @returns {{ mask: Uint8Array, occluded: Uint8Array, size: number, complete: boolean }} the
  *   slot's (B + 2)³ voxels, and whether every neighbour the apron needed was there
  */
-export function assembleSlot(grid, level, b, codesOf) {
+export function assembleSlot(grid, level, b, codesOf, filled = true) {
   const B = grid.brick;
   const dims = grid.levels[level].size;
   const margin = 2;
@@ -36,37 +37,45 @@ export function assembleSlot(grid, level, b, codesOf) {
     }
     return { offset, inNeighbour, inOwn };
   });
-  const neighbours = new Map();
+  // the 27 bricks about it (index dx + 3 dy + 9 dz, each offset + 1), asked for once
+  const neighbours = new Array(27);
   const neighbour = (dx, dy, dz) => {
-    const key = dx + 3 * dy + 9 * dz;
-    if (!neighbours.has(key)) neighbours.set(key, codesOf([b[0] + dx, b[1] + dy, b[2] + dz]));
-    return neighbours.get(key);
+    const n = dx + 1 + 3 * (dy + 1) + 9 * (dz + 1);
+    if (neighbours[n] === undefined)
+      neighbours[n] = codesOf([b[0] + dx, b[1] + dy, b[2] + dz]) ?? null;
+    return neighbours[n];
   };
   const own = neighbour(0, 0, 0);
   const [X, Y, Z] = axes;
   const region = new Uint8Array(side ** 3);
+  const ring = (c) => c >= margin - 1 && c <= B + margin;
   let complete = true;
   for (let z = 0; z < side; z++)
-    for (let y = 0; y < side; y++)
+    for (let y = 0; y < side; y++) {
+      const rows = [-1, 0, 1].map((dx) => neighbour(dx, Y.offset[y], Z.offset[z]));
+      const base = B * (Y.inNeighbour[y] + B * Z.inNeighbour[z]);
+      const ownBase = B * (Y.inOwn[y] + B * Z.inOwn[z]);
       for (let x = 0, at = side * (y + side * z); x < side; x++, at++) {
-        const codes = neighbour(X.offset[x], Y.offset[y], Z.offset[z]);
-        if (codes) {
-          region[at] = codes[X.inNeighbour[x] + B * (Y.inNeighbour[y] + B * Z.inNeighbour[z])];
-          continue;
+        const codes = rows[X.offset[x] + 1];
+        if (codes) region[at] = codes[X.inNeighbour[x] + base];
+        else {
+          // a neighbour not loaded yet: the brick's own edge repeats
+          region[at] = own[X.inOwn[x] + ownBase];
+          if (ring(x) && ring(y) && ring(z)) complete = false;
         }
-        // a neighbour not loaded yet: the brick's own edge repeats
-        const ring = (c) => c >= margin - 1 && c <= B + margin;
-        if (ring(x) && ring(y) && ring(z)) complete = false;
-        region[at] = own[X.inOwn[x] + B * (Y.inOwn[y] + B * Z.inOwn[z])];
       }
-  return { ...slotLayouts(region, side, B + 2), complete };
+    }
+  return { ...slotLayouts(region, side, B + 2, filled), complete };
 }
 
-/** The slot's two layouts from the region (a ring wider than the slot, for the fill). */
-function slotLayouts(region, side, size) {
-  const filled = fillMissing(region, [side, side, side]);
+/**
+ * The slot's layouts from the region (a ring wider than the slot, for the fill); `occluded` is
+ * null unless `fill` (no pool of filled codes asked for: the fill is the slow part).
+ */
+function slotLayouts(region, side, size, fill) {
+  const filled = fill ? fillMissing(region, [side, side, side]) : region;
   const mask = new Uint8Array(size ** 3 * 2);
-  const occluded = new Uint8Array(size ** 3);
+  const occluded = fill ? new Uint8Array(size ** 3) : null;
   for (let z = 0; z < size; z++)
     for (let y = 0; y < size; y++)
       for (let x = 0; x < size; x++) {
@@ -75,7 +84,7 @@ function slotLayouts(region, side, size) {
         const code = region[from];
         mask[2 * to] = code;
         mask[2 * to + 1] = code === 0 ? 0 : 255;
-        occluded[to] = filled[from];
+        if (occluded) occluded[to] = filled[from];
       }
   return { mask, occluded, size };
 }

@@ -17,6 +17,7 @@ export class BrickPool {
    */
   constructor(gl, brick, wanted, budget = DEFAULT_BUDGET) {
     this.gl = gl;
+    this.budget = budget;
     this.side = brick + 2;
     const perAxis = Math.floor(gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) / this.side);
     const affordable = Math.floor(budget / (this.side ** 3 * (MASK_BYTES + OCCLUDED_BYTES)));

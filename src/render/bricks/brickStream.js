@@ -19,8 +19,8 @@ import { brickRanges, emptyBrick } from './brickRanges.js';
 const IN_FLIGHT = 6;
 // decoded bricks kept in the page (the apron of a later neighbour, a frame shown again)
 const CACHE_BYTES = 160 * 2 ** 20;
-// milliseconds a frame may spend putting bricks on the GPU (the rest wait for the next frame)
-const UPLOAD_MS = 12;
+// milliseconds of putting bricks on the GPU before the page may draw and handle input again
+const UPLOAD_MS = 30;
 // frames a pool holds bricks of at once: the one shown and the one it blends into, and spare
 const POOL_FRAMES = 4;
 
@@ -96,7 +96,11 @@ export class BrickStream {
    * what it holds, or null while any drawn frame has nothing to draw yet.
    */
   draw(gl, { frames, prefetch, camera, visible, kind, budget = DEFAULT_BUDGET }) {
-    this.pool ??= new BrickPool(gl, this.grid.brick, this.wantedSlots(), budget);
+    if (this.pool?.budget !== budget) {
+      // a new budget: a new pool (its bricks put in again)
+      this.pool?.delete();
+      this.pool = new BrickPool(gl, this.grid.brick, this.wantedSlots(), budget);
+    }
     this.pool.texture(kind);
     const capacity = Math.floor((0.9 * this.pool.capacity) / frames.length);
     const chosen = [];
@@ -107,10 +111,14 @@ export class BrickStream {
     const kept = new Set();
     for (const [n, selection] of chosen.entries())
       for (const { level, b } of selection?.needed ?? []) kept.add(brickKey(level, b, frames[n]));
-    this.upload(chosen, frames, kept);
+    this.wanted = { chosen, frames, kept };
+    this.scheduleUploads();
     this.request(chosen, frames, prefetch);
     if (chosen.some((selection) => !selection)) return null;
     const views = chosen.map((selection, n) => this.view(gl, frames[n], selection));
+    // a brick drawn with its neighbour's face still missing from its apron is not finished
+    const refreshing = [...this.stale].some((key) => kept.has(key));
+    for (const view of views) view.bricks.complete &&= !refreshing;
     return views.some((view) => view.levels === null) ? null : views;
   }
 
@@ -136,27 +144,40 @@ export class BrickStream {
     return selection;
   }
 
-  /** Puts decoded bricks the drawn frames need into the pool, in their order, for a while. */
-  upload(chosen, frames, kept) {
+  /**
+   * Puts the decoded bricks the frames last drawn need into the pool, in their order, a few
+   * milliseconds at a time between draws (a slow GPU's draws would hold them back), then asks
+   * for a draw.
+   */
+  scheduleUploads() {
+    if (this.uploading) return;
+    this.uploading = setTimeout(() => {
+      this.uploading = null;
+      if (!this.wanted || !this.pool?.textures.mask) return;
+      const { put, more } = this.upload(this.wanted);
+      if (more) this.scheduleUploads();
+      if (put > 0) this.onChange();
+    }, 0);
+  }
+
+  upload({ chosen, frames, kept }) {
     const start = performance.now();
-    let more = false;
-    for (const [n, selection] of chosen.entries()) {
+    let put = 0;
+    for (const [n, selection] of chosen.entries())
       for (const { level, b } of selection?.needed ?? []) {
         const key = brickKey(level, b, frames[n]);
         if (!this.cache.has(key) || (this.pool.has(key) && !this.stale.has(key))) continue;
-        if (performance.now() - start > UPLOAD_MS) {
-          more = true;
-          break;
-        }
+        if (performance.now() - start > UPLOAD_MS) return { put, more: true };
         const codesOf = (nb) => this.cache.get(brickKey(level, nb, frames[n])) ?? null;
-        const voxels = assembleSlot(this.grid, level, b, codesOf);
-        if (!this.pool.put(key, voxels, kept)) break;
+        const filled = Boolean(this.pool.textures.occluded);
+        const voxels = assembleSlot(this.grid, level, b, codesOf, filled);
+        if (!this.pool.put(key, voxels, kept)) return { put, more: false };
+        put++;
         this.stale.delete(key);
         if (voxels.complete) this.incomplete.delete(key);
         else this.incomplete.add(key);
       }
-    }
-    if (more) queueMicrotask(() => this.onChange());
+    return { put, more: false };
   }
 
   /** Asks for the bricks not yet decoded: the drawn frames' in order, then the prefetched. */
@@ -202,7 +223,7 @@ export class BrickStream {
           const neighbour = brickKey(level, [b[0] + dx, b[1] + dy, b[2] + dz], t);
           if (this.incomplete.has(neighbour)) this.stale.add(neighbour);
         }
-    this.onChange();
+    this.scheduleUploads();
   }
 
   /** The frame's indirection table on the GPU and what it draws. */
@@ -238,12 +259,15 @@ export class BrickStream {
         resident: this.pool.resident,
         loading: this.inFlight.size + this.queue.length,
         complete: waiting === 0,
+        // coarser than the view needs, for the budget
+        limited: selection.limited,
         gpuBytes: this.pool.bytes() + this.tables.size * table.length,
       },
     };
   }
 
   delete(gl) {
+    clearTimeout(this.uploading);
     this.pool?.delete();
     for (const texture of this.tables.values()) gl.deleteTexture(texture);
     this.tables.clear();

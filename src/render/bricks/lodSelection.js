@@ -15,8 +15,9 @@ import { brickBounds, childBricks, rootBricks } from './brickGrid.js';
  *   eye: [x, y, z] in model units, or null for an orthographic view }
  * @param {object} options { target: pixels a voxel may cover (1), capacity: most bricks,
  *   finest: the finest level to use (0), empty(level, b): whether a brick can show nothing }
- * @returns {{ leaves: object[], needed: object[] }} the bricks drawn ({ level, b, empty,
- *   pixels }) and those to load, in order ({ level, b, distance })
+ * @returns {{ leaves: object[], needed: object[], limited: boolean }} the bricks drawn
+ *   ({ level, b, empty, pixels }), those to load, in order ({ level, b, distance }), and
+ *   whether the capacity kept some coarser than the view needs
  */
 export function selectBricks(grid, camera, options = {}) {
   const { target = 1, capacity = Infinity, finest = 0, empty = () => false } = options;
@@ -31,6 +32,7 @@ export function selectBricks(grid, camera, options = {}) {
   const kept = [];
   const open = new Heap((a, c) => a.pixels > c.pixels);
   let count = 0;
+  let limited = false;
   const add = (entry) => {
     if (!entry) return;
     kept.push(entry);
@@ -44,7 +46,10 @@ export function selectBricks(grid, camera, options = {}) {
       .map((b) => node(parent.level - 1, b))
       .filter(Boolean);
     const added = children.filter((child) => !child.empty).length;
-    if (count + added > capacity) continue;
+    if (count + added > capacity) {
+      limited = true;
+      continue;
+    }
     parent.split = true;
     for (const child of children) add(child);
   }
@@ -53,7 +58,7 @@ export function selectBricks(grid, camera, options = {}) {
     .filter((entry) => !entry.empty)
     .sort((a, c) => c.level - a.level || a.distance - c.distance)
     .map(({ level, b, distance }) => ({ level, b, distance }));
-  return { leaves, needed };
+  return { leaves, needed, limited };
 }
 
 /** A brick's bounds (grid voxels) in the box's model coordinates. */
