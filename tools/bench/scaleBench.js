@@ -24,7 +24,7 @@ const VIEW = { w: 800, h: 600, sd: '0.5', window: '1:255', opacity: '0.05', buil
 /** Frames timed still and orbiting. */
 const TIMED_FRAMES = 10;
 /** How long a page may take to complete its detail. */
-const PAGE_TIMEOUT_MS = 300000;
+const PAGE_TIMEOUT_MS = 420000;
 // bytes per voxel a store level holds on the GPU (src/render/zarrTextures.js: the code and its
 // validity, RG8, and the filled codes, R8): the estimate while the renderer reports no gpuBytes
 const STORE_GPU_BYTES_PER_VOXEL = 3;
