@@ -10,7 +10,9 @@ import { heightToLayer, gridHeight } from './levels.js';
 export const PROBE_THRESHOLD = 0.5;
 
 /**
- * @param {Uint8Array} codes one code per voxel, i + nx (j + ny k); 0 is missing (never visible)
+ * @param {Uint8Array | ((i: number, j: number, k: number) => number)} codes one code per voxel,
+ *   i + nx (j + ny k), or a voxel's code (a frame read brick by brick); 0 is missing (never
+ *   visible)
  * @param {{ dimensions: number[], spacing: number[], levels?: number[] }} grid
  * @param {number[]} start the ray's start, grid metres
  * @param {number[]} direction its direction (any length)
@@ -22,6 +24,7 @@ export const PROBE_THRESHOLD = 0.5;
 export function probeRay(codes, grid, start, direction, opacity, options = {}) {
   const { threshold = PROBE_THRESHOLD, stepVoxels = 0.25, maxMetres = Infinity } = options;
   const [nx, ny, nz] = grid.dimensions;
+  const codeAt = typeof codes === 'function' ? codes : (i, j, k) => codes[i + nx * (j + ny * k)];
   const size = [nx * grid.spacing[0], ny * grid.spacing[1], gridHeight(grid)];
   const length = Math.hypot(...direction);
   const unit = direction.map((value) => value / length);
@@ -39,7 +42,7 @@ export function probeRay(codes, grid, start, direction, opacity, options = {}) {
       Math.min(nz - 1, Math.floor(layer(position[2]))),
     ];
     if (voxel.some((value) => value < 0)) continue;
-    const code = codes[voxel[0] + nx * (voxel[1] + ny * voxel[2])];
+    const code = codeAt(...voxel);
     if (code === 0) continue;
     // this step's share of a voxel's length, in voxels of the cell it crosses
     const alpha = opacity(code);

@@ -134,6 +134,55 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
       assert.ok(lit > 2000, `the warm air shows (${lit} pixels)`);
     });
 
+    await t.test('the probe, plots and sections read only the chunks they cross', async () => {
+      // the probe and its plots first (no section shown, which would read chunks before it)
+      const look = async (name) => {
+        const { page, errors } = await openViewer(browser, address(name));
+        // the grid's chunks of frame 0 the page asks for (the volume's bricks come first), each
+        // from the server
+        if (name.startsWith('store')) await bricksComplete(page);
+        await page.setCacheEnabled(false);
+        const asked = new Set();
+        page.on('request', (request) => {
+          const chunk = /store\.zarr\/0\/temperature\/c\/0\/(.*)$/.exec(request.url());
+          if (chunk) asked.add(chunk[1]);
+        });
+        const probed = await page.evaluate(async () => {
+          const canvas = document.querySelector('#scene canvas');
+          const hit = await window.canyonViewer.probe.probeAt(canvas.width / 2, canvas.height / 2);
+          return { value: hit.value, voxel: hit.voxel };
+        });
+        const probeChunks = asked.size;
+        const plotted = await page.evaluate(async () => {
+          const { plots, probe } = window.canyonViewer;
+          await plots.show(probe.last);
+          return { series: plots.current.series, column: plots.current.columns[0] };
+        });
+        await page.close();
+        const sections = await openViewer(browser, `${address(name)}&section=10&vsection=x:130`);
+        const drawn = await sections.page.evaluate(async () => {
+          const { section } = window.canyonViewer;
+          await section.update();
+          const digest = (image) =>
+            Array.from(image.data).reduce((sum, v, n) => (sum + v * (n % 977)) % 1e9, 0);
+          return { horizontal: digest(section.image), vertical: digest(section.vertical) };
+        });
+        assert.deepEqual([...errors, ...sections.errors], []);
+        await sections.page.close();
+        return { probed, seen: { ...plotted, ...drawn }, probeChunks };
+      };
+      const whole = await look('png');
+      const chunked = await look('store&canyon-chunked-reads');
+      assert.deepEqual([chunked.probed, chunked.seen], [whole.probed, whole.seen]);
+      assert.ok(Number.isFinite(whole.probed.value), JSON.stringify(whole.probed));
+      // the probe's ray crossed a few of the 18 bricks, read again for the tools (the
+      // renderer's are its own): not the whole frame
+      assert.ok(
+        chunked.probeChunks > 0 && chunked.probeChunks < 18,
+        `${chunked.probeChunks} chunks read for a probe`,
+      );
+    });
+
     await t.test('a small GPU budget draws coarser bricks, and says so', async () => {
       const { page, errors } = await openViewer(browser, address('store'));
       await bricksComplete(page);

@@ -7,7 +7,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { layerCentre } from '../../shared/levels.js';
-import { frameCodes } from '../frameCodes.js';
+import { frameVolume } from '../frameVolume.js';
 import { pinMarkers } from './pinMarkers.js';
 
 const byId = (id) => document.getElementById(id);
@@ -34,13 +34,14 @@ const COLOURS = [
  */
 export function plotsPanel({ dataset, variable, frameUrls, time }) {
   const entry = dataset.variables[variable];
-  const [nx, ny, nz] = dataset.grid.dimensions;
+  const nz = dataset.grid.dimensions[2];
   const heights = Array.from({ length: nz }, (_, k) => layerCentre(dataset.grid, k));
   // every frame's codes are needed once per probe: decoded one at a time, a few kept
   const columnsOf = async (url, voxels) => {
-    const codes = await frameCodes(url, dataset.atlas);
+    const columns = voxels.map((column) => ({ column }));
+    const frame = await frameVolume(url, dataset.atlas, dataset.grid.dimensions, columns);
     return voxels.map(([i, j]) =>
-      heights.map((_, k) => decodeValue(codes[i + nx * (j + ny * k)], entry.range)),
+      heights.map((_, k) => decodeValue(frame.code(i, j, k), entry.range)),
     );
   };
   const panel = {

@@ -7,7 +7,7 @@
 import { probeRay, PROBE_THRESHOLD } from '../../shared/probeRay.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { fromGridFrame, worldToGrid } from '../../shared/gridRotation.js';
-import { frameCodes } from '../frameCodes.js';
+import { frameVolume } from '../frameVolume.js';
 import { timeLabel } from '../timeControls.js';
 
 const byId = (id) => document.getElementById(id);
@@ -41,12 +41,19 @@ export function probePanel({
       const length = Math.hypot(...direction);
       const building = pickBuilding(x3dElement, x, y, start, direction, rotation);
       const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-      const codes = await frameCodes(frameUrls[index], dataset.atlas);
       const table = editor.table;
       const factor = opacity();
-      const hit = probeRay(codes, dataset.grid, start, direction, (code) =>
-        Math.min(1, (table[4 * code + 3] / 255) * factor),
-      );
+      const march = (codes) =>
+        probeRay(codes, dataset.grid, start, direction, (code) =>
+          Math.min(1, (table[4 * code + 3] / 255) * factor),
+        );
+      // the voxels the ray crosses (a march that sees nothing), then the march over their codes
+      const voxels = [];
+      march((i, j, k) => (voxels.push([i, j, k]), 0));
+      const frame = await frameVolume(frameUrls[index], dataset.atlas, dataset.grid.dimensions, [
+        { voxels },
+      ]);
+      const hit = march(frame.code);
       const seconds = dataset.times[index];
       const when = timeLabel(seconds, dataset.startTime ?? null);
       const hitDistance = hit ? hit.distance : Infinity;

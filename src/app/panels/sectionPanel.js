@@ -9,7 +9,7 @@
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { heightToLayer, gridHeight } from '../../shared/levels.js';
 import { viridis } from '../../shared/colorMap.js';
-import { frameCodes } from '../frameCodes.js';
+import { frameVolume } from '../frameVolume.js';
 import { drawLegend } from '../legend.js';
 import { wireDrag } from '../sectionDrag.js';
 
@@ -51,7 +51,16 @@ export function sectionPanel({
     byId('section-legend-box').hidden = !shown.some(Boolean);
     if (!shown.some(Boolean)) return onDraw({ frame: null, horizontal: null, vertical: null });
     const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-    const codes = await frameCodes(frameUrls[index], dataset.atlas);
+    const region = [];
+    if (shown[0]) region.push({ layer: layerAt(dataset.grid, shown[0].metres) });
+    if (shown[1]) region.push({ plane: [shown[1].axis, planeCell(dataset.grid, shown[1])] });
+    const frame = await frameVolume(
+      frameUrls[index],
+      dataset.atlas,
+      dataset.grid.dimensions,
+      region,
+    );
+    const codes = frame.code;
     panel.frame = index;
     const sections = { frame: index, horizontal: null, vertical: null };
     if (shown[0]) {
@@ -175,12 +184,18 @@ function section(values, [width, height], range, extent, facts) {
   return { values, width, height, image, range, extent, ...facts };
 }
 
-/** The horizontal section at a height: the layer holding it, north up. */
+/** The cell across `axis` (0: x, 1: y) of a vertical section at `metres` along it. */
+function planeCell(grid, { axis, metres }) {
+  return Math.min(grid.dimensions[axis] - 1, Math.floor(metres / grid.spacing[axis]));
+}
+
+/** The horizontal section at a height: the layer holding it, north up (codes(i, j, k)). */
 function horizontalSection(codes, grid, metres, range) {
   const [nx, ny] = grid.dimensions;
   const k = layerAt(grid, metres);
   const values = new Float32Array(nx * ny);
-  for (let n = 0; n < nx * ny; n++) values[n] = valueOf(codes[n + nx * ny * k], range);
+  for (let j = 0; j < ny; j++)
+    for (let i = 0; i < nx; i++) values[i + nx * j] = valueOf(codes(i, j, k), range);
   const extent = [
     [0, nx * grid.spacing[0]],
     [0, ny * grid.spacing[1]],
@@ -195,7 +210,7 @@ function horizontalSection(codes, grid, metres, range) {
  */
 function verticalSection(codes, grid, axis, metres, range) {
   const [nx, ny, nz] = grid.dimensions;
-  const cell = Math.min(grid.dimensions[axis] - 1, Math.floor(metres / grid.spacing[axis]));
+  const cell = planeCell(grid, { axis, metres });
   const across = axis === 0 ? ny : nx;
   const uneven = Array.isArray(grid.levels);
   const rows = uneven ? Math.min(4 * nz, 1024) : nz;
@@ -205,7 +220,7 @@ function verticalSection(codes, grid, axis, metres, range) {
     const k = uneven ? layerAt(grid, (top * (r + 0.5)) / rows) : r;
     for (let c = 0; c < across; c++) {
       const [i, j] = axis === 0 ? [cell, c] : [c, cell];
-      values[c + across * r] = valueOf(codes[i + nx * (j + ny * k)], range);
+      values[c + across * r] = valueOf(codes(i, j, k), range);
     }
   }
   const extent = [

@@ -62,18 +62,50 @@ export async function zarrFrameVolume(url, level = 0) {
   const { store, variable, time } = parseZarrFrame(url);
   const levels = await zarrLevels(store, variable);
   const chosen = levels[Math.min(level, levels.length - 1)];
+  const leading = frameIndices(store, chosen, time);
+  const values = await chosen.array.volume(leading);
+  return { codes: codesOf(values, store, variable, chosen), dimensions: chosen.dimensions };
+}
+
+/**
+ * One chunk of a frame at the grid's level (level 0), as codes: { codes (the chunk's whole
+ * shape, x fastest), shape: [cx, cy, cz] }; b the chunk's index along x, y, z.
+ */
+export async function zarrFrameChunk(url, b) {
+  const { store, variable, time } = parseZarrFrame(url);
+  const [chosen] = await zarrLevels(store, variable);
+  const leading = frameIndices(store, chosen, time);
   const { array } = chosen;
-  const dimensions = array.shape.length;
+  // the chunk holding the frame, and the frame's place in it (a chunk may hold several times)
+  const chunkLeading = leading.map((index, n) => Math.floor(index / array.chunks[n]));
+  const values = await array.chunk([...chunkLeading, b[2], b[1], b[0]]);
+  const inner = array.chunks.slice(leading.length);
+  const count = inner.reduce((x, y) => x * y, 1);
+  const offset = leading.reduce(
+    (sum, index, n) => sum * array.chunks[n] + (index % array.chunks[n]),
+    0,
+  );
+  const frame = values.subarray(offset * count, (offset + 1) * count);
+  return { codes: codesOf(frame, store, variable, chosen), shape: [...inner].reverse() };
+}
+
+/** The indices before a frame's (z, y, x): [t] of a (t, z, y, x) array, none of a volume. */
+function frameIndices(store, chosen, time) {
+  const dimensions = chosen.array.shape.length;
   if (dimensions !== 3 && dimensions !== 4)
     throw new Error(
       `${store}/${chosen.path}: a scalar's frames are (t, z, y, x) or (z, y, x), not ${dimensions}-dimensional`,
     );
-  const values = await array.volume(dimensions === 4 ? [time] : []);
-  if (values instanceof Uint8Array) return { codes: values, dimensions: chosen.dimensions };
+  return dimensions === 4 ? [time] : [];
+}
+
+/** A level's values as codes: codes already, or values coded over the variable's range. */
+function codesOf(values, store, variable, { array, path }) {
+  if (values instanceof Uint8Array) return values;
   // values, not codes: coded over the range the dataset gave; NaN and a CF missing value are
   // missing (not Zarr's fill value, which is 0 for many arrays whose zeros are data)
   const range = ranges.get(`${store}#${variable}`);
-  if (!range) throw new Error(`${store}/${chosen.path}: its values need a range to be drawn`);
+  if (!range) throw new Error(`${store}/${path}: its values need a range to be drawn`);
   const missing = [array.attributes.missing_value, array.attributes._FillValue]
     .map(Number)
     .filter(Number.isFinite);
@@ -82,7 +114,7 @@ export async function zarrFrameVolume(url, level = 0) {
     const value = Number(values[n]);
     codes[n] = missing.includes(value) ? 0 : encodeValue(value, range);
   }
-  return { codes, dimensions: chosen.dimensions };
+  return codes;
 }
 
 async function readRoot(store) {
