@@ -42,8 +42,11 @@ uniform highp usampler3D u_bricks;
 uniform highp usampler3D u_bricksNext;
 uniform float u_brickSize;
 uniform vec3 u_poolSize;
-// the steps a ray may take from the last sample (the coarsest level of the bricks there)
+// the steps a ray may take from the last sample (the coarsest level of the bricks there), and
+// the ray's step (texture coordinates), which bounds them by the brick's far side
 float brickStride = 1.0;
+float brickLeave = 1e9;
+vec3 brickRayStep = vec3(0.0);
 #endif
 
 out vec4 fragColor;
@@ -88,13 +91,15 @@ vec3 volumeCoordinate(vec3 position) {
 vec2 sampleFrame(vec3 position, vec3 voxels) {
   position = volumeCoordinate(position);
 #ifdef BRICKED
-  float stride;
-  vec2 value = sampleBricks(u_volume, u_bricks, position, voxels, u_brickSize, u_poolSize, stride);
+  float stride, leave;
+  vec2 value = sampleBricks(u_volume, u_bricks, position, voxels, u_brickSize, u_poolSize, brickRayStep, stride, leave);
 #ifdef FRAME_BLEND
-  float strideNext;
-  value = mix(value, sampleBricks(u_volumeNext, u_bricksNext, position, voxels, u_brickSize, u_poolSize, strideNext), u_frameBlend);
+  float strideNext, leaveNext;
+  value = mix(value, sampleBricks(u_volumeNext, u_bricksNext, position, voxels, u_brickSize, u_poolSize, brickRayStep, strideNext, leaveNext), u_frameBlend);
   stride = min(stride, strideNext);
+  leave = min(leave, leaveNext);
 #endif
+  brickLeave = leave;
 #ifndef MASK_MISSING
   // the filled codes: valid wherever a brick is drawn
   value = vec2(value.x, value.x > 0.0 ? 1.0 : 0.0);
@@ -224,6 +229,11 @@ void main() {
   // refined volume is sampled where a whole texture would be), the last one partial
   float done = 0.0;
   float stride = 1.0;
+  brickRayStep = stepTC;
+#ifdef LEVELS
+  // heights are not linear in the slices: the far side is found across x and y only
+  brickRayStep.z = 0.0;
+#endif
   for (int n = 0; n < MAX_STEPS; n++) {
     float left = path - done;
     if (left < 1e-3 || styleDone(state)) break;
@@ -233,7 +243,8 @@ void main() {
     if (advance == 1.0) styleSample(state, s);
     else styleSampleLast(state, s, advance);
     done += advance;
-    stride = brickStride;
+    // from the stride's end (half of it past the sample), whole steps inside the brick
+    stride = clamp(floor(brickLeave - 0.5 * advance + 1e-3), 1.0, brickStride);
   }
   fragColor = styleEnd(state);
   return;

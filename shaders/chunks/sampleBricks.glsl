@@ -6,18 +6,28 @@
 // voxels never bleed across a brick's faces. A brick of level L has voxels 2^L grid voxels wide.
 //
 // position: texture coordinates of the grid (0..1, the levels already mapped); grid: the grid's
-// voxels; brick: the bricks' edge in voxels; poolSize: the pool's voxels. Returns the sample
-// (as sampleFrame) and, in `stride`, the steps a ray may take before its next sample there (a
-// coarse brick's 2^L, so it is crossed in as many samples as a fine one of its voxels).
+// voxels; brick: the bricks' edge in voxels; poolSize: the pool's voxels; rayStep: the ray's
+// step in texture coordinates. Returns the sample (as sampleFrame); in `stride` the most steps a
+// ray may take from there, a coarse brick's 2^L (it is crossed in as many samples as a fine one
+// of its voxels) or, through a brick that shows nothing, any; and in `leave` the steps from the
+// position to the brick's far side, which a stride must not pass (so the next brick is sampled
+// from its face on the steps a whole texture would take).
 vec2 sampleBricks(sampler3D pool, highp usampler3D table, vec3 position, vec3 grid, float brick,
-                  vec3 poolSize, out float stride) {
+                  vec3 poolSize, vec3 rayStep, out float stride, out float leave) {
   vec3 voxel = position * grid;
   ivec3 cell = clamp(ivec3(floor(voxel / brick)), ivec3(0), textureSize(table, 0) - 1);
   uvec4 entry = texelFetch(table, cell, 0);
   uint level = entry.a & 127u;
-  stride = level == 0u ? 1.0 : exp2(float(level - 1u));
+  float scale = level == 0u ? 1.0 : exp2(float(level - 1u));
+  // the steps to the far side of the brick drawn here (of its level: 2^L of the grid's bricks)
+  vec3 low = floor(vec3(cell) / scale) * scale * brick;
+  vec3 far = (low + step(0.0, rayStep) * scale * brick) / grid;
+  vec3 along = (far - position) / rayStep;
+  leave = 1e9;
+  for (int axis = 0; axis < 3; axis++)
+    if (abs(rayStep[axis]) > 1e-12) leave = min(leave, along[axis]);
+  stride = entry.a >= 128u ? 1e9 : scale;
   if (entry.a == 0u || entry.a >= 128u) return vec2(0.0);
-  float scale = stride;
   // the position in the level's voxels, from the corner of its brick
   vec3 local = voxel / scale - floor(vec3(cell) / scale) * brick;
   vec3 slot = vec3(entry.rgb) * (brick + 2.0);

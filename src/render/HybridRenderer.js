@@ -638,7 +638,7 @@ export class HybridRenderer {
     const [shown] = views;
     const detail = {
       level: shown.levels[1],
-      finest: 0,
+      finest: Math.min(shown.levels[1], shown.bricks.finest),
       levels: shown.levels,
       bricks: {
         ...shown.bricks,

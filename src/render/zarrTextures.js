@@ -18,7 +18,11 @@ const BYTES_PER_VOXEL = 3;
 /** Loads `entry` (a VolumeTextures atlas entry of a store frame) level by level. */
 export async function loadZarrFrame(textures, entry, budget = DEFAULT_BUDGET) {
   const { store, variable, time } = parseZarrFrame(entry.url);
-  const stream = await textures.brickStream(store, variable);
+  // ?canyon-whole-store in the page's address reads a store's grid whole, as one texture (the
+  // reference the bricks are compared with)
+  const whole = typeof location !== 'undefined' && /[?&]canyon-whole-store\b/.test(location.search);
+  if (whole) budget = Infinity;
+  const stream = whole ? null : await textures.brickStream(store, variable);
   if (stream) {
     const [nx, ny, nz] = stream.grid.grid;
     Object.assign(entry, {

@@ -97,7 +97,7 @@ function peersInstall(work) {
 }
 
 /** The vtk.js peer on the same dataset: its own run.mjs, or in a view style vtkStyle.js. */
-async function measurePeer(work, options) {
+export async function measurePeer(work, options) {
   const copy = peersInstall(work);
   if (!copy) return null;
   const chosen = renderOptions(options);

@@ -22,9 +22,11 @@ export class BrickPool {
     const perAxis = Math.floor(gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) / this.side);
     const affordable = Math.floor(budget / (this.side ** 3 * (MASK_BYTES + OCCLUDED_BYTES)));
     const slots = Math.max(1, Math.min(wanted, affordable, perAxis ** 3));
-    const x = Math.min(slots, perAxis);
-    const y = Math.min(Math.ceil(slots / x), perAxis);
-    const z = Math.ceil(slots / (x * y));
+    // layers of slots as square as they come, the last layer's spare slots few
+    const z = Math.ceil(slots / perAxis ** 2);
+    const layer = Math.ceil(slots / z);
+    const y = Math.ceil(layer / perAxis);
+    const x = Math.ceil(layer / y);
     this.slotsPerAxis = [x, y, z];
     this.capacity = slots;
     this.size = this.slotsPerAxis.map((n) => n * this.side);

@@ -69,6 +69,10 @@ export class BrickStream {
     this.selections = new Map();
     this.onChange = () => {};
     this.pool = null;
+    this.unshown = 0;
+    this.lastDraw = -Infinity;
+    this.drawInterval = 0;
+    this.drawnOnce = false;
   }
 
   /** The frame's brick ranges, or null while they load (then onChange is called). */
@@ -111,6 +115,7 @@ export class BrickStream {
     const kept = new Set();
     for (const [n, selection] of chosen.entries())
       for (const { level, b } of selection?.needed ?? []) kept.add(brickKey(level, b, frames[n]));
+    this.noteDraw();
     this.wanted = { chosen, frames, kept };
     this.scheduleUploads();
     this.request(chosen, frames, prefetch);
@@ -119,7 +124,9 @@ export class BrickStream {
     // a brick drawn with its neighbour's face still missing from its apron is not finished
     const refreshing = [...this.stale].some((key) => kept.has(key));
     for (const view of views) view.bricks.complete &&= !refreshing;
-    return views.some((view) => view.levels === null) ? null : views;
+    if (views.some((view) => view.levels === null)) return null;
+    this.drawnOnce = true;
+    return views;
   }
 
   /** The most slots this variable could use: every brick of every level, for a few frames. */
@@ -155,9 +162,24 @@ export class BrickStream {
       this.uploading = null;
       if (!this.wanted || !this.pool?.textures.mask) return;
       const { put, more } = this.upload(this.wanted);
+      this.unshown += put;
       if (more) this.scheduleUploads();
-      if (put > 0) this.onChange();
+      // a draw once nothing is left to put in, or when the last one is a while ago: on a slow
+      // GPU a draw after every few bricks would take most of the time refinement has
+      const due = performance.now() - this.lastDraw > Math.max(500, 3 * this.drawInterval);
+      if (this.unshown > 0 && (!more || due || !this.drawnOnce)) {
+        this.unshown = 0;
+        this.onChange();
+      }
     }, 0);
+  }
+
+  /** Notes a draw's time: the interval between draws (a slow GPU's) paces the redraws asked for. */
+  noteDraw() {
+    const now = performance.now();
+    const since = now - this.lastDraw;
+    if (since < 10000) this.drawInterval = 0.7 * this.drawInterval + 0.3 * since;
+    this.lastDraw = now;
   }
 
   upload({ chosen, frames, kept }) {
@@ -261,6 +283,11 @@ export class BrickStream {
         complete: waiting === 0,
         // coarser than the view needs, for the budget
         limited: selection.limited,
+        // the finest level the view needs of any brick in it
+        finest: selection.leaves.reduce(
+          (least, leaf) => (leaf.empty ? least : Math.min(least, leaf.level)),
+          Infinity,
+        ),
         gpuBytes: this.pool.bytes() + this.tables.size * table.length,
       },
     };
