@@ -15,6 +15,7 @@ const result = spawnSync(
     'test/browser/pages.test.js',
     'test/browser/sections.test.js',
     'test/browser/viewStyles.test.js',
+    'test/browser/scaleGoldens.test.js',
   ],
   { cwd: root, stdio: 'inherit', env: { ...process.env, CANYON_UPDATE_GOLDENS: '1' } },
 );

@@ -32,7 +32,14 @@ export function assertGolden(name, png, browser) {
     fs.existsSync(file),
     `no golden image ${path.relative(REPOSITORY, file)}: look at test/output and run npm run goldens`,
   );
-  const expected = PNG.sync.read(fs.readFileSync(file));
+  assertWithinBudget(name, png, PNG.sync.read(fs.readFileSync(file)), browser);
+}
+
+/**
+ * Asserts that two renders (the one under test, and a golden image or another render of the same
+ * scene) differ within the golden budget; on a mismatch the images go to test/output/golden/.
+ */
+export function assertWithinBudget(name, png, expected, browser) {
   assert.deepEqual(
     [png.width, png.height],
     [expected.width, expected.height],
