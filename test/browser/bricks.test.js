@@ -183,6 +183,37 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
       );
     });
 
+    await t.test('the next frame’s bricks are read ahead, so playing fetches nothing', async () => {
+      const { page, errors } = await openViewer(browser, address('store'));
+      await bricksComplete(page);
+      // every brick frame 0 needs, decoded for frame 1 too
+      await page.waitForFunction(
+        async () => {
+          const renderer = document.getElementById('scene').runtime.canvas.gl.canyon;
+          const [stream] = await Promise.all([...renderer.textures.streams.values()]);
+          const { needed } = stream.selections.get(0).selection;
+          return needed.every(({ level, b }) => stream.cache.has(`1/${level}/${b.join()}`));
+        },
+        { timeout: 60000 },
+      );
+      const fetched = [];
+      page.on(
+        'request',
+        (request) => /\/c\/1\//.test(request.url()) && fetched.push(request.url()),
+      );
+      await page.evaluate(() => window.canyonViewer.volume.setFrame(1, 0));
+      await page.waitForFunction(
+        () =>
+          window.canyonViewer.volume._canyonDetail?.bricks?.complete &&
+          window.canyonViewer.volume.describeVolume().frame === 1,
+        { timeout: 60000 },
+      );
+      await bricksComplete(page);
+      assert.deepEqual(fetched, [], 'frame 1 came from what was read ahead');
+      assert.deepEqual(errors, []);
+      await page.close();
+    });
+
     await t.test('a small GPU budget draws coarser bricks, and says so', async () => {
       const { page, errors } = await openViewer(browser, address('store'));
       await bricksComplete(page);
