@@ -42,6 +42,8 @@ uniform highp usampler3D u_bricks;
 uniform highp usampler3D u_bricksNext;
 uniform float u_brickSize;
 uniform vec3 u_poolSize;
+// the table's bricks (the grid's finest level's) along x, y, z
+uniform ivec3 u_brickCount;
 // the steps a ray may take from the last sample (the coarsest level of the bricks there), and
 // the ray's step (texture coordinates), which bounds them by the brick's far side
 float brickStride = 1.0;

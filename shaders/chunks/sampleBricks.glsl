@@ -15,18 +15,21 @@
 vec2 sampleBricks(sampler3D pool, highp usampler3D table, vec3 position, vec3 grid, float brick,
                   vec3 poolSize, vec3 rayStep, out float stride, out float leave) {
   vec3 voxel = position * grid;
-  ivec3 cell = clamp(ivec3(floor(voxel / brick)), ivec3(0), textureSize(table, 0) - 1);
+  ivec3 cell = clamp(ivec3(floor(voxel / brick)), ivec3(0), u_brickCount - 1);
   uvec4 entry = texelFetch(table, cell, 0);
   uint level = entry.a & 127u;
   float scale = level == 0u ? 1.0 : exp2(float(level - 1u));
-  // the steps to the far side of the brick drawn here (of its level: 2^L of the grid's bricks)
-  vec3 low = floor(vec3(cell) / scale) * scale * brick;
-  vec3 far = (low + step(0.0, rayStep) * scale * brick) / grid;
-  vec3 along = (far - position) / rayStep;
-  leave = 1e9;
-  for (int axis = 0; axis < 3; axis++)
-    if (abs(rayStep[axis]) > 1e-12) leave = min(leave, along[axis]);
   stride = entry.a >= 128u ? 1e9 : scale;
+  leave = 1e9;
+  // a full-resolution brick is crossed a step at a time: its far side does not matter
+  if (stride > 1.0) {
+    // the steps to the far side of the brick drawn here (of its level: 2^L of the grid's bricks)
+    vec3 low = floor(vec3(cell) / scale) * scale * brick;
+    vec3 far = (low + step(0.0, rayStep) * scale * brick) / grid;
+    vec3 along = (far - position) / rayStep;
+    for (int axis = 0; axis < 3; axis++)
+      if (abs(rayStep[axis]) > 1e-12) leave = min(leave, along[axis]);
+  }
   if (entry.a == 0u || entry.a >= 128u) return vec2(0.0);
   // the position in the level's voxels, from the corner of its brick
   vec3 local = voxel / scale - floor(vec3(cell) / scale) * brick;

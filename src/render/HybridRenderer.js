@@ -666,6 +666,7 @@ export class HybridRenderer {
     }
     gl.uniform1f(uniforms.u_brickSize, stream.grid.brick);
     gl.uniform3fv(uniforms.u_poolSize, stream.pool.size);
+    gl.uniform3iv(uniforms.u_brickCount, stream.grid.levels[0].count);
   }
 }
 
