@@ -192,7 +192,10 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
           const renderer = document.getElementById('scene').runtime.canvas.gl.canyon;
           const [stream] = await Promise.all([...renderer.textures.streams.values()]);
           const { needed } = stream.selections.get(0).selection;
-          return needed.every(({ level, b }) => stream.cache.has(`1/${level}/${b.join()}`));
+          const decoded = needed.every(({ level, b }) =>
+            stream.cache.has(`1/${level}/${b.join()}`),
+          );
+          return decoded && Boolean(stream.ranges.get(1)?.ready);
         },
         { timeout: 60000 },
       );

@@ -207,9 +207,12 @@ export class BrickStream {
     const queue = [];
     for (const [n, selection] of chosen.entries())
       for (const { level, b } of selection?.needed ?? []) queue.push({ t: frames[n], level, b });
-    // the frames that follow: the bricks the shown frame needs, decoded ahead of time
-    for (const t of prefetch)
+    // the frames that follow: their brick ranges, and the bricks the shown frame needs, decoded
+    // ahead of time
+    for (const t of prefetch) {
+      this.frameRanges(t);
       for (const { level, b } of chosen[0]?.needed ?? []) queue.push({ t, level, b });
+    }
     this.queue = queue.filter(({ t, level, b }) => {
       const key = brickKey(level, b, t);
       return !this.cache.has(key) && !this.inFlight.has(key);

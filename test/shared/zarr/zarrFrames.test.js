@@ -11,7 +11,12 @@ import { temporaryFolder } from '../../helpers/temporary.js';
 import { storeDatasets } from '../../helpers/storeDataset.js';
 import { serve } from '../../../tools/lib/chromium.js';
 import { variableFrames } from '../../../src/shared/dataset/frames.js';
-import { zarrFrameVolume, zarrLevels } from '../../../src/shared/zarr/zarrFrames.js';
+import {
+  zarrFrameChunk,
+  zarrFrameVolume,
+  zarrLevels,
+} from '../../../src/shared/zarr/zarrFrames.js';
+import { openBrickStream } from '../../../src/render/bricks/brickStream.js';
 import { unpackAtlas } from '../../../src/shared/atlasLayout.js';
 import { loadZarrFrame } from '../../../src/render/zarrTextures.js';
 
@@ -50,11 +55,13 @@ test('the levels halve the grid, and level 0 holds the PNG frame codes', async (
   }
 });
 
-test('on the GPU: the coarsest level first, then finer ones within the budget', async () => {
+test('a store read whole on the GPU: the coarsest level first, then finer ones within the budget', async () => {
   const server = await serve({ '/': folder });
   try {
     const shown = [];
     const textures = {
+      // not streamed in bricks (as a store written by others): read whole, level by level
+      brickStream: async () => null,
       gl: { getParameter: () => 2048, getError: () => 0, OUT_OF_MEMORY: 1285 },
       deleteVolume() {},
       volumeTextures: (voxels, codes, dimensions) => ({ dimensions }),
@@ -75,6 +82,33 @@ test('on the GPU: the coarsest level first, then finer ones within the budget', 
       shown.map(([level]) => level),
       [2, 1],
     );
+  } finally {
+    await server.close();
+  }
+});
+
+test("a Canyon store streams in bricks, and a chunk holds the frame's codes", async () => {
+  const server = await serve({ '/': folder });
+  try {
+    const base = `${server.origin}/store/store.zarr`;
+    const stream = await openBrickStream(base, 'temperature');
+    assert.deepEqual(
+      stream.grid.levels.map(({ count }) => count),
+      [
+        [3, 1, 1],
+        [2, 1, 1],
+        [1, 1, 1],
+      ],
+    );
+    // chunk [1, 0, 0] of frame 1: x 64..127 of the grid, as the whole frame has them
+    const { codes: whole } = await zarrFrameVolume(`${base}#temperature/1`, 0);
+    const { codes, shape } = await zarrFrameChunk(`${base}#temperature/1`, [1, 0, 0]);
+    assert.deepEqual(shape, [64, 64, 64]);
+    const [nx, ny, nz] = [130, 40, 12];
+    for (let k = 0; k < nz; k++)
+      for (let j = 0; j < ny; j++)
+        for (let i = 0; i < 64; i++)
+          assert.equal(codes[i + 64 * (j + 64 * k)], whole[64 + i + nx * (j + ny * k)]);
   } finally {
     await server.close();
   }
