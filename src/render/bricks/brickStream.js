@@ -81,15 +81,15 @@ export class BrickStream {
     if (kept) return kept.ready ?? null;
     const entry = { ready: null };
     this.ranges.set(t, entry);
-    Promise.all(this.minmax.map((array) => array.chunk([t, 0, 0, 0, 0])))
+    // the converter writes every frame's ranges: one not there is a store cut short, said (a
+    // volume drawn as if all its bricks were missing would be blank without a word), and not
+    // asked for again each draw
+    Promise.all(this.minmax.map((array) => array.chunk([t, 0, 0, 0, 0], { required: true })))
       .then((values) => {
         entry.ready = brickRanges(this.grid, values);
         this.onChange();
       })
-      .catch((error) => {
-        this.ranges.delete(t);
-        this.onChange(error);
-      });
+      .catch((error) => this.onChange(error));
     if (this.ranges.size > 32) this.ranges.delete(this.ranges.keys().next().value);
     return null;
   }

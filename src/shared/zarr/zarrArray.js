@@ -140,11 +140,18 @@ export class ZarrArray {
     this.codecs = checkedCodecs(metadata.codecs ?? [], where);
   }
 
-  /** The values of the chunk at `indices` (its whole chunk shape, C order), decoded. */
-  async chunk(indices) {
+  /**
+   * The values of the chunk at `indices` (its whole chunk shape, C order), decoded. A chunk not
+   * there is the fill value, unless `required` (one its writer always writes): then an error.
+   */
+  async chunk(indices, { required = false } = {}) {
     const key = [...this.prefix, ...indices].join(this.separator);
     let bytes = await this.read(`${this.folder}/${key}`);
     const count = this.chunks.reduce((a, b) => a * b, 1);
+    if (!bytes && required)
+      throw new Error(
+        `${this.folder}/${key} is missing (the store is incomplete: copy it again, or convert again)`,
+      );
     if (!bytes) return new this.Type(count).fill(this.fill);
     for (const codec of this.codecs.compressors) bytes = await decompress(bytes, codec);
     const size = this.Type.BYTES_PER_ELEMENT;

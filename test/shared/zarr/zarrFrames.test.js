@@ -113,3 +113,23 @@ test("a Canyon store streams in bricks, and a chunk holds the frame's codes", as
     await server.close();
   }
 });
+
+test("a store whose bricks' ranges are cut short says so, instead of drawing nothing", async () => {
+  const cut = path.join(folder, 'cut');
+  fs.cpSync(store, cut, { recursive: true });
+  fs.rmSync(path.join(cut, 'store.zarr/1/temperature_minmax/c/1/0/0/0/0'));
+  const server = await serve({ '/': folder });
+  try {
+    const stream = await openBrickStream(`${server.origin}/cut/store.zarr`, 'temperature');
+    const said = new Promise((resolve) => (stream.onChange = resolve));
+    assert.equal(stream.frameRanges(1), null);
+    const error = await said;
+    assert.match(
+      error.message,
+      /1\/temperature_minmax\/c\/1\/0\/0\/0\/0 is missing \(the store is incomplete/,
+    );
+    assert.equal(stream.frameRanges(1), null, 'not drawn, and not asked for again');
+  } finally {
+    await server.close();
+  }
+});
