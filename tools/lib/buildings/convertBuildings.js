@@ -76,9 +76,17 @@ export async function convertBuildings(options, target, hooks = {}) {
   const setUp = (first) => {
     sourceCrs = source.crs ?? options.crs ?? null;
     if (source.gridFrame) {
-      transform = (point) => point;
       // geometry in a grid's frame with no grid yet (an STL alone): its own frame is the grid's
       grid ??= { dimensions: null, spacing: null, origin: [0, 0, 0], crs: sourceCrs };
+      // a source in the model's frame says where the grid lies in it (an STL of the whole
+      // domain on one tile of a parallel run)
+      const [ox, oy, oz] = source.gridOffset?.(grid) ?? [0, 0, 0];
+      transform =
+        ox || oy || oz
+          ? (point) => [point[0] - ox, point[1] - oy, point[2] - oz]
+          : (point) => point;
+      if (ox || oy || oz)
+        log(`buildings: placed by the grid's origin ${[ox, oy, oz].join(',')} in their frame`);
     } else if (grid) {
       if (!sourceCrs && grid.crs) {
         throw new InputError(

@@ -1,8 +1,18 @@
 // Buildings from STL (ASCII or binary), the geometry of uDALES, OpenFOAM and other CFD codes:
-// triangles in the grid frame (metres east, north and up from the grid origin). Triangles that
-// share vertices form one building; each triangle is a roof, wall or ground by its normal. The
-// cells inside the closed surfaces are found by casting one vertical ray per column (parity of
-// its crossings), so --mask-buildings can mark them missing and the viewer can tell whether the
+// triangles in the model's frame (metres east, north and up from the domain's origin), in which
+// the grid's origin places the grid (a tile of a parallel run, uDALES's fielddump.XXX.YYY, has
+// the coordinates of its part of the whole domain; see gridOffset). Triangles that share
+// vertices form one building; each triangle is a roof, wall or floor by its normal. uDALES
+// writes one connected surface, ground and buildings together: in a surface that is open (an
+// edge of only one triangle), the horizontal triangles at its lowest height are the ground, left
+// out, so that what they joined splits into buildings. Inside-ness is found by one vertical ray
+// per column: between the 1st and 2nd, 3rd and 4th … crossing lies solid, which is exact for
+// closed solids, whose every column crosses them an even number of times. A column crossing an
+// open surface an odd number of times (a height field over the ground: a roof with no ground
+// under it, or the ground alone) is closed by the floor, the geometry's lowest height: a
+// crossing at the floor is the ground itself and is dropped, otherwise the floor is the lowest
+// crossing. Closed solids never take that branch, so their cells are what parity gives, as
+// before; --mask-buildings marks the cells missing and the viewer can tell whether the
 // buildings hide every missing voxel.
 import fs from 'node:fs';
 import { InputError } from '../InputError.js';
@@ -13,6 +23,8 @@ const BINARY_TRIANGLE = 50;
 // cos of the angle from vertical within which a face is a roof (up) or ground (down)
 const FLAT = 0.7;
 const JITTER = 1.2345e-6;
+// metres within which a triangle lies at the floor (STL coordinates are 32-bit floats)
+const FLOOR_TOLERANCE = 1e-3;
 
 /** Whether a file is STL, by its bytes: a binary one's size matches its count, or ASCII "solid … facet". */
 export function isStl(file) {
@@ -76,19 +88,24 @@ export async function openStlBuildings(file) {
       skipped['degenerate or non-finite STL triangles'] =
         (skipped['degenerate or non-finite STL triangles'] ?? 0) + 1;
   }
-  const components = connectedComponents(triangles, valid);
+  const surface = analyseSurface(triangles, valid);
+  const { buildings, groundCount, floor } = surface;
+  const ground = groundCount
+    ? `, and ${groundCount} ground triangles at z = ${+floor.toFixed(3)} (not a building)`
+    : '';
   return {
     format: 'STL',
     crs: null,
     gridFrame: true,
     extent: null,
     skipped,
-    choice: `${count} triangles in ${components.length} connected surface(s), in the grid frame`,
+    choice: `${count} triangles: ${buildings.length} building(s) by connectivity${ground}, in the model's frame`,
+    gridOffset,
     markHidden(cells, grid) {
-      markInside(triangles, valid, cells, grid);
+      markInside(triangles, surface, cells, grid);
     },
     async *buildings() {
-      for (const [n, members] of components.entries()) {
+      for (const [n, members] of buildings.entries()) {
         yield {
           id: `stl-${n + 1}`,
           surfaces: members.map((t) => ({
@@ -100,6 +117,54 @@ export async function openStlBuildings(file) {
       }
     },
   };
+}
+
+/**
+ * Where the grid lies in the STL's frame, which is the model's own: the grid's origin when it
+ * has no CRS (a field dump's x, y, z coordinates, those of the whole domain on a tile of a
+ * parallel run), none when the grid is georeferenced (its origin is then a place on the map,
+ * and the STL, which names no CRS, is taken in the grid's frame).
+ */
+export function gridOffset(grid) {
+  if (!grid?.origin || grid.crs) return [0, 0, 0];
+  return grid.origin.map((value) => value ?? 0);
+}
+
+/**
+ * The surface's parts: vertices welded, whether the surface is open (an edge of only one
+ * triangle), its floor (lowest height), the ground (in an open connected part, the horizontal
+ * triangles at its lowest height: a uDALES ground plane) and the buildings (what connects when
+ * the ground is taken away).
+ */
+function analyseSurface(triangles, valid) {
+  const vertices = weldVertices(triangles, valid);
+  const edgeOfOne = boundaryTriangles(vertices, valid);
+  const parts = connectedComponents(vertices, valid);
+  const isGround = new Uint8Array(valid.length);
+  let floor = Infinity;
+  for (const members of parts) {
+    let low = Infinity;
+    for (const t of members) low = Math.min(low, lowest(triangles, t));
+    floor = Math.min(floor, low);
+    if (!members.some((t) => edgeOfOne[t])) continue;
+    for (const t of members) if (highest(triangles, t) - low <= FLOOR_TOLERANCE) isGround[t] = 1;
+  }
+  const standing = valid.map((ok, t) => (ok && !isGround[t] ? 1 : 0));
+  return {
+    valid,
+    open: edgeOfOne.includes(1),
+    floor,
+    groundCount: isGround.reduce((sum, g) => sum + g, 0),
+    buildings: connectedComponents(vertices, standing),
+  };
+}
+
+function lowest(triangles, t) {
+  return Math.min(triangles[9 * t + 2], triangles[9 * t + 5], triangles[9 * t + 8]);
+}
+
+function highest(triangles, t) {
+  return Math.max(triangles[9 * t + 2], triangles[9 * t + 5], triangles[9 * t + 8]);
 }
 
 function ringOf(triangles, t) {
@@ -130,9 +195,41 @@ function semanticOf(triangles, t) {
   return up > FLAT ? 'roof' : up < -FLAT ? 'ground' : 'wall';
 }
 
-/** Groups of valid triangles that share vertices (union-find over welded vertices). */
-function connectedComponents(triangles, valid) {
-  const count = valid.length;
+/** One number per corner of each valid triangle (3 per triangle): equal where vertices coincide. */
+function weldVertices(triangles, valid) {
+  const ids = new Int32Array(3 * valid.length).fill(-1);
+  const seen = new Map();
+  for (let t = 0; t < valid.length; t++) {
+    if (!valid[t]) continue;
+    for (let v = 0; v < 3; v++) {
+      const o = 9 * t + 3 * v;
+      const key = `${triangles[o].toFixed(4)},${triangles[o + 1].toFixed(4)},${triangles[o + 2].toFixed(4)}`;
+      if (!seen.has(key)) seen.set(key, seen.size);
+      ids[3 * t + v] = seen.get(key);
+    }
+  }
+  return { ids, count: seen.size };
+}
+
+/** Which valid triangles have an edge no other triangle has (the rim of an open surface). */
+function boundaryTriangles({ ids, count }, valid) {
+  const uses = new Map();
+  const edgeKey = (t, e) => {
+    const [a, b] = [ids[3 * t + e], ids[3 * t + ((e + 1) % 3)]];
+    return a < b ? a * count + b : b * count + a;
+  };
+  for (let t = 0; t < valid.length; t++)
+    if (valid[t])
+      for (let e = 0; e < 3; e++) uses.set(edgeKey(t, e), (uses.get(edgeKey(t, e)) ?? 0) + 1);
+  const rim = new Uint8Array(valid.length);
+  for (let t = 0; t < valid.length; t++)
+    if (valid[t]) for (let e = 0; e < 3; e++) if (uses.get(edgeKey(t, e)) === 1) rim[t] = 1;
+  return rim;
+}
+
+/** Groups of the triangles flagged in `members` that share vertices (union-find). */
+function connectedComponents({ ids }, members) {
+  const count = members.length;
   const parent = Int32Array.from({ length: count }, (_, t) => t);
   const find = (t) => {
     while (parent[t] !== t) t = parent[t] = parent[parent[t]];
@@ -140,18 +237,16 @@ function connectedComponents(triangles, valid) {
   };
   const owner = new Map();
   for (let t = 0; t < count; t++) {
-    if (!valid[t]) continue;
+    if (!members[t]) continue;
     for (let v = 0; v < 3; v++) {
-      const o = 9 * t + 3 * v;
-      const key = `${triangles[o].toFixed(4)},${triangles[o + 1].toFixed(4)},${triangles[o + 2].toFixed(4)}`;
-      const other = owner.get(key);
-      if (other === undefined) owner.set(key, t);
+      const other = owner.get(ids[3 * t + v]);
+      if (other === undefined) owner.set(ids[3 * t + v], t);
       else parent[find(t)] = find(other);
     }
   }
   const groups = new Map();
   for (let t = 0; t < count; t++) {
-    if (!valid[t]) continue;
+    if (!members[t]) continue;
     const root = find(t);
     if (!groups.has(root)) groups.set(root, []);
     groups.get(root).push(t);
@@ -160,17 +255,39 @@ function connectedComponents(triangles, valid) {
 }
 
 /**
- * Marks the cells of `grid` whose centre lies inside the closed surfaces: per column, the
- * heights where a vertical ray through the column's centre crosses a triangle, sorted; between
- * the 1st and 2nd, 3rd and 4th … crossing lies solid.
+ * Marks the cells of `grid` whose centre lies inside the surface: per column, the heights where
+ * a vertical ray through the column's centre crosses a triangle, sorted; between the 1st and
+ * 2nd, 3rd and 4th … crossing lies solid. An open surface is closed by its floor where a column
+ * crosses it an odd number of times (see the top of this file).
  */
-function markInside(triangles, valid, cells, grid) {
+function markInside(triangles, surface, cells, grid) {
   const [nx, ny, nz] = grid.dimensions;
+  const offset = gridOffset(grid);
+  const floor = surface.floor - offset[2];
+  const crossings = columnCrossings(triangles, surface.valid, grid, offset);
+  for (let column = 0; column < nx * ny; column++) {
+    const heights = crossings[column].sort((p, q) => p - q);
+    if (surface.open && heights.length % 2 === 1) {
+      // the ground itself closes nothing; a roof with no ground under it stands on the floor
+      if (heights[0] - floor <= FLOOR_TOLERANCE) heights.shift();
+      else heights.unshift(floor);
+    }
+    for (let n = 0; n + 1 < heights.length; n += 2)
+      for (let k = 0; k < nz; k++) {
+        const z = layerCentre(grid, k);
+        if (z >= heights[n] && z <= heights[n + 1]) cells[column + nx * ny * k] = 1;
+      }
+  }
+}
+
+/** Per column of the grid, the heights (above its bottom) where its centre line meets a triangle. */
+function columnCrossings(triangles, valid, grid, offset) {
+  const [nx, ny] = grid.dimensions;
   const [dx, dy] = grid.spacing;
   const crossings = Array.from({ length: nx * ny }, () => []);
   for (let t = 0; t < valid.length; t++) {
     if (!valid[t]) continue;
-    const [a, b, c] = ringOf(triangles, t);
+    const [a, b, c] = ringOf(triangles, t).map((point) => point.map((v, axis) => v - offset[axis]));
     const i0 = Math.max(0, Math.ceil(Math.min(a[0], b[0], c[0]) / dx - 0.5));
     const i1 = Math.min(nx - 1, Math.floor(Math.max(a[0], b[0], c[0]) / dx - 0.5));
     const j0 = Math.max(0, Math.ceil(Math.min(a[1], b[1], c[1]) / dy - 0.5));
@@ -182,14 +299,7 @@ function markInside(triangles, valid, cells, grid) {
         if (z !== null) crossings[i + nx * j].push(z);
       }
   }
-  for (let column = 0; column < nx * ny; column++) {
-    const heights = crossings[column].sort((p, q) => p - q);
-    for (let n = 0; n + 1 < heights.length; n += 2)
-      for (let k = 0; k < nz; k++) {
-        const z = layerCentre(grid, k);
-        if (z >= heights[n] && z <= heights[n + 1]) cells[column + nx * ny * k] = 1;
-      }
-  }
+  return crossings;
 }
 
 /** The z where the vertical line through (x, y) meets triangle abc, or null. */
