@@ -7,6 +7,8 @@ import { convertDataset } from './lib/convertDataset.js';
 import { inspectFiles } from './lib/inspectFiles.js';
 import { InputError } from './lib/InputError.js';
 import { OutputFolder } from './lib/OutputFolder.js';
+import { WorkerPool } from './lib/workerPool.js';
+import { printable, printablePath } from './lib/printable.js';
 import { progressBar } from './lib/progressBar.js';
 import { FORMATS } from './lib/zarr/convertStore.js';
 
@@ -256,16 +258,44 @@ function crs(text) {
   return text.toUpperCase();
 }
 
-export async function main(argv) {
-  // a partial folder never outlives an interrupted run; the dataset already there stays intact
+/** How long a signal's handler waits for the workers to stop before it removes their folder. */
+const STOP_WORKERS_MS = 1000;
+
+let signalsHandled = false;
+
+/**
+ * Ctrl-C, SIGTERM and SIGHUP: no folder is committed any more, the workers stop (none may write
+ * into a folder being removed), every partial folder goes with its lock, and the process exits
+ * with the signal's status (128 + its number). A second signal meanwhile changes nothing.
+ */
+function handleSignals() {
+  if (signalsHandled) return;
+  signalsHandled = true;
   const signals = { SIGINT: 130, SIGTERM: 143, SIGHUP: 129 };
+  let handling = false;
   for (const [signal, code] of Object.entries(signals)) {
-    process.once(signal, () => {
-      OutputFolder.discardAllSync();
-      process.stderr.write(`\ninterrupted: nothing was written (${signal})\n`);
-      process.exit(code);
+    process.on(signal, () => {
+      if (handling) return;
+      handling = true;
+      OutputFolder.interrupt();
+      const waited = new Promise((resolve) => setTimeout(resolve, STOP_WORKERS_MS));
+      Promise.race([WorkerPool.closeAll(), waited]).finally(() => {
+        let left = '';
+        try {
+          OutputFolder.discardAllSync();
+        } catch (error) {
+          left = `; could not remove ${printablePath(error.path ?? 'everything')} (${error.code ?? error.message})`;
+        }
+        process.stderr.write(`\ninterrupted: nothing was written (${signal})${left}\n`);
+        process.exit(code);
+      });
     });
   }
+}
+
+export async function main(argv) {
+  // a partial folder never outlives an interrupted run; the dataset already there stays intact
+  handleSignals();
   try {
     // --inspect FILE…: what Canyon reads in the files, and a command to convert them
     if (argv.includes('--inspect')) {
@@ -278,10 +308,11 @@ export async function main(argv) {
       return 0;
     }
     const bar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !options.quiet });
+    // (control characters a name brought into a line are shown escaped, never sent raw)
     const say = (line) => {
       if (options.quiet) return;
       bar.done();
-      process.stdout.write(`${line}\n`);
+      process.stdout.write(`${printable(line, Infinity)}\n`);
     };
     const started = performance.now();
     const dataset = await convertDataset(options, {
@@ -289,18 +320,22 @@ export async function main(argv) {
       log: say,
       warn: (line) => {
         bar.done();
-        process.stderr.write(`${line}\n`);
+        process.stderr.write(`${printable(line, Infinity)}\n`);
       },
     });
     bar.done();
     const seconds = (performance.now() - started) / 1000;
     const parts = [...Object.keys(dataset.variables), ...(dataset.buildings ? ['buildings'] : [])];
     const frames = dataset.times.length > 0 ? `, ${dataset.times.length} frame(s)` : '';
-    say(`wrote ${options.out}: ${parts.join(', ')}${frames} in ${seconds.toFixed(1)} s`);
+    say(
+      `wrote ${printablePath(options.out)}: ${parts.join(', ')}${frames} in ${seconds.toFixed(1)} s`,
+    );
     return 0;
   } catch (error) {
+    // a signal is being handled: its handler ends the process
+    if (error.name === 'Interrupted') return new Promise(() => {});
     if (error.name === 'InputError') {
-      process.stderr.write(`error: ${error.message}\n`);
+      process.stderr.write(`error: ${printable(error.message, Infinity)}\n`);
       return 1;
     }
     process.stderr.write(`error: ${error.stack ?? error.message}\n`);

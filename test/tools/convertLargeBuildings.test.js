@@ -68,7 +68,12 @@ test('SIGTERM while a large footprint is triangulated exits within 2 s, leaving 
   });
   await new Promise((resolve) => setTimeout(resolve, 1500));
   assert.equal(child.exitCode, null, 'still converting when the signal comes');
-  assert.equal(partials(out).length, 1, 'a partial folder exists while it works');
+  // (beside its lock, .NAME.lock)
+  assert.equal(
+    partials(out).filter((name) => name.includes('.partial-')).length,
+    1,
+    'a partial folder exists while it works',
+  );
   const signalled = performance.now();
   child.kill('SIGTERM');
   const timer = setTimeout(() => child.kill('SIGKILL'), 10000);

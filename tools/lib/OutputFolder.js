@@ -7,6 +7,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { InputError } from './InputError.js';
+import { checkDatasetClaims } from './conversionLimits.js';
+import { printablePath } from './printable.js';
 import {
   DATASET_FILE,
   DATASET_FORMAT,
@@ -27,21 +29,29 @@ export class OutputFolder {
     this.target = path.resolve(target);
     this.warn = warn;
     checkTarget(target, this.target);
-    recoverStale(this.target, warn);
-    this.previous = canyonFiles(target, this.target);
-    refuseInputsInside(this.target, inputs, target);
     const parent = path.dirname(this.target);
     try {
       fs.mkdirSync(parent, { recursive: true });
       fs.accessSync(parent, fs.constants.W_OK);
     } catch (error) {
       throw new InputError(
-        `--out ${target}: cannot write in ${parent} (${error.code}); choose another --out`,
+        `--out ${printablePath(target)}: cannot write in ${printablePath(parent)} ` +
+          `(${error.code}); choose another --out`,
       );
     }
-    this.partial = siblingPath(this.target, 'partial', process.pid);
-    fs.rmSync(this.partial, { recursive: true, force: true });
-    fs.mkdirSync(this.partial);
+    // one converter at a time: nothing below is looked at before the lock is ours
+    this.lock = takeLock(target, this.target);
+    try {
+      recoverStale(this.target, warn);
+      this.previous = canyonFiles(target, this.target);
+      refuseInputsInside(this.target, inputs, target);
+      this.partial = siblingPath(this.target, 'partial', process.pid);
+      fs.rmSync(this.partial, { recursive: true, force: true });
+      fs.mkdirSync(this.partial);
+    } catch (error) {
+      releaseLock(this.lock);
+      throw error;
+    }
     open.add(this);
   }
 
@@ -56,22 +66,122 @@ export class OutputFolder {
   }
 
   commit() {
+    // a signal being handled: the folder is about to be discarded, never put in place
+    if (interrupted)
+      throw Object.assign(new Error('interrupted: the dataset is not put in place'), {
+        name: 'Interrupted',
+      });
     const aside = siblingPath(this.target, 'previous', process.pid);
     const existed = fs.existsSync(this.target);
     if (existed) fs.renameSync(this.target, aside);
     fs.renameSync(this.partial, this.target);
     open.delete(this);
-    if (existed) mergeAside(aside, this.target, new Set(this.previous ?? []), this.warn);
+    try {
+      if (existed) mergeAside(aside, this.target, new Set(this.previous ?? []), this.warn);
+    } finally {
+      releaseLock(this.lock);
+    }
   }
 
   discard() {
-    fs.rmSync(this.partial, { recursive: true, force: true });
+    // (retried: a writer that was just stopped may have left a file being made)
+    fs.rmSync(this.partial, { recursive: true, force: true, maxRetries: 5, retryDelay: 20 });
     open.delete(this);
+    releaseLock(this.lock);
+  }
+
+  /** From now on no folder is committed (a signal: discardAllSync follows). */
+  static interrupt() {
+    interrupted = true;
   }
 
   static discardAllSync() {
     for (const folder of [...open]) folder.discard();
   }
+}
+
+let interrupted = false;
+process.on('exit', releaseAllLocks);
+
+/**
+ * Takes the lock beside the target (.NAME.lock: the holder's pid and start time), made whole
+ * and at once (a hard link of a written file, which fails where one exists). A lock whose
+ * process is dead is taken over; a live one is refused, naming its holder.
+ */
+function takeLock(given, target) {
+  const lock = path.join(path.dirname(target), `.${path.basename(target)}.lock`);
+  const mine = `${lock}.${process.pid}`;
+  const holder = `${JSON.stringify({ pid: process.pid, started: new Date().toISOString() })}\n`;
+  fs.writeFileSync(mine, holder);
+  try {
+    for (let attempt = 0; attempt < 3; attempt++) {
+      try {
+        createLock(mine, lock, holder);
+        return { file: lock, pid: process.pid };
+      } catch (error) {
+        if (error.code !== 'EEXIST') throw lockError(given, lock, error);
+      }
+      const text = readText(lock);
+      const other = parseLock(text);
+      if (other && isAlive(other.pid))
+        throw new InputError(
+          `--out ${printablePath(given)}: another conversion (process ${other.pid}, started ` +
+            `${printablePath(other.started)}) is writing it; wait for it to end or choose another ` +
+            `--out (nothing was changed). If no conversion runs, remove ${printablePath(lock)}`,
+        );
+      // its holder is dead (or it is no lock): taken over, unless it changed meanwhile
+      if (text !== null && readText(lock) === text) fs.rmSync(lock, { force: true });
+    }
+    throw lockError(given, lock, { code: 'EEXIST' });
+  } finally {
+    fs.rmSync(mine, { force: true });
+  }
+}
+
+/** The lock made from `mine` (a hard link), or written exclusively where links are not made. */
+function createLock(mine, lock, holder) {
+  try {
+    fs.linkSync(mine, lock);
+  } catch (error) {
+    if (!['EPERM', 'ENOTSUP', 'EOPNOTSUPP', 'ENOSYS', 'EXDEV'].includes(error.code)) throw error;
+    fs.writeFileSync(lock, holder, { flag: 'wx' });
+  }
+}
+
+function lockError(given, lock, error) {
+  return new InputError(
+    `--out ${printablePath(given)}: cannot take the lock ${printablePath(lock)} (${error.code}); ` +
+      'choose another --out',
+  );
+}
+
+function readText(file) {
+  try {
+    return fs.readFileSync(file, 'utf8');
+  } catch {
+    return null;
+  }
+}
+
+function parseLock(text) {
+  try {
+    const lock = JSON.parse(text);
+    return Number.isInteger(lock?.pid) && lock.pid > 0 ? lock : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Removes a lock this process holds (not one a later converter took over). */
+function releaseLock(lock) {
+  if (!lock || lock.released) return;
+  lock.released = true;
+  if (parseLock(readText(lock.file))?.pid === lock.pid) fs.rmSync(lock.file, { force: true });
+}
+
+/** At exit (an uncaught error too), the locks of the folders still open. */
+function releaseAllLocks() {
+  for (const folder of open) releaseLock(folder.lock);
 }
 
 function siblingPath(target, kind, pid) {
@@ -81,20 +191,30 @@ function siblingPath(target, kind, pid) {
 function checkTarget(given, target) {
   const parent = path.dirname(target);
   if (parent === target)
-    throw new InputError(`--out ${given}: is the root folder; choose a folder for the dataset`);
+    throw new InputError(
+      `--out ${printablePath(given)}: is the root folder; choose a folder for the dataset`,
+    );
   let stat;
   try {
     stat = fs.lstatSync(target);
   } catch (error) {
     if (error.code === 'ENOENT') return;
-    throw new InputError(`--out ${given}: cannot look at it (${error.code}); choose another --out`);
+    throw new InputError(
+      `--out ${printablePath(given)}: cannot look at it (${error.code}); choose another --out`,
+    );
   }
   if (stat.isSymbolicLink())
-    throw new InputError(`--out ${given}: is a symbolic link; give the folder it points to`);
+    throw new InputError(
+      `--out ${printablePath(given)}: is a symbolic link; give the folder it points to`,
+    );
   if (!stat.isDirectory())
-    throw new InputError(`--out ${given}: exists and is not a folder; choose another --out`);
+    throw new InputError(
+      `--out ${printablePath(given)}: exists and is not a folder; choose another --out`,
+    );
   if (fs.statSync(parent).dev !== stat.dev)
-    throw new InputError(`--out ${given}: is a mount point; choose a folder inside it`);
+    throw new InputError(
+      `--out ${printablePath(given)}: is a mount point; choose a folder inside it`,
+    );
 }
 
 /**
@@ -113,12 +233,15 @@ function canyonFiles(given, target) {
   }
   if (dataset?.format !== DATASET_FORMAT) {
     const shown =
-      entries.slice(0, 5).join(', ') + (entries.length > 5 ? `, … (${entries.length} in all)` : '');
+      entries.slice(0, 5).map(printablePath).join(', ') +
+      (entries.length > 5 ? `, … (${entries.length} in all)` : '');
     throw new InputError(
-      `--out ${given}: holds ${shown} and no Canyon dataset.json; Canyon writes only into an empty ` +
+      `--out ${printablePath(given)}: holds ${shown} and no Canyon dataset.json; Canyon writes only into an empty ` +
         'or new folder, or over an earlier Canyon dataset. Choose another --out (nothing was changed)',
     );
   }
+  // (before listing them: a damaged one may claim 10^53 bricks)
+  checkDatasetClaims(dataset, path.join(given, DATASET_FILE));
   // a damaged dataset.json still tells which files are Canyon's, as far as it can
   let named = [DATASET_FILE];
   try {
@@ -149,7 +272,7 @@ function refuseInputsInside(target, inputs, given) {
   const input = inputs.find(inside);
   if (input)
     throw new InputError(
-      `--out ${given}: holds the input ${input}; write the dataset to another folder, so the ` +
+      `--out ${printablePath(given)}: holds the input ${printablePath(input)}; write the dataset to another folder, so the ` +
         'input is never replaced',
     );
 }
@@ -171,7 +294,8 @@ function mergeAside(aside, target, canyon, warn) {
     let to = path.join(target, relative);
     if (fs.existsSync(to)) {
       to = `${to}.kept`;
-      warn(`warning: kept your ${slashed} as ${slashed}.kept (the new dataset writes ${slashed})`);
+      const shown = printablePath(slashed);
+      warn(`warning: kept your ${shown} as ${shown}.kept (the new dataset writes ${shown})`);
     }
     fs.mkdirSync(path.dirname(to), { recursive: true });
     fs.renameSync(from, to);
@@ -179,7 +303,7 @@ function mergeAside(aside, target, canyon, warn) {
   removeEmptyFolders(aside);
   if (fs.existsSync(aside))
     warn(
-      `warning: ${aside} still holds files that could not be moved; look at them before deleting it`,
+      `warning: ${printablePath(aside)} still holds files that could not be moved; look at them before deleting it`,
     );
 }
 
@@ -217,13 +341,19 @@ function recoverStale(target, warn) {
     const stale = path.join(parent, name);
     if (match[1] === 'partial') {
       fs.rmSync(stale, { recursive: true, force: true });
-      warn(`note: removed ${stale}, left by an interrupted conversion (process ${match[2]})`);
+      warn(
+        `note: removed ${printablePath(stale)}, left by an interrupted conversion (process ${match[2]})`,
+      );
     } else if (!fs.existsSync(target)) {
       fs.renameSync(stale, target);
-      warn(`note: restored ${target} from ${stale}, set aside by an interrupted conversion`);
+      warn(
+        `note: restored ${printablePath(target)} from ${printablePath(stale)}, set aside by an interrupted conversion`,
+      );
     } else {
       mergeAside(stale, target, new Set(canyonFiles(stale, stale) ?? []), warn);
-      warn(`note: finished replacing ${target}, left half done by an interrupted conversion`);
+      warn(
+        `note: finished replacing ${printablePath(target)}, left half done by an interrupted conversion`,
+      );
     }
   }
 }

@@ -26,6 +26,8 @@ import {
 } from '../../src/shared/dataset/contract.js';
 import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
 import { SPEED_QUANTITY, speedName } from './derivedSpeed.js';
+import { checkDeclaredGrid, checkFreeSpace } from './conversionLimits.js';
+import { printablePath } from './printable.js';
 
 const STREAMLINES_FOLDER = 'streamlines';
 
@@ -140,8 +142,8 @@ function writeError(error, out) {
       EROFS: 'the file system is read-only',
     }[code] ?? 'permission denied';
   return new InputError(
-    `--out ${out}: cannot write the dataset (${why}: ${error.message}); nothing was changed in ` +
-      `${out}. Free space or choose another --out`,
+    `--out ${printablePath(out)}: cannot write the dataset (${why}: ${error.message}); nothing ` +
+      `was changed in ${printablePath(out)}. Free space or choose another --out`,
   );
 }
 
@@ -333,6 +335,7 @@ async function convertVolume(options, output, hooks) {
       );
     }
   }
+  checkBeforeReading(sources, frameCount, options, output);
 
   let pool = null;
   try {
@@ -517,6 +520,30 @@ async function convertVolume(options, output, hooks) {
   } finally {
     await pool?.close();
   }
+}
+
+/**
+ * Before any frame is read: each grid a source declares (a NetCDF or ENVI-met header) within the
+ * contract's limits, and room on the disk of --out for the frames spilled as float32.
+ */
+function checkBeforeReading(sources, frameCount, options, output) {
+  const declaring = sources.filter((source) => source.metadata?.grid?.dimensions);
+  for (const source of declaring)
+    checkDeclaredGrid(
+      `--var ${source.name}=${printablePath(source.label)}`,
+      source.metadata.grid.dimensions,
+    );
+  if (declaring.length === 0) return;
+  const { dimensions } = declaring[0].metadata.grid;
+  // every variable's frames, and the wind's derived speed
+  const spilled =
+    sources.length + ((options.wind ?? []).length > 0 && options.derived !== false ? 1 : 0);
+  checkFreeSpace(
+    path.dirname(output.target),
+    dimensions.reduce((a, b) => a * b, 4) * frameCount * spilled,
+    `${spilled} × ${frameCount} frame(s) of ${dimensions.join('×')} cells`,
+    options.out,
+  );
 }
 
 /**
@@ -749,9 +776,10 @@ function sameVector(a, b) {
 }
 
 function frameLabel(frame) {
-  if (frame.kind === 'eulag') return frame.file;
-  if (frame.kind === 'slices') return path.dirname(frame.files[0]);
-  return `${frame.description.file}:${frame.description.variable} time step ${frame.t}`;
+  if (frame.kind === 'eulag') return printablePath(frame.file);
+  if (frame.kind === 'slices') return printablePath(path.dirname(frame.files[0]));
+  const { file, variable } = frame.description;
+  return `${printablePath(file)}:${printablePath(variable)} time step ${frame.t}`;
 }
 
 function dataRange(summaries, name) {

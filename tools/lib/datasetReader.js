@@ -3,31 +3,40 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { InputError } from './InputError.js';
+import { checkDatasetClaims } from './conversionLimits.js';
+import { printablePath } from './printable.js';
 import { readPng } from './pngFile.js';
 import { unpackAtlas } from '../../src/shared/atlasLayout.js';
 import { DATASET_FILE, validateDataset } from '../../src/shared/dataset/contract.js';
 
-/** A folder's dataset.json, parsed and checked against the contract (throws InputError). */
+/**
+ * A folder's dataset.json, parsed and checked against the contract and against claims no tool
+ * should loop over (conversionLimits.js; throws InputError).
+ */
 export function readDatasetJson(folder) {
   const file = path.join(folder, DATASET_FILE);
   let text;
   try {
     text = fs.readFileSync(file, 'utf8');
   } catch (error) {
-    throw new InputError(`${file}: cannot open (${error.code}); is ${folder} a dataset folder?`);
+    throw new InputError(
+      `${printablePath(file)}: cannot open (${error.code}); is ${printablePath(folder)} a dataset folder?`,
+    );
   }
   let dataset;
   try {
     dataset = JSON.parse(text);
   } catch (error) {
-    throw new InputError(`${file}: not valid JSON (${error.message})`);
+    throw new InputError(`${printablePath(file)}: not valid JSON (${error.message})`);
   }
   try {
-    return validateDataset(dataset, file);
+    validateDataset(dataset, file);
   } catch (error) {
     if (error.name !== 'DatasetError') throw error;
     throw new InputError(`${error.message}; convert the dataset again, or mend that key`);
   }
+  checkDatasetClaims(dataset, file);
+  return dataset;
 }
 
 /** Codes of frame t of a variable, in voxel order (3 interleaved channels for vectors). */
@@ -35,14 +44,14 @@ export function readFrameCodes(folder, dataset, variable, t) {
   const description = dataset.variables[variable];
   if (!description)
     throw new InputError(
-      `${folder}: no variable "${variable}" (${Object.keys(dataset.variables).join(', ')})`,
+      `${printablePath(folder)}: no variable "${variable}" (${Object.keys(dataset.variables).join(', ')})`,
     );
   const file = path.join(folder, description.frames[t]);
   const png = readPng(file);
   const { atlas } = dataset;
   if (png.width !== atlas.width || png.height !== atlas.height) {
     throw new InputError(
-      `${file}: ${png.width}×${png.height}, but dataset.json says ${atlas.width}×${atlas.height}`,
+      `${printablePath(file)}: ${png.width}×${png.height}, but dataset.json says ${atlas.width}×${atlas.height}`,
     );
   }
   return unpackAtlas(png.rgba, atlas, 4, description.kind === 'vector' ? 3 : 1);

@@ -18,3 +18,11 @@ export function looksBinary(bytes) {
       return true;
   return false;
 }
+
+/**
+ * A path name (or another name a user chose) as a message shows it, whole: control characters
+ * as \xNN and double quotes as \", so that a name can neither break the line nor end a quote.
+ */
+export function printablePath(name) {
+  return printable(String(name), Infinity).replaceAll('"', '\\"');
+}

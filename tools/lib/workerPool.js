@@ -1,11 +1,16 @@
 // A fixed pool of worker threads running one script; tasks are queued and each resolves with the
 // worker's reply. The first failure rejects its task; `close` ends every worker. A reply may
 // carry warning lines, which go to `warn` as they come (stderr unless the owner passes its own).
+// `WorkerPool.closeAll` ends the workers of every pool still open: a signal's handler stops them
+// before it removes the folder they write into.
 import { Worker } from 'node:worker_threads';
 import os from 'node:os';
 
+const live = new Set();
+
 export class WorkerPool {
   constructor(script, size = os.availableParallelism(), { warn = warnOnStderr } = {}) {
+    live.add(this);
     this.warn = warn;
     this.queue = [];
     this.idle = [];
@@ -51,7 +56,13 @@ export class WorkerPool {
   }
 
   async close() {
+    live.delete(this);
     await Promise.all(this.workers.map((worker) => worker.terminate()));
+  }
+
+  /** Ends every open pool's workers: once it resolves, none of them runs any more. */
+  static async closeAll() {
+    await Promise.all([...live].map((pool) => pool.close()));
   }
 }
 

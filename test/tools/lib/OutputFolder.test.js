@@ -247,3 +247,74 @@ test('buildings added twice to a buildings-only dataset replace the first', () =
   }
   assert.deepEqual(readDatasetJson(out).buildingsExtent, [0, 0, 0, 4, 4, 6]);
 });
+
+test('a second converter on the same --out is refused, naming the first, and changes nothing', async () => {
+  const big = { dimensions: [200, 200, 20], spacing: [4, 4, 4] };
+  const run = path.join(folder, 'locked-run');
+  fs.mkdirSync(run);
+  const values = new Float32Array(200 * 200 * 20).fill(301.5);
+  for (let t = 0; t < 4; t++)
+    writeEulagDump(path.join(run, `T_${t}.txt`), values, big, { format: 'E15.7' });
+  const out = path.join(folder, 'locked');
+  const first = spawn(
+    process.execPath,
+    [
+      path.join(REPOSITORY, 'tools/convert.js'),
+      '--quiet',
+      '--out',
+      out,
+      '--var',
+      `t=${run}/T_*.txt`,
+    ],
+    { stdio: 'pipe' },
+  );
+  let stderr = '';
+  first.stderr.on('data', (chunk) => (stderr += chunk));
+  const exited = new Promise((resolve) => first.on('exit', resolve));
+  await untilPartial('locked');
+  const before = fs.readdirSync(folder).sort();
+  const lock = JSON.parse(fs.readFileSync(path.join(folder, '.locked.lock'), 'utf8'));
+  assert.equal(lock.pid, first.pid);
+  const second = convert('--out', out, '--var', `temperature=${writeDumps('locked-2')}/T_*.txt`);
+  assert.equal(second.code, 1);
+  assert.match(
+    second.stderr,
+    new RegExp(
+      `^error: --out .*locked: another conversion \\(process ${first.pid}, started .+\\) is writing it; wait`,
+    ),
+  );
+  assert.deepEqual(
+    fs.readdirSync(folder).sort(),
+    [...before, 'locked-2'].sort(),
+    'the second converter made or removed nothing beside --out',
+  );
+  assert.equal(await exited, 0, stderr);
+  // the first one's dataset alone, and no lock left
+  const dataset = readDatasetJson(out);
+  assert.deepEqual(Object.keys(dataset.variables), ['t']);
+  assert.deepEqual(fs.readdirSync(out).sort(), ['dataset.json', 't']);
+  assert.equal(fs.existsSync(path.join(folder, '.locked.lock')), false);
+});
+
+test('a lock left by a dead converter is taken over, and released at the end', () => {
+  const out = path.join(folder, 'stale-lock');
+  const lock = path.join(folder, '.stale-lock.lock');
+  // a pid that is not running: beyond the kernel's largest
+  fs.writeFileSync(lock, JSON.stringify({ pid: 4194305, started: '2020-01-01T00:00:00.000Z' }));
+  const { code, stderr } = convert(
+    '--out',
+    out,
+    '--var',
+    `t=${writeDumps('stale-lock-run')}/T_*.txt`,
+  );
+  assert.equal(code, 0, stderr);
+  assert.equal(fs.existsSync(lock), false);
+  // a run refused once it holds the lock releases it too
+  const thesis = path.join(folder, 'lock-thesis');
+  fs.mkdirSync(thesis);
+  fs.writeFileSync(path.join(thesis, 'thesis.tex'), '');
+  const refused = convert('--out', thesis, '--var', `t=${writeDumps('lock-thesis-run')}/T_*.txt`);
+  assert.match(refused.stderr, /no Canyon dataset\.json/);
+  const held = fs.readdirSync(folder).filter((name) => /\.lock(\.\d+)?$/.test(name));
+  assert.deepEqual(held, []);
+});

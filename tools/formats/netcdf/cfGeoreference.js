@@ -2,6 +2,8 @@
 // and z coordinates are distances from them), its rotation_angle, and the CF grid mapping (a crs
 // variable) when it names an EPSG code or has UTM's parameters.
 
+import { printablePath } from '../../lib/printable.js';
+
 const EPSG_ATTRIBUTES = ['epsg_code', 'EPSG_code', 'epsg', 'EPSG'];
 const WKT_ATTRIBUTES = ['crs_wkt', 'spatial_ref', 'esri_pe_string'];
 
@@ -24,7 +26,7 @@ export function georeference(nc, variable, cells) {
   const rotation = Number.isFinite(angle) && angle % 360 !== 0 ? angle : null;
   if (rotation !== null) {
     notes.push(
-      `grid: ${nc.file}: rotation_angle ${rotation}°: the grid's y axis points ${rotation}° ` +
+      `grid: ${printablePath(nc.file)}: rotation_angle ${rotation}°: the grid's y axis points ${rotation}° ` +
         'clockwise from north; buildings from other sources are turned into its frame, and the ' +
         'viewer turns the grid so that north is up',
     );

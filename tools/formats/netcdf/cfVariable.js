@@ -8,6 +8,8 @@ import { levelFaces } from '../../../src/shared/levels.js';
 import { axisOfDimension, axisSampling, massDimensions, recordDimensionOf } from './cfAxes.js';
 import { georeference } from './cfGeoreference.js';
 import { timeAxisSeconds } from './cfTime.js';
+import { checkDeclaredGrid } from '../../lib/conversionLimits.js';
+import { printablePath } from '../../lib/printable.js';
 
 /**
  * @param {import('./netcdfFile.js').NetcdfFile} nc
@@ -24,7 +26,7 @@ export function describeCfVariable(nc, name, options = {}) {
     else if (variable.shape[position] === 1) squeezed.push(position);
     else {
       throw new InputError(
-        `${nc.file}: variable "${name}": cannot tell which axis dimension "${dimension}" ` +
+        `${printablePath(nc.file)}: variable "${printablePath(name)}": cannot tell which axis dimension "${dimension}" ` +
           `(${variable.shape[position]}) is, or it repeats an axis; ` +
           `Canyon reads (time, z, y, x) variables with CF axis or standard_name attributes`,
       );
@@ -32,10 +34,11 @@ export function describeCfVariable(nc, name, options = {}) {
   });
   if (positions.x === null || positions.y === null) {
     throw new InputError(
-      `${nc.file}: variable "${name}" has ${variable.dimensions.length} dimension(s) ` +
+      `${printablePath(nc.file)}: variable "${printablePath(name)}" has ${variable.dimensions.length} dimension(s) ` +
         `(${variable.dimensions.join(', ') || 'none'}); Canyon needs 2 to 4: (time,) (z,) y, x`,
     );
   }
+  checkDeclaredShape(nc, variable, positions);
   const mass = massDimensions(nc);
   const axes = {};
   for (const axis of ['x', 'y', 'z']) {
@@ -46,7 +49,10 @@ export function describeCfVariable(nc, name, options = {}) {
         : axisSampling(nc, axis, variable.dimensions[position], mass[axis]);
   }
   const frames = positions.t === null ? 1 : variable.shape[positions.t];
-  if (frames === 0) throw new InputError(`${nc.file}: variable "${name}" has no time steps`);
+  if (frames === 0)
+    throw new InputError(
+      `${printablePath(nc.file)}: variable "${printablePath(name)}" has no time steps`,
+    );
   const { grid, notes } = gridOfAxes(nc, variable, axes);
   const time = timeAxisSeconds(
     nc,
@@ -77,6 +83,23 @@ export function describeCfVariable(nc, name, options = {}) {
   };
 }
 
+/**
+ * Refuses, from the header alone and before any coordinate or frame is read, a variable whose
+ * grid is beyond the dataset contract's limits: each axis holds at least its length less one
+ * cells (one less where it is staggered or a ghost level is dropped).
+ */
+function checkDeclaredShape(nc, variable, positions) {
+  const lengths = ['x', 'y', 'z'].map((axis) =>
+    positions[axis] === null ? 1 : variable.shape[positions[axis]],
+  );
+  const declared = variable.dimensions.map((name, n) => `${name} ${variable.shape[n]}`);
+  checkDeclaredGrid(
+    `${printablePath(nc.file)}: variable "${printablePath(variable.name)}" (${declared.join(', ')})`,
+    lengths.map((n) => Math.max(1, n - 1)),
+    `${lengths.join('×')} points`,
+  );
+}
+
 /** The named variable, if it holds numbers; else an error listing what the file has. */
 function gridVariable(nc, name) {
   const variable = nc.variables.get(name);
@@ -85,11 +108,13 @@ function gridVariable(nc, name) {
       .filter((v) => v.dimensions.length >= 2 && v.type !== 'char')
       .map((v) => `${v.name}(${v.dimensions.join(',')})`);
     throw new InputError(
-      `${nc.file}: no variable "${name}"; the file has ${candidates.join(', ') || 'no gridded variables'}`,
+      `${printablePath(nc.file)}: no variable "${printablePath(name)}"; the file has ${candidates.join(', ') || 'no gridded variables'}`,
     );
   }
   if (variable.type === 'char' || typeof variable.type !== 'string') {
-    throw new InputError(`${nc.file}: variable "${name}" is text, not numbers`);
+    throw new InputError(
+      `${printablePath(nc.file)}: variable "${printablePath(name)}" is text, not numbers`,
+    );
   }
   return variable;
 }
@@ -131,7 +156,7 @@ function gridOfAxes(nc, variable, axes) {
   const z = cells[2];
   if (z?.ghost !== null && z?.ghost !== undefined) {
     notes.push(
-      `${nc.file}: ${z.dimension} level ${z.ghost} ${z.units} lies at the lowest face, below ` +
+      `${printablePath(nc.file)}: ${z.dimension} level ${z.ghost} ${z.units} lies at the lowest face, below ` +
         "the first cell (the model's ghost level, below the surface); dropped, " +
         (z.spacing === null ? `${z.levels.length} levels kept` : `dz ${z.spacing}`),
     );

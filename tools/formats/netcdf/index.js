@@ -5,6 +5,7 @@ import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfBands, readCfFrame } from './cfVariable.js';
 import { orderSeries } from './series.js';
 import { derivedVariables, describeWrfVariable, isWrf, readWrfFrame } from './wrf.js';
+import { printablePath } from '../../lib/printable.js';
 
 export const name = 'netcdf';
 export const misnamed = /\.(nc|nc3|nc4|cdf|netcdf|h5|hdf5)$/i;
@@ -37,7 +38,7 @@ function applyAxes(files, axes = {}) {
   for (const [dimension, axis] of Object.entries(axes)) {
     if (!files[0].dimensions.has(dimension))
       throw new InputError(
-        `--axis ${dimension}=${axis}: ${files[0].file} has no dimension "${dimension}" (it has ${[...files[0].dimensions.keys()].join(', ')})`,
+        `--axis ${dimension}=${axis}: ${printablePath(files[0].file)} has no dimension "${dimension}" (it has ${[...files[0].dimensions.keys()].join(', ')})`,
       );
   }
   for (const nc of files) nc.axisOverrides = axes;

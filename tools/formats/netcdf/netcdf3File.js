@@ -7,7 +7,7 @@ import { constants } from 'node:buffer';
 import fs from 'node:fs';
 import os from 'node:os';
 import { InputError } from '../../lib/InputError.js';
-import { printable } from '../../lib/printable.js';
+import { printable, printablePath } from '../../lib/printable.js';
 
 const TAG = { dimension: 10, variable: 11, attribute: 12 };
 const STREAMING = 0xffffffff;
@@ -67,7 +67,7 @@ class HeaderReader {
     if (end <= this.buffer.length) return;
     if (end > this.fileSize) {
       throw new InputError(
-        `${this.file}: the NetCDF-3 header ends early (reading ${what} at byte ${this.position}, ` +
+        `${printablePath(this.file)}: the NetCDF-3 header ends early (reading ${what} at byte ${this.position}, ` +
           `${count} bytes, past the end of the file at ${this.fileSize}); the file is truncated or ` +
           'not NetCDF: copy or write it again',
       );
@@ -104,7 +104,7 @@ class HeaderReader {
 
 function corrupt(reader, why) {
   throw new InputError(
-    `${reader.file}: not a valid NetCDF-3 file (${why}, byte ${reader.position} of the header); ` +
+    `${printablePath(reader.file)}: not a valid NetCDF-3 file (${why}, byte ${reader.position} of the header); ` +
       'the file is corrupt or truncated: copy or write it again',
   );
 }
@@ -222,7 +222,7 @@ function decode(type, bytes) {
 function dataLayout(header, file, fileSize) {
   const fail = (why) => {
     throw new InputError(
-      `${file}: not a valid NetCDF-3 file (${why}); the file is corrupt or truncated: copy or ` +
+      `${printablePath(file)}: not a valid NetCDF-3 file (${why}); the file is corrupt or truncated: copy or ` +
         'write it again',
     );
   };
@@ -262,7 +262,7 @@ function dataLayout(header, file, fileSize) {
       );
     if (end > fileSize) {
       throw new InputError(
-        `${file}: variable ${printable(variable.name)} has its data up to byte ${end}` +
+        `${printablePath(file)}: variable ${printable(variable.name)} has its data up to byte ${end}` +
           (variable.record ? ` (${numrecs} records)` : '') +
           `, past the end of the file at ${fileSize}; the file is truncated (a copy cut short or ` +
           'a run that stopped while writing): copy or write it again',
@@ -307,9 +307,10 @@ function classicFile(fd, file, header, layout) {
      * order; text (char) as one string per row of its last axis.
      */
     read(name, fixed = {}, ranges = {}) {
-      if (!open) throw new Error(`${file}: read after close`);
+      if (!open) throw new Error(`${printablePath(file)}: read after close`);
       const variable = variables.get(name);
-      if (!variable) throw new InputError(`${file}: no variable "${name}"`);
+      if (!variable)
+        throw new InputError(`${printablePath(file)}: no variable "${printablePath(name)}"`);
       const where = placement.get(name);
       const buffer = readHyperslab(
         fd,
@@ -343,7 +344,7 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
   for (const [axis, index] of Object.entries(fixed)) {
     if (!(Number(axis) < rank) || !(index >= 0 && index < shape[axis]))
       throw new Error(
-        `${file}: ${printable(variable.name)}: index ${index} on axis ${axis} is outside`,
+        `${printablePath(file)}: ${printable(variable.name)}: index ${index} on axis ${axis} is outside`,
       );
   }
   for (const [axis, [start, end]] of Object.entries(ranges)) {
@@ -353,7 +354,7 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
       !(start >= 0 && start < end && end <= shape[axis])
     )
       throw new Error(
-        `${file}: ${printable(variable.name)}: range ${start}…${end} on axis ${axis} is outside`,
+        `${printablePath(file)}: ${printable(variable.name)}: range ${start}…${end} on axis ${axis} is outside`,
       );
   }
   // byte strides: within a record (or the variable), and from record to record on axis 0
@@ -383,7 +384,7 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
   const total = runs * run;
   if (total > constants.MAX_LENGTH)
     throw new InputError(
-      `${file}: ${printable(variable.name)}: ${total} bytes asked for at once, more than one buffer holds ` +
+      `${printablePath(file)}: ${printable(variable.name)}: ${total} bytes asked for at once, more than one buffer holds ` +
         `(${constants.MAX_LENGTH}); Canyon reads a time step at a time: split the variable into ` +
         'time steps (ncks -d) or smaller files',
     );
@@ -405,7 +406,7 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
   const span = positions.at(-1) + run - first;
   const short = () => {
     throw new InputError(
-      `${file}: ${printable(variable.name)}: the file ends before its data (it was cut short while being ` +
+      `${printablePath(file)}: ${printable(variable.name)}: the file ends before its data (it was cut short while being ` +
         'read?); copy or write it again',
     );
   };

@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import { InputError } from '../../lib/InputError.js';
 import { openNetcdf3 } from './netcdf3File.js';
-import { printable } from '../../lib/printable.js';
+import { printable, printablePath } from '../../lib/printable.js';
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46];
 /** Attributes that belong to the HDF5 encoding of NetCDF-4, not to the data. */
@@ -30,11 +30,15 @@ export async function openNetcdf(file) {
     fs.readSync(fd, head, 0, 8, 0);
     fs.closeSync(fd);
   } catch (error) {
-    throw new InputError(`${file}: cannot open (${error.code}); check the path before the ':'`);
+    throw new InputError(
+      `${printablePath(file)}: cannot open (${error.code}); check the path before the ':'`,
+    );
   }
   if (head.toString('latin1', 0, 3) === 'CDF') return openNetcdf3(file);
   if (HDF5_SIGNATURE.every((byte, n) => head[n] === byte)) return openHdf5(file);
-  throw new InputError(`${file}: not a NetCDF file (neither a CDF nor an HDF5 signature)`);
+  throw new InputError(
+    `${printablePath(file)}: not a NetCDF file (neither a CDF nor an HDF5 signature)`,
+  );
 }
 
 async function openHdf5(file) {
@@ -63,7 +67,7 @@ function hdf5Error(file, error, variable = null) {
     .filter(Boolean);
   const cause = printable(causes.at(-1) ?? String(error.message).split('\n')[0], 120);
   return new InputError(
-    `${file}: cannot read ${variable ? `variable "${printable(variable)}" ` : ''}as ` +
+    `${printablePath(file)}: cannot read ${variable ? `variable "${printable(variable)}" ` : ''}as ` +
       `NetCDF-4/HDF5 (${cause}); the file is corrupt or truncated: copy or write it again`,
   );
 }

@@ -1,6 +1,7 @@
 // The files of one --var as one series of frames (WRF writes one time per file, PALM one file
 // per restart cycle: .000, .001 …): in the order of their time axes, on one grid, each time once.
 import { InputError } from '../../lib/InputError.js';
+import { printablePath } from '../../lib/printable.js';
 
 /**
  * @param {object[]} parts the variable's description in each file (describeCfVariable)
@@ -15,7 +16,7 @@ export function orderSeries(parts) {
   const untimed = parts.find((part) => !part.times || (!dated && part.firstTime === null));
   if (!dated && !undated) {
     throw new InputError(
-      `${untimed.file}: "${untimed.variable}" has no time axis; the files of a series are put in ` +
+      `${printablePath(untimed.file)}: "${untimed.variable}" has no time axis; the files of a series are put in ` +
         'the order of theirs, so each needs one (or convert the files one at a time)',
     );
   }
@@ -26,13 +27,13 @@ export function orderSeries(parts) {
   ordered.forEach((part, n) => {
     if (n > 0 && start(part) <= start(ordered[n - 1]) + ordered[n - 1].times.at(-1)) {
       throw new InputError(
-        `${part.file}: its time steps overlap those of ${ordered[n - 1].file}; give the files ` +
+        `${printablePath(part.file)}: its time steps overlap those of ${printablePath(ordered[n - 1].file)}; give the files ` +
           'of one run, each time step once',
       );
     }
     if (JSON.stringify(part.grid) !== JSON.stringify(first.grid)) {
       throw new InputError(
-        `${part.file}: "${part.variable}" has the grid ${describe(part.grid)} but ${first.file} ` +
+        `${printablePath(part.file)}: "${part.variable}" has the grid ${describe(part.grid)} but ${printablePath(first.file)} ` +
           `has ${describe(first.grid)}; the files of a series must share one grid`,
       );
     }

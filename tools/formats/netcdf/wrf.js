@@ -8,6 +8,7 @@ import { InputError } from '../../lib/InputError.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
 import { columnFaces, followTerrain, hasGeopotential, meanLevels } from './wrfLevels.js';
 import { wrfPlace } from './wrfProjection.js';
+import { printablePath } from '../../lib/printable.js';
 
 /** WRF's base-state potential temperature, which T is counted from (wrf-python's T_BASE). */
 export const THETA_BASE = 300;
@@ -85,7 +86,7 @@ export function describeWrfVariable(files, name, options = {}) {
       for (const input of inputs) {
         if (JSON.stringify(input.grid) !== JSON.stringify(inputs[0].grid)) {
           throw new InputError(
-            `${nc.file}: cannot derive ${name}: ${input.variable} is on another grid`,
+            `${printablePath(nc.file)}: cannot derive ${name}: ${input.variable} is on another grid`,
           );
         }
       }
@@ -96,13 +97,13 @@ export function describeWrfVariable(files, name, options = {}) {
   const source = files[0];
   if (name === 'T' && isPerturbationTheta(source)) {
     notes.push(
-      `${source.file}: T is WRF's perturbation potential temperature (θ − ${THETA_BASE} K): ` +
+      `${printablePath(source.file)}: T is WRF's perturbation potential temperature (θ − ${THETA_BASE} K): ` +
         `converted to θ = T + ${THETA_BASE} K, as wrf-python's theta`,
     );
   }
   if (derived)
     notes.push(
-      `${source.file}: ${name} derived from ${derived.inputs.join(', ')}: ${derived.longName}`,
+      `${printablePath(source.file)}: ${name} derived from ${derived.inputs.join(', ')}: ${derived.longName}`,
     );
   // each file placed on its own (the series refuses files of different domains), the levels
   // the mean of them all
@@ -151,7 +152,7 @@ function verticalOf(files, source, description, notes) {
   const nz = description.grid.dimensions[2];
   if (z !== null && variable.dimensions[z] === 'num_metgrid_levels' && nz > 1) {
     notes.push(
-      `${source.file}: grid: levels are WPS met_em pressure levels (num_metgrid_levels), their ` +
+      `${printablePath(source.file)}: grid: levels are WPS met_em pressure levels (num_metgrid_levels), their ` +
         'heights (GHT) not read: drawn as evenly spaced layers (set their thickness with ' +
         '--spacing DX,DY,DZ)',
     );
@@ -159,7 +160,7 @@ function verticalOf(files, source, description, notes) {
   if (z === null || !ETA_DIMENSIONS.test(variable.dimensions[z])) return null;
   if (!hasGeopotential(source)) {
     notes.push(
-      `${source.file}: grid: levels are eta, no PH/PHB: drawn as evenly spaced layers ` +
+      `${printablePath(source.file)}: grid: levels are eta, no PH/PHB: drawn as evenly spaced layers ` +
         '(their heights are unknown; set their thickness with --spacing DX,DY,DZ)',
     );
     const eta = source.variables.get('ZNU');
@@ -173,7 +174,7 @@ function verticalOf(files, source, description, notes) {
   const top = levels.faces.at(-1);
   const round = (value) => Math.round(value * 1000) / 1000;
   notes.push(
-    `${source.file}: grid: WRF eta levels at their heights above the ground from PH+PHB ` +
+    `${printablePath(source.file)}: grid: WRF eta levels at their heights above the ground from PH+PHB ` +
       `(the mean over ${levels.frames} time step(s) of the domain's columns, ground from ` +
       `${levels.ground}): ${nz} layers, centres ${round(levels.centres[0])} … ` +
       `${round(levels.centres[nz - 1])} m, top face ${round(top)} m; each column interpolated ` +

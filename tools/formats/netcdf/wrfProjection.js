@@ -3,6 +3,7 @@
 // definition, and the grid's origin, the south-west corner of cell (0, 0), in that projection.
 // The definitions are wrf-python's (its projection.py), so a grid reads the same there.
 import proj4 from 'proj4';
+import { printablePath } from '../../lib/printable.js';
 
 /** WRF's Earth: a sphere (module_model_constants EARTH_RADIUS_M). */
 export const WRF_EARTH_RADIUS = 6370000;
@@ -73,7 +74,7 @@ export function wrfPlace(nc, [nx, ny]) {
     crs: null,
     origin: null,
     notes: [
-      `warning: ${file}: WRF ${projection.name}: ${reason}; the grid has no CRS ` +
+      `warning: ${printablePath(file)}: WRF ${projection.name}: ${reason}; the grid has no CRS ` +
         '(buildings from other sources will not line up; give --crs and --origin)',
     ],
   });
@@ -109,7 +110,7 @@ export function wrfPlace(nc, [nx, ny]) {
     crs: projection.crs,
     origin: [centre[0] - dx / 2, centre[1] - dy / 2],
     notes: [
-      `${file}: grid: WRF ${projection.name} on the ${WRF_EARTH_RADIUS / 1000} km sphere, ` +
+      `${printablePath(file)}: grid: WRF ${projection.name} on the ${WRF_EARTH_RADIUS / 1000} km sphere, ` +
         `${projection.crs}; origin ${Math.round(centre[0] - dx / 2)},` +
         `${Math.round(centre[1] - dy / 2)} m, the south-west corner of cell (0, 0)` +
         (corners ? ' (from its XLONG/XLAT)' : ' (from CEN_LON/CEN_LAT)'),
