@@ -11,10 +11,19 @@ export const DATASET_FILE = 'dataset.json';
 /** The largest number of cells along one axis and in all: beyond these no GPU holds a frame. */
 export const MAX_DIMENSION = 16384;
 export const MAX_VOXELS = 2 ** 31;
+/**
+ * The largest length in metres a grid may span or be placed at (|origin|, spacing, dimensions ×
+ * spacing, levels): 10⁸ m, more than twice the Earth's circumference, so that any grid on Earth
+ * in any projection fits, and a value such as 1e300 (Infinity once a GPU's float32 holds it) is
+ * refused.
+ */
+export const MAX_LENGTH = 1e8;
 
 /** The store's format (`store.format`) and the coordinate arrays in each of its level groups. */
 export const STORE_FORMAT = 'zarr-v3';
 export const STORE_COORDINATES = ['t', 'z', 'y', 'x'];
+/** `store.format` of a Zarr store written by others (xarray), opened as it is (storeDataset.js). */
+export const FOREIGN_STORE_FORMAT = 'foreign-zarr';
 
 export class DatasetError extends Error {
   constructor(message) {
@@ -66,8 +75,10 @@ export function validateDataset(dataset, source = DATASET_FILE) {
   if (names.length > 0) {
     check.that(hasGrid, 'grid', 'a grid (the dataset has variables)', dataset.grid);
     validateGrid(check, dataset.grid);
-    // a dataset whose frames are in the Zarr store alone (a grid too large for one atlas) has none
-    if (!dataset.store || names.some((name) => variables[name]?.frames !== undefined))
+    // a dataset whose frames are in the Zarr store alone (a grid too large for one atlas, or a
+    // foreign store) has none
+    const foreign = dataset.store?.format === FOREIGN_STORE_FORMAT;
+    if (!foreign && (!dataset.store || names.some((name) => variables[name]?.frames !== undefined)))
       validateAtlas(check, dataset.atlas, dataset.grid);
   } else if (hasGrid) validateFrame(check, dataset.grid);
   const times = dataset.times ?? [];
@@ -103,7 +114,10 @@ export function datasetFiles(dataset) {
   const files = [DATASET_FILE];
   for (const variable of Object.values(dataset.variables ?? {}))
     files.push(...(variable.frames ?? []));
-  if (dataset.store) files.push(...storeFiles(dataset));
+  // a foreign store is not Canyon's: none of its files are
+  // one by one: a store has more files than a call can take as arguments
+  if (dataset.store?.format === STORE_FORMAT)
+    for (const file of storeFiles(dataset)) files.push(file);
   if (dataset.buildings) files.push(dataset.buildings);
   files.push(...(dataset.streamlines ?? []));
   if (dataset.difference?.buildingsB) files.push(dataset.difference.buildingsB);
@@ -114,8 +128,18 @@ export function datasetFiles(dataset) {
 function validateFrame(check, grid) {
   check.that(isObject(grid), 'grid', 'an object', grid);
   if (grid.dimensions !== null && grid.dimensions !== undefined) return validateGrid(check, grid);
-  check.vector(grid.origin, 'grid.origin', 3, Number.isFinite, 'finite numbers');
+  validateOrigin(check, grid.origin);
   check.optional(grid, 'crs', (value, key) => check.string(value, `grid.${key}`), true);
+}
+
+function validateOrigin(check, origin) {
+  check.vector(
+    origin,
+    'grid.origin',
+    3,
+    (v) => Number.isFinite(v) && Math.abs(v) <= MAX_LENGTH,
+    `finite numbers, at most ${MAX_LENGTH} (metres) from 0`,
+  );
 }
 
 function validateGrid(check, grid) {
@@ -146,10 +170,16 @@ function validateGrid(check, grid) {
     spacing,
     'grid.spacing',
     3,
-    (v) => Number.isFinite(v) && v > 0,
-    'finite numbers > 0',
+    (v) => Number.isFinite(v) && v > 0 && v <= MAX_LENGTH,
+    `finite numbers > 0, at most ${MAX_LENGTH} (metres)`,
   );
-  check.vector(origin, 'grid.origin', 3, Number.isFinite, 'finite numbers');
+  check.that(
+    spacing.every((v, axis) => v * dimensions[axis] <= MAX_LENGTH),
+    'grid.spacing',
+    `at most ${MAX_LENGTH} m across the grid along each axis (dimensions × spacing)`,
+    spacing,
+  );
+  validateOrigin(check, origin);
   check.optional(grid, 'crs', (value, key) => check.string(value, `grid.${key}`), true);
   check.optional(grid, 'levels', (value) => validateLevels(check, value, dimensions[2]), true);
   check.optional(grid, 'rotation', (value) =>
@@ -172,7 +202,9 @@ function validateLevels(check, levels, layers) {
   const inMetres = Array.isArray(levels);
   const key = inMetres ? 'grid.levels' : 'grid.levels.values';
   const values = inMetres ? levels : levels?.values;
-  check.vector(values, key, layers, Number.isFinite, 'finite numbers, one per layer');
+  const finite = inMetres ? (v) => Number.isFinite(v) && v <= MAX_LENGTH : Number.isFinite;
+  const what = inMetres ? `numbers at most ${MAX_LENGTH} (metres)` : 'finite numbers';
+  check.vector(values, key, layers, finite, `${what}, one per layer`);
   if (inMetres)
     check.that(values[0] > 0, `${key}[0]`, 'more than 0 (above the bottom face)', values[0]);
   const sign = inMetres || values.length < 2 ? 1 : Math.sign(values[1] - values[0]);
@@ -238,6 +270,8 @@ const ENCODINGS = { scalar: 'uint8', vector: 'rgb8' };
 function validateVariable(check, name, variable, frameCount, store) {
   const key = `variables.${name}`;
   check.that(/^[A-Za-z_][\w-]*$/.test(name), key, 'a name of letters, digits, _ and -', name);
+  // a name every object has (constructor, __proto__, toString) would be read as that elsewhere
+  check.that(!(name in Object.prototype), key, 'a name no JavaScript object already has', name);
   check.that(isObject(variable), key, 'an object', variable);
   check.that(variable.kind in ENCODINGS, `${key}.kind`, '"scalar" or "vector"', variable.kind);
   check.that(
@@ -271,6 +305,7 @@ function validateVariable(check, name, variable, frameCount, store) {
       variable.components,
     );
   }
+  if (store?.format === FOREIGN_STORE_FORMAT) return validateForeignVariable(check, key, variable);
   if (store) validateStoreArrays(check, key, variable, store);
   if (store && variable.frames === undefined) return;
   check.that(
@@ -292,8 +327,14 @@ function validateVariable(check, name, variable, frameCount, store) {
 function validateStore(check, store) {
   if (store === undefined) return null;
   check.that(isObject(store), 'store', 'an object { path, format, brick, levels }', store);
+  if (store.format === FOREIGN_STORE_FORMAT) return validateForeignStore(check, store);
+  check.that(
+    store.format === STORE_FORMAT,
+    'store.format',
+    `"${STORE_FORMAT}" (or "${FOREIGN_STORE_FORMAT}", a store written by others)`,
+    store.format,
+  );
   check.path(store.path, 'store.path');
-  check.that(store.format === STORE_FORMAT, 'store.format', `"${STORE_FORMAT}"`, store.format);
   check.vector(
     store.brick,
     'store.brick',
@@ -308,6 +349,34 @@ function validateStore(check, store) {
     store.levels,
   );
   return store;
+}
+
+/**
+ * A store written by others (xarray, zarr-python) opened as it is: the dataset's folder itself
+ * (`path` ""), one level, no bricks; its variables' frames are `#NAME/T` in it.
+ */
+function validateForeignStore(check, store) {
+  const where = "a foreign store is the dataset's folder itself";
+  check.that(store.path === '', 'store.path', `"" (${where})`, store.path);
+  check.that(store.levels === 1, 'store.levels', '1 (a foreign store has one level)', store.levels);
+  return store;
+}
+
+/** A variable of a foreign store: a scalar, its frames in the store (no PNG, no arrays). */
+function validateForeignVariable(check, key, variable) {
+  check.that(
+    variable.kind === 'scalar',
+    `${key}.kind`,
+    '"scalar" (a foreign store\'s variables are scalars)',
+    variable.kind,
+  );
+  for (const field of ['frames', 'arrays', 'minmax'])
+    check.that(
+      variable[field] === undefined,
+      `${key}.${field}`,
+      "nothing (a foreign store's frames are #NAME/T in the store)",
+      variable[field],
+    );
 }
 
 /** A variable's `arrays` and `minmax` in the store: one path per level, inside the store. */

@@ -148,3 +148,72 @@ test('paths inside the dataset folder', () => {
   for (const bad of ['', '/a', 'a/../b', './a', 'a//b', 'a\\b', 'a?b', 'a#b', 'c:x', 'a\nb', 7])
     assert.ok(!isDatasetPath(bad), JSON.stringify(bad));
 });
+
+test('lengths are bounded: no spacing, origin or extent beyond MAX_LENGTH metres', () => {
+  refused((d) => (d.grid.spacing = [1e300, 2, 1]), 'grid.spacing');
+  refused((d) => (d.grid.spacing = [2, 5e7, 1]), 'grid.spacing');
+  refused((d) => (d.grid.origin = [0, -1e300, 0]), 'grid.origin');
+  refused((d) => (d.grid.levels = [0.5, 1e300]), 'grid.levels');
+  // Web Mercator and southern UTM coordinates are well inside
+  assert.doesNotThrow(() => {
+    const d = valid();
+    d.grid.origin = [-20037508, 10000000, 0];
+    d.grid.spacing = [1e6, 1e6, 1];
+    validateDataset(d);
+  });
+});
+
+/** A store written by others, as src/shared/zarr/storeDataset.js describes it. */
+function foreign() {
+  const { atlas, buildings, streamlines, ...dataset } = valid();
+  assert.ok(atlas && buildings && streamlines);
+  delete dataset.buildingsExtent;
+  delete dataset.buildingsCoverMissing;
+  delete dataset.streamlineSpeedRange;
+  const { frames, ...temperature } = dataset.variables.temperature;
+  assert.ok(frames);
+  dataset.variables = { temperature };
+  dataset.store = { path: '', format: 'foreign-zarr', levels: 1 };
+  return dataset;
+}
+
+test('a foreign store: the folder itself, one level, scalars with their frames in it', () => {
+  assert.doesNotThrow(() => validateDataset(foreign()));
+  assert.deepEqual(datasetFiles(foreign()), ['dataset.json']);
+  const refusedForeign = (edit, key) => {
+    const dataset = foreign();
+    edit(dataset);
+    assert.throws(
+      () => validateDataset(dataset, 'x.zarr'),
+      (error) => {
+        assert.equal(error.name, 'DatasetError');
+        assert.ok(error.message.startsWith('x.zarr: '), error.message);
+        assert.ok(error.message.includes(`"${key}"`), `${error.message} names ${key}`);
+        return true;
+      },
+    );
+  };
+  refusedForeign((d) => (d.store.path = 'store.zarr'), 'store.path');
+  refusedForeign((d) => (d.store.levels = 2), 'store.levels');
+  refusedForeign((d) => (d.store.format = 'zarr-v2'), 'store.format');
+  refusedForeign(
+    (d) => (d.variables.temperature.frames = ['a.png', 'b.png']),
+    'variables.temperature.frames',
+  );
+  refusedForeign((d) => (d.variables.temperature.arrays = ['0/t']), 'variables.temperature.arrays');
+  refusedForeign(
+    (d) => (d.variables.temperature.units = { toString: 1 }),
+    'variables.temperature.units',
+  );
+  refusedForeign((d) => (d.grid.spacing = [1e300, 1, 1]), 'grid.spacing');
+  refusedForeign(
+    (d) =>
+      (d.variables.wind = {
+        ...d.variables.temperature,
+        kind: 'vector',
+        encoding: 'rgb8',
+        components: ['u', 'v'],
+      }),
+    'variables.wind.kind',
+  );
+});
