@@ -1,7 +1,8 @@
 import fs from 'node:fs';
+import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
-import { CONTENT_SECURITY_POLICY } from './src/app/contentSecurityPolicy.js';
+import { CONTENT_SECURITY_POLICY, SECURITY_HEADERS } from './src/app/contentSecurityPolicy.js';
 
 const vendor = {
   'vendor/x3dom.js': fileURLToPath(new URL('./node_modules/x3dom/x3dom.js', import.meta.url)),
@@ -69,6 +70,44 @@ function contentSecurityPolicy() {
   };
 }
 
+/**
+ * Every response of the dev and preview servers carries Canyon's security headers (the policy
+ * with frame-ancestors, which a <meta> cannot carry), and the benchmark and test pages (tools/,
+ * test/) are served only to a server started with `canyon: { testPages: true }` (the tests and
+ * benches do): they open datasets for automation, not for a link someone sent.
+ */
+function securityHeaders() {
+  let testPages = false;
+  const guard = (request, response, next) => {
+    for (const [name, value] of Object.entries(SECURITY_HEADERS)) response.setHeader(name, value);
+    let pathname;
+    try {
+      pathname = path.posix.normalize(decodeURIComponent((request.url ?? '/').split('?')[0]));
+    } catch {
+      pathname = '/tools/';
+    }
+    if (!testPages && /^\/+(tools|test)(\/|$)/.test(pathname)) {
+      response.statusCode = 404;
+      response.setHeader('content-type', 'text/plain');
+      response.end('Not served: benchmark and test pages are only served to the tests.\n');
+      return;
+    }
+    next();
+  };
+  return {
+    name: 'canyon-security-headers',
+    config(config) {
+      testPages = config.canyon?.testPages === true;
+    },
+    configureServer(server) {
+      server.middlewares.use(guard);
+    },
+    configurePreviewServer(server) {
+      server.middlewares.use(guard);
+    },
+  };
+}
+
 // The viewer is a static site: the pages at the root, datasets under public/ (served and copied
 // as they are), everything else bundled into dist/.
 export default defineConfig({
@@ -77,7 +116,7 @@ export default defineConfig({
   // pages, not a single-page app: a missing file is a 404, never index.html
   appType: 'mpa',
   base: './',
-  plugins: [x3domVendor(), contentSecurityPolicy()],
+  plugins: [securityHeaders(), x3domVendor(), contentSecurityPolicy()],
   server: { port: 5173, strictPort: false },
   build: {
     outDir: 'dist',

@@ -15,6 +15,38 @@ export function allowedOrigins(document) {
 }
 
 /**
+ * The dataset folder's URL of an address (`?dataset=`), relative to the page: an http(s) folder,
+ * else an error saying so (a `javascript:` or `data:` address, or one that is no URL at all).
+ */
+export function datasetUrl(address, pageHref) {
+  const shown = JSON.stringify(String(address).slice(0, 200));
+  let url;
+  try {
+    url = new URL(String(address).replace(/\/?$/, '/'), pageHref);
+  } catch {
+    throw new Error(`Cannot open the dataset ${shown}: it is not a web address. Check ?dataset=.`);
+  }
+  if (url.protocol !== 'http:' && url.protocol !== 'https:')
+    throw new Error(
+      `Cannot open the dataset ${shown}: a dataset address is an http(s) folder (this one is ${url.protocol}). Check ?dataset=.`,
+    );
+  return url;
+}
+
+/**
+ * Whether the page is shown inside a page of another site: there a click on "Open it" may be one
+ * that the framing page placed (a static host of dist/ may send no frame-ancestors header).
+ */
+export function framedByAnotherSite(win = globalThis.window) {
+  if (!win || win.top === win.self) return false;
+  try {
+    return win.top.location.origin !== win.location.origin;
+  } catch {
+    return true;
+  }
+}
+
+/**
  * @param {URL} base the dataset folder's URL (ending in '/')
  * @param {object} options
  * @param {string} options.pageOrigin the page's own origin
@@ -22,13 +54,22 @@ export function allowedOrigins(document) {
  * @param {(origin: string) => Promise<boolean>} [options.confirm] asks the user whether to open a
  *   dataset of another site; without it such a dataset is refused
  * @param {object} [options.ranges] { NAME: [low, high] }: the ranges of a Zarr store's variables
+ * @param {boolean} [options.framed] the page is framed by another site (framedByAnotherSite):
+ *   a dataset of another site is then refused instead of asked for
  * @returns {Promise<object>} the validated dataset, or a Zarr store (a folder ending in .zarr)
  *   described as one
  */
-export async function loadDataset(base, { pageOrigin, allowed = [], confirm, ranges = {} } = {}) {
+export async function loadDataset(
+  base,
+  { pageOrigin, allowed = [], confirm, ranges = {}, framed = false } = {},
+) {
   if (base.protocol !== 'http:' && base.protocol !== 'https:' && base.origin !== pageOrigin)
     throw new Error(`Cannot open ${base.href}: a dataset address is an http(s) folder`);
   if (base.origin !== pageOrigin && !allowed.includes(base.origin)) {
+    if (framed)
+      throw new Error(
+        `Not opened: the dataset ${base.href} is on another site (${base.origin}), and this page is shown inside another site's page. Open the page in a tab of its own to be asked.`,
+      );
     const yes = confirm ? await confirm(base.origin) : false;
     if (!yes)
       throw new Error(
@@ -66,6 +107,51 @@ export async function loadDataset(base, { pageOrigin, allowed = [], confirm, ran
       cause: error,
     });
   }
+}
+
+/**
+ * The one way a page opens the dataset of its address (`?dataset=`): the address checked, the
+ * contract, the question in `banner` for a dataset of another site (refused in a page framed by
+ * another site), and the page then confined to the dataset's site.
+ * @param {string} address the address's dataset, relative to the page
+ * @param {object} options
+ * @param {HTMLElement} options.banner where the question is asked
+ * @param {object} [options.ranges] a Zarr store's ranges (loadDataset)
+ * @param {string[]} [options.trusted] sites trusted besides the page's meta (the benchmark page's)
+ * @param {(url: URL) => void} [options.loading] told the folder's URL before it is read
+ * @returns {Promise<{ base: URL, dataset: object }>}
+ */
+export async function openPageDataset(address, { banner, ranges, trusted = [], loading } = {}) {
+  const base = datasetUrl(address, location.href);
+  loading?.(base);
+  const allowed = [...allowedOrigins(document), ...trusted];
+  const dataset = await loadDataset(base, {
+    pageOrigin: location.origin,
+    allowed,
+    confirm: (origin) => confirmInBanner(banner, origin),
+    framed: framedByAnotherSite(),
+    ranges,
+  });
+  confineToDataset(document, base, allowed);
+  return { base, dataset };
+}
+
+/**
+ * Confines what the page fetches from now on to its own site and the dataset's (and the sites the
+ * page trusts): a dataset's buildings.x3d names Inline and ImageTexture URLs that x3dom would
+ * fetch from any site, unasked. A second policy only narrows the page's own.
+ * @param {URL} base the dataset folder's URL
+ */
+export function confineToDataset(document, base, allowed = []) {
+  const own = document.location?.origin;
+  const origins = [...new Set([base.origin, ...allowed])].filter((origin) => origin !== own);
+  const meta = document.createElement('meta');
+  meta.httpEquiv = 'Content-Security-Policy';
+  meta.content = [
+    `img-src 'self' data: blob: ${origins.join(' ')}`,
+    `connect-src 'self' data: blob: ${origins.join(' ')}`,
+  ].join('; ');
+  document.head.appendChild(meta);
 }
 
 /**

@@ -6,7 +6,7 @@
 // only wires the panels (src/app/panels/, one file each) to the dataset and the address.
 import { queryToState, stateToQuery, DEFAULT_STATE } from './urlState.js';
 import { gridHeight } from '../shared/levels.js';
-import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
+import { openPageDataset } from './datasetLoader.js';
 import { banner, status } from './panels/banner.js';
 import { openScene } from './panels/scenePanel.js';
 import { transferPanel } from './panels/transferPanel.js';
@@ -66,13 +66,10 @@ function chooseSecond(scalars, variable, wanted) {
 async function main() {
   const { state, problems } = queryToState(location.search);
   for (const problem of problems) banner(problem, 'warning');
-  const base = new URL(state.dataset, location.href);
-  status(`Loading ${new URL('dataset.json', base)}…`);
-  const dataset = await loadDataset(base, {
-    pageOrigin: location.origin,
-    allowed: allowedOrigins(document),
-    confirm: (origin) => confirmInBanner(byId('banner'), origin),
+  const { base, dataset } = await openPageDataset(state.dataset, {
+    banner: byId('banner'),
     ranges: state.ranges,
+    loading: (folder) => status(`Loading ${new URL('dataset.json', folder)}…`),
   });
   const { scalars, variable } = chooseVariable(dataset, state.variable, base);
   const chosen = chooseSecond(scalars, variable, state.second);

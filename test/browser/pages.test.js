@@ -8,6 +8,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { browserSkip, coverage, launchBrowser, serve } from '../helpers/browser.js';
+import { trustDatasetOrigins } from '../../tools/lib/chromium.js';
 import { startVite } from '../helpers/viteServer.js';
 import { makeSample } from '../../tools/sample.js';
 import { madridDataset, MADRID } from '../../tools/lib/madridDataset.js';
@@ -17,8 +18,9 @@ import { temporaryFolder } from '../helpers/temporary.js';
 const output = path.join(REPOSITORY, 'test/output');
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
 
-async function open(browser, url, { width, height, ready }) {
+async function open(browser, url, { width, height, ready, trust = [] }) {
   const page = await browser.newPage();
+  await trustDatasetOrigins(page, trust);
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.setViewport({ width, height });
@@ -77,7 +79,7 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
         const { page, errors } = await open(
           browser,
           `${vite.origin}/tools/bench/render.html?${query}`,
-          { width: 800, height: 600, ready: 'window.ready === true' },
+          { width: 800, height: 600, ready: 'window.ready === true', trust: [data.origin] },
         ).finally(() => data.close());
         const png = await shot(page, 'madrid-paper-function', {
           x: 0,

@@ -11,8 +11,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
-import { launchBrowser, serve } from '../lib/chromium.js';
+import { startVite } from '../lib/viteServer.js';
+import { launchBrowser, serve, trustDatasetOrigins } from '../lib/chromium.js';
 import { madridDataset } from '../lib/madridDataset.js';
 import { SAMPLE_DATASET } from '../sample.js';
 import { measureVtkStyle } from './vtkStyle.js';
@@ -27,12 +27,7 @@ export async function measureCanyon(options) {
   const { dataset, size, sd, window, opacity, buildings, frames, style, iso, screenshot } =
     renderOptions(options);
   const [width, height] = size.split('x').map(Number);
-  const vite = await createServer({
-    root,
-    logLevel: 'silent',
-    server: { port: 0, host: '127.0.0.1', hmr: false },
-  });
-  await vite.listen();
+  const vite = await startVite();
   const data = await serve({ '/': path.resolve(dataset) });
   const browser = await launchBrowser();
   try {
@@ -53,9 +48,8 @@ export async function measureCanyon(options) {
       style,
       ...(iso === undefined ? {} : { iso }),
     });
-    await page.goto(
-      `http://127.0.0.1:${vite.httpServer.address().port}/tools/bench/render.html?${query}`,
-    );
+    await trustDatasetOrigins(page, [data.origin]);
+    await page.goto(`http://127.0.0.1:${vite.port}/tools/bench/render.html?${query}`);
     await page.waitForFunction('window.ready === true', { timeout: 180000 }).catch(() => {
       throw new Error(
         `the Canyon bench page drew nothing in 180 s (${style}, ${dataset}); it said: ${said.join('; ') || 'nothing'}`,

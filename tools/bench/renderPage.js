@@ -7,6 +7,7 @@
 // value in codes (1..255, as the window is and as the vtk.js peer takes it; default the middle
 // of the window). window.runBench(n) draws n frames synchronously, reading a pixel back after
 // each so the GPU work is counted, and returns median and p95 ms.
+import { openPageDataset } from '../../src/app/datasetLoader.js';
 import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
 import { datasetSceneMarkup } from '../../src/shared/sceneMarkup.js';
 import { parsePreset, tableFromPoints } from '../../src/shared/transferPoints.js';
@@ -23,25 +24,37 @@ const style = query.get('style') ?? 'opacity';
 const isoCode = Number(query.get('iso') ?? (low + high) / 2);
 const variable = query.get('variable') ?? 'temperature';
 
-const dataset = await (await fetch(`${base}dataset.json`)).json();
+// the one loader of every page (the contract, and a dataset of another site only when trusted or
+// confirmed): the automation that opened the page may trust its data server's origin
+// (trustDatasetOrigins, tools/lib/chromium.js); a link cannot
+const banner = document.getElementById('banner');
+const { dataset } = await openPageDataset(base, {
+  banner,
+  trusted: globalThis.canyonTrustedOrigins ?? [],
+}).catch((error) => {
+  banner.textContent = error.message;
+  banner.hidden = false;
+  throw error;
+});
 // ?preset=URL: an 18-point preset over the window, scaled by ?opacity; else the bench function
 const preset = presetUrl ? parsePreset(await (await fetch(presetUrl)).json(), presetUrl) : null;
 // the scene takes the isosurface in the variable's units: the value the code stands for
 const range = dataset.variables[variable]?.range ?? [0, 1];
-document.body.innerHTML = `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false">${datasetSceneMarkup(
-  dataset,
-  base,
-  {
-    variable,
-    frame: Number(query.get('frame') ?? 0),
-    width,
-    height,
-    buildings: query.get('buildings') !== '0',
-    sampleDistance: Number(query.get('sd') ?? 0.5),
-    style,
-    iso: style === 'iso' ? decodeValue(isoCode, range) : null,
-  },
-)}</x3d>`;
+document.getElementById('view').innerHTML =
+  `<x3d id="scene" width="${width}px" height="${height}px" showStat="false" showLog="false" showProgress="false">${datasetSceneMarkup(
+    dataset,
+    base,
+    {
+      variable,
+      frame: Number(query.get('frame') ?? 0),
+      width,
+      height,
+      buildings: query.get('buildings') !== '0',
+      sampleDistance: Number(query.get('sd') ?? 0.5),
+      style,
+      iso: style === 'iso' ? decodeValue(isoCode, range) : null,
+    },
+  )}</x3d>`;
 
 // x3dom reads the document at load; if that has passed while the dataset was fetched, rescan
 if (document.readyState === 'complete' && globalThis.x3dom.canvases.length === 0)

@@ -12,8 +12,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
-import { launchBrowser, serve } from '../lib/chromium.js';
+import { startVite } from '../lib/viteServer.js';
+import { launchBrowser, serve, trustDatasetOrigins } from '../lib/chromium.js';
 import { storeLevelDimensions } from '../../src/shared/dataset/contract.js';
 import * as renderBench from './renderBench.js';
 import { SCALE_SIZES } from './scaleField.js';
@@ -134,6 +134,7 @@ async function measurePage(vitePort, { routes, dataset, label, screenshot }) {
     const query = new URLSearchParams({ dataset: `${data.origin}/`, ...VIEW });
     // the watcher of scalePage.js, in place before the page's scripts start the scene
     await page.evaluateOnNewDocument(`import('/tools/bench/scalePage.js')`);
+    await trustDatasetOrigins(page, [data.origin]);
     await page.goto(`http://127.0.0.1:${vitePort}/tools/bench/render.html?${query}`);
     const tooLarge = await atlasTooLarge(page, dataset, routes);
     if (tooLarge) return { failed: tooLarge };
@@ -225,18 +226,13 @@ export async function scaleBench({ work = '.bench', sizes, frames = 12 } = {}) {
   if (!(Number.isInteger(count) && count >= 1))
     throw new Error(`--frames ${frames}: expected a whole number of frames, 1 or more`);
   const grids = chosenSizes(sizes);
-  const vite = await createServer({
-    root,
-    logLevel: 'silent',
-    server: { port: 0, host: '127.0.0.1', hmr: false },
-  });
-  await vite.listen();
+  const vite = await startVite();
   const result = { part: 'scale', view: `${VIEW.w}x${VIEW.h}, sd ${VIEW.sd}, no buildings` };
   try {
     for (const dimensions of grids)
       Object.assign(
         result,
-        await benchSize(vite.httpServer.address().port, dimensions, {
+        await benchSize(vite.port, dimensions, {
           frames: count,
           work: folder,
         }),

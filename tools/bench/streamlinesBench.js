@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
+import { startVite } from '../lib/viteServer.js';
 import { launchBrowser } from '../lib/chromium.js';
 import { readPng } from '../lib/pngFile.js';
 import { makeSample, SAMPLE_DATASET } from '../sample.js';
@@ -46,17 +46,12 @@ export async function streamlinesBench() {
 
 /** Seconds from setFrame on the viewer's wind to its new lines drawn. */
 async function frameChangeTimes() {
-  const vite = await createServer({
-    root,
-    logLevel: 'silent',
-    server: { port: 0, host: '127.0.0.1', hmr: false },
-  });
-  await vite.listen();
+  const vite = await startVite();
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage();
     await page.setViewport({ width: 1200, height: 800 });
-    await page.goto(`http://127.0.0.1:${vite.httpServer.address().port}/`);
+    await page.goto(`http://127.0.0.1:${vite.port}/`);
     const ready = () =>
       page.waitForFunction(
         () => {

@@ -37,7 +37,10 @@ const TYPES = {
 /** Serves folders under URL prefixes ({ '/x3dom/': dir, '/': dir }) on 127.0.0.1. */
 export async function serve(routes) {
   const prefixes = Object.keys(routes).sort((a, b) => b.length - a.length);
+  // the paths asked for, in order (a test can tell what a page fetched from this site)
+  const requests = [];
   const server = http.createServer((request, response) => {
+    requests.push(request.url);
     const url = decodeURIComponent(new URL(request.url, 'http://localhost').pathname);
     const prefix = prefixes.find((p) => url.startsWith(p));
     const file = prefix ? path.resolve(routes[prefix], `.${url.slice(prefix.length - 1)}`) : null;
@@ -61,6 +64,17 @@ export async function serve(routes) {
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   return {
     origin: `http://127.0.0.1:${server.address().port}`,
+    requests,
     close: () => new Promise((resolve) => server.close(resolve)),
   };
+}
+
+/**
+ * Lets the benchmark page (tools/bench/render.html) of `page` open datasets of `origins` without
+ * asking, as the automation that opens it says so before the page starts (a link cannot).
+ */
+export function trustDatasetOrigins(page, origins) {
+  return page.evaluateOnNewDocument((list) => {
+    globalThis.canyonTrustedOrigins = list;
+  }, origins);
 }
