@@ -5,16 +5,16 @@
 import { atlasPixel } from '../shared/atlasLayout.js';
 import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
 import { viridis } from '../shared/colorMap.js';
-import { allowedOrigins, confirmInBanner, loadDataset } from './datasetLoader.js';
+import { openPageDataset } from './datasetLoader.js';
 import { drawContours } from './sliceContours.js';
+import { imagePixels } from '../render/imagePixels.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const base = new URL(
-  (params.get('dataset') ?? 'datasets/sample').replace(/\/?$/, '/'),
-  location.href,
-);
+
 const images = new Map();
+// the dataset folder's URL, once main() has checked the address
+let base;
 
 function showError(message) {
   const banner = $('banner');
@@ -23,28 +23,29 @@ function showError(message) {
   console.error(message);
 }
 
-/** The RGBA pixels of a frame's atlas, decoded once and kept. */
+/**
+ * The RGBA pixels of a frame's atlas, decoded once and kept: fetched (a dataset of another site
+ * that allows it opens too) and decoded exactly, without colour management, as the 3D view does.
+ */
 async function atlasPixels(path, atlas) {
   if (!images.has(path)) {
     images.set(
       path,
       (async () => {
         const url = new URL(path, base);
-        const image = new Image();
-        image.src = url;
+        let image;
         try {
-          await image.decode();
-        } catch {
-          throw new Error(`Cannot load the frame ${url}`);
+          const response = await fetch(url);
+          if (!response.ok) throw new Error(`HTTP ${response.status}`);
+          image = await imagePixels(await response.blob(), { where: `The frame ${url}` });
+        } catch (error) {
+          throw new Error(`Cannot load the frame ${url} (${error.message})`, { cause: error });
         }
         if (image.width !== atlas.width || image.height !== atlas.height)
           throw new Error(
             `The frame ${url} is ${image.width}×${image.height} pixels, but dataset.json's atlas says ${atlas.width}×${atlas.height}; convert the dataset again`,
           );
-        const canvas = new OffscreenCanvas(image.width, image.height);
-        const context = canvas.getContext('2d', { willReadFrequently: true });
-        context.drawImage(image, 0, 0);
-        return context.getImageData(0, 0, image.width, image.height);
+        return image;
       })(),
     );
   }
@@ -75,11 +76,11 @@ function describe(dataset) {
 }
 
 async function main() {
-  const dataset = await loadDataset(base, {
-    pageOrigin: location.origin,
-    allowed: allowedOrigins(document),
-    confirm: (origin) => confirmInBanner($('banner'), origin),
+  const opened = await openPageDataset(params.get('dataset') ?? 'datasets/sample', {
+    banner: $('banner'),
   });
+  base = opened.base;
+  const { dataset } = opened;
   $('dataset-name').textContent = dataset.name;
   document.title = `Canyon: ${dataset.name}`;
   describe(dataset);
