@@ -12,6 +12,7 @@ import { openBrickStream } from './bricks/brickStream.js';
 import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
 import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
 import { imagePixels } from './imagePixels.js';
+import { checkImageSize, pngSize } from '../shared/frameBounds.js';
 import { fillMissing } from '../shared/missingFill.js';
 import { blockRanges } from '../shared/blockRanges.js';
 import { levelMap } from '../shared/levels.js';
@@ -103,14 +104,16 @@ export class VolumeTextures {
         `${entry.url} is DICOM, which Canyon does not read: convert the series to NRRD (e.g. with 3D Slicer or plastimatch)`,
       );
     const text = readPngText(bytes);
+    const gl = this.gl;
+    const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+    const size = pngSize(bytes);
+    if (size) checkImageSize(`the atlas ${entry.url}`, size, largest);
     let image;
     try {
       image = await imagePixels(new Blob([bytes]));
     } catch {
       throw new Error(`the atlas ${entry.url} is not an image the browser can decode`);
     }
-    const gl = this.gl;
-    const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
     if (image.width > largest || image.height > largest)
       throw new Error(
         `the atlas ${entry.url} is ${image.width}×${image.height} pixels, more than this GPU's ` +

@@ -5,7 +5,11 @@
 // fastest; a 4D file's first axis of components gives its first component), and its spacings.
 // codesOfNrrd() makes the codes the ray caster draws: 1..255 over the range of the values (the
 // header's min and max where both are given, else the data's), 0 for what is no number (NaN, ±∞),
-// which the renderer treats as missing, as code 0 of an atlas.
+// which the renderer treats as missing, as code 0 of an atlas. A volume is bounded by its header
+// (frameBounds.js) before its data is decoded, and gzip data is inflated to its declared size at
+// most.
+import { checkDecodedSize, MAX_NRRD_BYTES, MAX_NRRD_VOXELS } from './frameBounds.js';
+import { inflateBounded } from './inflate.js';
 
 const TYPES = {
   int8: ['Int8', 1],
@@ -69,7 +73,14 @@ export async function readNrrd(buffer, file = 'the NRRD file') {
   const components = dimension === 4 ? sizes[0] : 1;
   const volume = dimension === 4 ? sizes.slice(1) : sizes;
   const count = components * volume[0] * volume[1] * volume[2];
-  const data = await decoded(buffer.slice(dataStart), fields.encoding ?? 'raw', name);
+  // bounded before anything is decoded or allocated: a few bytes of header can claim gigabytes
+  if (count / components > MAX_NRRD_VOXELS)
+    throw new Error(
+      `${name}'s sizes ${volume.join(' × ')} are more than the ${MAX_NRRD_VOXELS} voxels Canyon reads of an NRRD volume in a page; crop or subsample it`,
+    );
+  const bytes = count * TYPES[type][1];
+  checkDecodedSize(name, count, TYPES[type][1], MAX_NRRD_BYTES, 'data');
+  const data = await decoded(buffer.slice(dataStart), fields.encoding ?? 'raw', name, bytes);
   const values = numbers(data, type, fields.endian, count, components, name);
   const spacings = (fields.spacings ?? '').trim().split(/\s+/).map(Number);
   return {
@@ -110,14 +121,12 @@ function nrrdHeader(bytes, name) {
   return { fields, dataStart };
 }
 
-/** The data's bytes (or text, for ascii) after its encoding. */
-async function decoded(data, encoding, name) {
+/** The data's bytes (or text, for ascii) after its encoding; gzip inflated to `bytes` at most. */
+async function decoded(data, encoding, name, bytes) {
   if (encoding === 'raw') return data;
   if (encoding === 'gzip' || encoding === 'gz') {
-    if (typeof DecompressionStream === 'undefined')
-      throw new Error(`${name} is gzip-encoded, and this browser has no DecompressionStream`);
-    const stream = new Blob([data]).stream().pipeThrough(new DecompressionStream('gzip'));
-    return new Response(stream).arrayBuffer();
+    const inflated = await inflateBounded(new Uint8Array(data), 'gzip', bytes, name);
+    return inflated.buffer.slice(0, inflated.length);
   }
   if (encoding === 'ascii' || encoding === 'text' || encoding === 'txt')
     return new TextDecoder().decode(data);

@@ -2,15 +2,17 @@
 // zarr-python and xarray do: v3 (zarr.json) and v2 (.zarray, .zattrs), regular chunk grids, C
 // order, either byte order; compressed with gzip or zlib (inflated by the platform's
 // DecompressionStream), zstd (fzstd) or blosc (blosc.js; xarray's defaults), or not at all; integer
-// and float values. A chunk that is not there is
-// the fill value, as the specification says. Shared by the renderer (frames on the GPU) and the
-// viewer's tools (a frame's codes).
+// and float values. A chunk that is not there is the fill value, as the specification says.
+// Shared by the renderer (frames on the GPU) and the viewer's tools (a frame's codes). Every
+// chunk is bounded (frameBounds.js): its shape by MAX_CHUNK_BYTES before anything is allocated,
+// its decompression by the chunk's own size; in a page the decompression runs in workers
+// (chunkDecoder.js), so that no chunk holds the page's thread.
 
-import { decompress as zstd } from 'fzstd';
-import { bloscDecompress } from './blosc.js';
+import { COMPRESSORS, decodeChunk } from './chunkCodecs.js';
+import { checkDecodedSize, MAX_CHUNK_BYTES, MAX_VOLUME_VOXELS } from '../frameBounds.js';
 
-// the most voxels a page reads as one volume (a gigabyte of codes)
-const MAX_VOLUME = 2 ** 30;
+// the most values of a one-dimensional array read whole (a coordinate)
+const MAX_COORDINATES = 2 ** 24;
 
 const TYPES = {
   uint8: Uint8Array,
@@ -46,17 +48,15 @@ async function fetchBytes(url) {
   return new Uint8Array(await response.arrayBuffer());
 }
 
-async function inflate(bytes, format) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream(format));
-  return new Uint8Array(await new Response(stream).arrayBuffer());
-}
-
-/** Decompresses chunk bytes with one codec ({ name, configuration }). */
-async function decompress(bytes, codec) {
-  if (codec.name === 'gzip') return inflate(bytes, 'gzip');
-  if (codec.name === 'zlib') return inflate(bytes, 'deflate');
-  if (codec.name === 'zstd') return zstd(bytes);
-  return bloscDecompress(bytes);
+/** Decodes in workers in a page (loaded there only), in place elsewhere (Node, the tests). */
+let pageDecoder = null;
+function decodeInPage(bytes, compressors, expected, where) {
+  if (typeof window === 'undefined' || typeof Worker === 'undefined')
+    return decodeChunk(bytes, compressors, expected, where);
+  pageDecoder ??= import('./chunkDecoder.js');
+  return pageDecoder.then(({ decodeChunkOffThread }) =>
+    decodeChunkOffThread(bytes, compressors, expected, where),
+  );
 }
 
 /**
@@ -130,9 +130,9 @@ export class ZarrArray {
     if (!this.Type) throw new Error(`${where}: data_type "${metadata.data_type}" is not read`);
     this.folder = folder;
     this.read = read;
-    this.shape = metadata.shape;
-    this.chunks = metadata.chunk_grid.configuration.chunk_shape;
-    this.fill = fillValue(metadata.fill_value, this.Type);
+    this.shape = checkedShape(metadata.shape, where);
+    this.chunks = checkedChunks(metadata.chunk_grid.configuration?.chunk_shape, this, where);
+    this.fill = fillValue(metadata.fill_value, this.Type, where);
     this.dimensions = metadata.dimension_names ?? null;
     this.attributes = metadata.attributes ?? {};
     this.separator = metadata.chunk_key_encoding?.configuration?.separator ?? '/';
@@ -153,8 +153,14 @@ export class ZarrArray {
         `${this.folder}/${key} is missing (the store is incomplete: copy it again, or convert again)`,
       );
     if (!bytes) return new this.Type(count).fill(this.fill);
-    for (const codec of this.codecs.compressors) bytes = await decompress(bytes, codec);
     const size = this.Type.BYTES_PER_ELEMENT;
+    if (this.codecs.compressors.length)
+      bytes = await decodeInPage(
+        bytes,
+        this.codecs.compressors,
+        count * size,
+        `${this.folder}/${key}`,
+      );
     if (bytes.length !== count * size)
       throw new Error(
         `${this.folder}/${key}: ${bytes.length} bytes where its chunk holds ${count * size}`,
@@ -167,9 +173,13 @@ export class ZarrArray {
 
   /** Every value of a small array (a coordinate), C order. */
   async all() {
-    const out = new this.Type(this.shape.reduce((a, b) => a * b, 1));
     if (this.shape.length !== 1)
       throw new Error(`${this.folder}: all() reads one-dimensional arrays`);
+    if (this.shape[0] > MAX_COORDINATES)
+      throw new Error(
+        `${this.folder}: ${this.shape[0]} values are more than the ${MAX_COORDINATES} a coordinate may have`,
+      );
+    const out = new this.Type(this.shape[0]);
     const [n] = this.shape;
     const [c] = this.chunks;
     for (let b = 0; b * c < n; b++)
@@ -187,7 +197,7 @@ export class ZarrArray {
       throw new Error(`${this.folder}: not a volume after ${leading.length} indices`);
     const [nz, ny, nx] = inner;
     const [cz, cy, cx] = this.chunks.slice(leading.length);
-    if (nz * ny * nx > MAX_VOLUME)
+    if (nz * ny * nx > MAX_VOLUME_VOXELS)
       throw new Error(
         `${this.folder}: a volume of ${nx} × ${ny} × ${nz} is too large to read whole in a page; convert it (npm run convert -- --format zarr) for its levels of detail`,
       );
@@ -218,9 +228,40 @@ export class ZarrArray {
   }
 }
 
+/** The array's shape: whole numbers, at most 2^53 each. */
+function checkedShape(shape, where) {
+  if (!Array.isArray(shape) || !shape.every((n) => Number.isSafeInteger(n) && n >= 0))
+    throw new Error(`${where}: shape ${JSON.stringify(shape)} is not a list of whole numbers`);
+  return shape;
+}
+
+/**
+ * The chunk shape: one positive whole number per dimension of the array, a chunk of at most
+ * MAX_CHUNK_BYTES decoded, checked before any chunk is allocated (a few bytes of zarr.json could
+ * otherwise claim gigabytes for a small array).
+ */
+function checkedChunks(chunks, { shape, Type }, where) {
+  if (
+    !Array.isArray(chunks) ||
+    chunks.length !== shape.length ||
+    !chunks.every((n) => Number.isSafeInteger(n) && n > 0)
+  )
+    throw new Error(
+      `${where}: chunk_shape ${JSON.stringify(chunks)} is not one positive whole number for each of the ${shape.length} dimensions of the shape`,
+    );
+  const count = chunks.reduce((a, b) => a * b, 1);
+  checkDecodedSize(
+    `${where}: a chunk of ${chunks.join(' × ')}`,
+    count,
+    Type.BYTES_PER_ELEMENT,
+    MAX_CHUNK_BYTES,
+  );
+  return chunks;
+}
+
 /** The codecs this reader applies, or an error naming the one it cannot. */
 function checkedCodecs(codecs, where) {
-  const compressors = ['gzip', 'zlib', 'zstd', 'blosc'];
+  const compressors = COMPRESSORS;
   const unknown = codecs.find(
     (codec) => codec.name !== 'bytes' && !compressors.includes(codec.name),
   );
@@ -237,7 +278,13 @@ function checkedCodecs(codecs, where) {
 }
 
 /** The fill value as a number of the array's type ("NaN" and the infinities as JSON spells them). */
-function fillValue(value, Type) {
+function fillValue(value, Type, where) {
+  if (
+    value !== null &&
+    value !== undefined &&
+    !['number', 'string', 'boolean'].includes(typeof value)
+  )
+    throw new Error(`${where}: fill_value ${JSON.stringify(value)} is not a number`);
   const number =
     value === 'NaN'
       ? NaN
@@ -247,7 +294,7 @@ function fillValue(value, Type) {
           ? -Infinity
           : Number(value ?? 0);
   if (Type === BigInt64Array || Type === BigUint64Array)
-    return BigInt(Number.isFinite(number) ? number : 0);
+    return BigInt(Number.isFinite(number) ? Math.trunc(number) : 0);
   if (Type === Float32Array || Type === Float64Array) return number;
   return Number.isFinite(number) ? number : 0;
 }
