@@ -3,6 +3,7 @@
 // or of a store small enough, is read whole (frameCodes.js, kept for the next tool); a larger
 // store's frame is read chunk by chunk, only the chunks the tool's region crosses (a probe of a
 // 2048² × 512 grid reads a few bricks, not its 2 GB), kept a while for the next look.
+import { debugSwitch } from '../shared/debugSwitches.js';
 import { frameCodes } from './frameCodes.js';
 import {
   isZarrFrame,
@@ -13,10 +14,7 @@ import {
 
 // a store's frame of at most this many voxels is read whole (one fetch of every chunk), unless
 // the page's address has ?canyon-chunked-reads (for comparisons and tests)
-const WHOLE_VOXELS =
-  typeof location !== 'undefined' && /[?&]canyon-chunked-reads\b/.test(location.search)
-    ? 0
-    : 2 ** 25;
+const WHOLE_VOXELS = debugSwitch('canyon-chunked-reads') ? 0 : 2 ** 25;
 // the chunks kept once read (a quarter of a gigabyte of 64³ codes)
 const KEPT_CHUNKS = 1000;
 const chunks = new Map();

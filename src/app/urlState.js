@@ -157,13 +157,18 @@ export function queryToState(search) {
   state.secondWindow = windowOf(query, 'window2', problems) ?? state.secondWindow;
   if (query.has('camera')) {
     const values = query.get('camera').split(',').map(Number);
-    if (values.length === 9 && values.every(Number.isFinite))
-      state.camera = {
-        eye: values.slice(0, 3),
-        target: values.slice(3, 6),
-        up: values.slice(6, 9),
-      };
-    else problems.push(`camera= needs 9 numbers (eye, target, up); using the overview`);
+    const camera = {
+      eye: values.slice(0, 3),
+      target: values.slice(3, 6),
+      up: values.slice(6, 9),
+    };
+    if (values.length !== 9 || !values.every(Number.isFinite))
+      problems.push(`camera= needs 9 numbers (eye, target, up); using the overview`);
+    else if (!cameraLooks(camera))
+      problems.push(
+        'camera= has its eye on its target, or an up along the view (or none); using the overview',
+      );
+    else state.camera = camera;
   }
   if (query.get('hide')) state.hidden = query.get('hide').split(',').filter(Boolean);
   if (query.has('seeds')) {
@@ -217,4 +222,18 @@ function windowOf(query, name, problems) {
     return window;
   problems.push(`${name}=${query.get(name)} is not "low,high" codes in 0..255; using the default`);
   return null;
+}
+
+/** Whether a camera can look: its eye off its target, and an up that is not along the view. */
+function cameraLooks({ eye, target, up }) {
+  const view = eye.map((e, n) => target[n] - e);
+  const length = Math.hypot(...view);
+  const upLength = Math.hypot(...up);
+  if (!(length > 0) || !(upLength > 0)) return false;
+  const cross = [
+    view[1] * up[2] - view[2] * up[1],
+    view[2] * up[0] - view[0] * up[2],
+    view[0] * up[1] - view[1] * up[0],
+  ];
+  return Math.hypot(...cross) > 1e-6 * length * upLength;
 }

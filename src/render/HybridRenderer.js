@@ -3,6 +3,7 @@
 // silently return colour); then each VolumeData is ray-cast over it, each ray ending at the scene
 // depth; then both are put on the canvas. Wind volumes (StreamLineFlowStyle) become line geometry
 // in x3dom's own pass (streamlineLayer.js). Nodes describe what to draw; this file owns the GL.
+import { debugSwitch } from '../shared/debugSwitches.js';
 import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
@@ -93,13 +94,9 @@ export class HybridRenderer {
     this.targets = null;
     // the 3D texture path is the fast one; ?canyon-atlas-2d in the page's address forces the 2D
     // atlas path (for comparisons and tests)
-    this.useTexture3D = !(
-      typeof location !== 'undefined' && /[?&]canyon-atlas-2d\b/.test(location.search)
-    );
+    this.useTexture3D = !debugSwitch('canyon-atlas-2d');
     // ?canyon-no-skip samples every step, empty blocks too (for comparisons and tests)
-    this.skipEmpty = !(
-      typeof location !== 'undefined' && /[?&]canyon-no-skip\b/.test(location.search)
-    );
+    this.skipEmpty = !debugSwitch('canyon-no-skip');
     this.redirect = false;
     this.frames = 0;
     this.streamlines = new StreamlineLayer((message) => showError(x3dElem, message));

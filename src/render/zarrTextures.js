@@ -7,6 +7,7 @@
 // redrawn. Only 3D textures are made (a level may be larger than any 2D atlas): the entry's
 // layout is nominal (one row of slices), for the ray caster's voxel counts. A frame let go of
 // (evicted) stops refining.
+import { debugSwitch, WHOLE_STORE_BUDGET } from '../shared/debugSwitches.js';
 import { zarrFrameVolume, zarrLevels, parseZarrFrame } from '../shared/zarr/zarrFrames.js';
 import { DEFAULT_BUDGET } from './bricks/brickPool.js';
 
@@ -18,10 +19,9 @@ const BYTES_PER_VOXEL = 3;
 /** Loads `entry` (a VolumeTextures atlas entry of a store frame) level by level. */
 export async function loadZarrFrame(textures, entry, budget = DEFAULT_BUDGET) {
   const { store, variable, time } = parseZarrFrame(entry.url);
-  // ?canyon-whole-store in the page's address reads a store's grid whole, as one texture (the
-  // reference the bricks are compared with)
-  const whole = typeof location !== 'undefined' && /[?&]canyon-whole-store\b/.test(location.search);
-  if (whole) budget = Infinity;
+  // the reference the bricks are compared with: the grid whole, as one texture, still bounded
+  const whole = debugSwitch('canyon-whole-store');
+  if (whole) budget = WHOLE_STORE_BUDGET;
   const stream = whole ? null : await textures.brickStream(store, variable);
   if (stream) {
     const [nx, ny, nz] = stream.grid.grid;

@@ -49,6 +49,24 @@ test('points round-trip as hex; a damaged link opens with defaults and says what
   assert.match(problems.join('\n'), /window=9,3 is not "low,high" codes/);
 });
 
+test('a camera that cannot look (eye on target, no up, up along the view) falls back to the overview', () => {
+  for (const camera of [
+    '0,0,0,0,0,0,0,0,0',
+    '1,2,3,1,2,3,0,0,1',
+    '0,0,0,0,0,5,0,0,0',
+    '0,0,0,0,0,5,0,0,2',
+  ]) {
+    const { state, problems } = queryToState(`?camera=${camera}`);
+    assert.equal(state.camera, null, camera);
+    assert.match(problems.join('\n'), /camera= has its eye on its target, or an up along the view/);
+  }
+  assert.deepEqual(queryToState('?camera=0,0,0,0,0,5,0,1,0').state.camera, {
+    eye: [0, 0, 0],
+    target: [0, 0, 5],
+    up: [0, 1, 0],
+  });
+});
+
 test('a link asking for more seeds than the viewer integrates is capped, with a warning', () => {
   const { state, problems } = queryToState('?seeds=random,5000,1000000000,0.001');
   assert.deepEqual(state.seeding, { kind: 'random', height: 1000, count: 2000, separation: 1 });
