@@ -4,6 +4,7 @@
 // depth; then both are put on the canvas. Wind volumes (StreamLineFlowStyle) become line geometry
 // in x3dom's own pass (streamlineLayer.js). Nodes describe what to draw; this file owns the GL.
 import { debugSwitch } from '../shared/debugSwitches.js';
+import { recordDraw } from './drawStats.js';
 import { SHADERS, CHUNKS } from './shaders.js';
 import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
@@ -586,13 +587,15 @@ export class HybridRenderer {
     gl.cullFace(gl.BACK);
     gl.disable(gl.CULL_FACE);
     gl.bindVertexArray(null);
-    volume._canyonDrawn = (volume._canyonDrawn ?? 0) + 1;
     // what a store's frame is drawn at: its level of detail, and the finest it will reach
-    volume._canyonDetail = bricked
-      ? bricked.detail
-      : atlas.level === undefined
-        ? null
-        : { level: atlas.level, finest: atlas.finestLevel };
+    recordDraw(
+      volume,
+      bricked
+        ? bricked.detail
+        : atlas.level === undefined
+          ? null
+          : { level: atlas.level, finest: atlas.finestLevel },
+    );
   }
 
   /**

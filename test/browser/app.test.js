@@ -24,7 +24,7 @@ async function openViewer(browser, url) {
   await page.goto(url);
   await page.waitForFunction(
     () =>
-      (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1 &&
+      (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1 &&
       document.getElementById('frames-progress').textContent.includes('loaded'),
     { timeout: 90000 },
   );
@@ -49,9 +49,9 @@ async function linesReady(page) {
 async function view(page, name) {
   await linesReady(page);
   await page.evaluate(async () => {
-    const drawn = window.canyonViewer.volume._canyonDrawn;
+    const drawn = window.canyonViewer.volume.drawStats?.draws;
     window.canyonViewer.volume._nameSpace.doc.needRender = true;
-    for (let n = 0; n < 100 && window.canyonViewer.volume._canyonDrawn === drawn; n++)
+    for (let n = 0; n < 100 && window.canyonViewer.volume.drawStats?.draws === drawn; n++)
       await new Promise((resolve) => requestAnimationFrame(resolve));
     await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
   });

@@ -87,11 +87,11 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
         else request.continue();
       });
       await page.goto(address('store'));
-      await page.waitForFunction(() => window.canyonViewer?.volume?._canyonDetail?.bricks, {
+      await page.waitForFunction(() => window.canyonViewer?.volume?.drawStats?.detail?.bricks, {
         timeout: 120000,
       });
       const coarse = await page.evaluate(() => {
-        const detail = window.canyonViewer.volume._canyonDetail;
+        const detail = window.canyonViewer.volume.drawStats?.detail;
         const line = document.querySelector('.canyon-bricks div');
         return { levels: detail.levels, complete: detail.bricks.complete, shown: !line.hidden };
       });
@@ -207,7 +207,7 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
       await page.evaluate(() => window.canyonViewer.volume.setFrame(1, 0));
       await page.waitForFunction(
         () =>
-          window.canyonViewer.volume._canyonDetail?.bricks?.complete &&
+          window.canyonViewer.volume.drawStats?.detail?.bricks?.complete &&
           window.canyonViewer.volume.describeVolume().frame === 1,
         { timeout: 60000 },
       );
@@ -222,13 +222,13 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
       await bricksComplete(page);
       await page.evaluate(() => document.getElementById('volume').setAttribute('gpuBudget', '2'));
       await page.waitForFunction(
-        () => window.canyonViewer.volume._canyonDetail?.bricks?.gpuBytes <= 2 * 2 ** 20,
+        () => window.canyonViewer.volume.drawStats?.detail?.bricks?.gpuBytes <= 2 * 2 ** 20,
         { timeout: 60000 },
       );
       await bricksComplete(page);
       const detail = await page.evaluate(() => {
         window.canyonViewer.detail.update();
-        const { levels, bricks } = window.canyonViewer.volume._canyonDetail;
+        const { levels, bricks } = window.canyonViewer.volume.drawStats.detail;
         return {
           levels,
           limited: bricks.limited,

@@ -97,7 +97,7 @@ test(
       await t.test('markup in buildings.x3d names and URLs is logged as text', async () => {
         const { page } = await open('buildings-markup');
         await answer(page, 'Open it');
-        await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
+        await page.waitForFunction(() => (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1, {
           timeout: 90000,
         });
         // x3dom has read the inline and logged what it could not resolve

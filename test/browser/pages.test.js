@@ -46,7 +46,7 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
   const browser = await launchBrowser();
   const version = await browser.version();
   const volumeDrawn = (id) =>
-    `(document.getElementById('${id}')?._x3domNode?._canyonDrawn ?? 0) > 0`;
+    `(document.getElementById('${id}')?._x3domNode?.drawStats?.draws ?? 0) > 0`;
   try {
     await t.test('the sample district: temperature volume with its buildings', async () => {
       const { page, errors } = await open(browser, `${vite.origin}/hybrid.html`, {
@@ -101,7 +101,8 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
         // the temperature drawn, and the wind's streamlines in (both VolumeData have id "volume")
         ready: () =>
           [...document.querySelectorAll('volumedata')].every(
-            (element) => element._x3domNode?._canyonDrawn > 0 || element._x3domNode?.streamlines,
+            (element) =>
+              element._x3domNode?.drawStats?.draws > 0 || element._x3domNode?.streamlines,
           ),
       });
       const message = await page.evaluate(

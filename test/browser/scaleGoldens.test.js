@@ -47,7 +47,7 @@ test(
       }
       await tab.goto(`${page}${query}`);
       const ready = held
-        ? () => document.getElementById('volume')._x3domNode?._canyonDetail?.bricks
+        ? () => document.getElementById('volume')._x3domNode?.drawStats?.detail?.bricks
         : 'window.drawn === true';
       await tab.waitForFunction(ready, { timeout: 300000 });
       // the indicator's line is read, then put aside: the golden is the scene's
@@ -56,7 +56,7 @@ test(
         const text = box && !box.hidden ? box.textContent : null;
         if (box) box.style.visibility = 'hidden';
         const node = document.getElementById('volume')._x3domNode;
-        return { detail: node._canyonDetail, indicator: text };
+        return { detail: node.drawStats?.detail, indicator: text };
       });
       const picture = PNG.sync.read(await (await tab.$('#scene canvas')).screenshot());
       for (const request of waiting) request.continue();

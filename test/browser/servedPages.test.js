@@ -124,9 +124,12 @@ test(
               .find((b) => b.textContent === 'Open it')
               .click(),
           );
-          await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-            timeout: 120000,
-          });
+          await page.waitForFunction(
+            () => (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1,
+            {
+              timeout: 120000,
+            },
+          );
           // the Inline is fetched and loaded while its onload is refused
           await inner;
           await pause(1000);
@@ -140,9 +143,12 @@ test(
         async () => {
           const page = await browser.newPage();
           await page.goto(`${started.origin}/?dataset=datasets/${path.basename(local)}/leaks/`);
-          await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
-            timeout: 120000,
-          });
+          await page.waitForFunction(
+            () => (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1,
+            {
+              timeout: 120000,
+            },
+          );
           await pause(2000);
           assert.deepEqual(
             elsewhere.requests.filter((url) => url.includes('leak')),

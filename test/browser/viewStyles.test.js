@@ -23,9 +23,9 @@ const BASE = '/?hide=wind';
 async function view(page) {
   await page.evaluate(async () => {
     const volume = window.canyonViewer.volume;
-    const drawn = volume._canyonDrawn;
+    const drawn = volume.drawStats?.draws;
     volume._nameSpace.doc.needRender = true;
-    for (let n = 0; n < 200 && volume._canyonDrawn === drawn; n++)
+    for (let n = 0; n < 200 && volume.drawStats?.draws === drawn; n++)
       await new Promise((resolve) => requestAnimationFrame(resolve));
     await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
   });
@@ -52,7 +52,7 @@ test('the viewer draws its volume as asked', { skip: browserSkip, timeout: 60000
         );
         assert.deepEqual(styles, ['opacity', 'shaded', 'mip', 'iso']);
         await Promise.all([page.waitForNavigation(), page.select('#render-style', 'mip')]);
-        await page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1);
+        await page.waitForFunction(() => (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1);
         assert.match(page.url(), /[?&]style=mip\b/);
         const kind = await page.evaluate(
           () => window.canyonViewer.volume.describeVolume().style.kind,

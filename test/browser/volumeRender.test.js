@@ -159,7 +159,7 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
             await page.waitForFunction('window.contextEvents.length === 1', { timeout: 10000 });
             const count = await page.evaluate(() => {
               window.loseContext.restoreContext();
-              return document.getElementById('volume')._x3domNode._canyonDrawn;
+              return document.getElementById('volume')._x3domNode.drawStats?.draws;
             });
             await page.waitForFunction('window.contextEvents.length === 2', { timeout: 10000 });
             // the next frames rebuild everything; the volume is drawn again
@@ -168,7 +168,7 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
                 (before) => {
                   const volume = document.getElementById('volume')._x3domNode;
                   volume._nameSpace.doc.needRender = true;
-                  return volume._canyonDrawn > before;
+                  return volume.drawStats?.draws > before;
                 },
                 { timeout: 10000, polling: 100 },
                 count,
@@ -272,7 +272,7 @@ test('analytic volume renders', { skip: browserSkip }, async (t) => {
       await page.waitForFunction('window.drawn === true', { timeout: 60000 });
       const { banner, drawn } = await page.evaluate(() => ({
         banner: document.querySelector('.canyon-errors')?.textContent ?? '',
-        drawn: document.getElementById('volume')._x3domNode._canyonDrawn ?? 0,
+        drawn: document.getElementById('volume')._x3domNode.drawStats?.draws ?? 0,
       }));
       await page.close();
       assert.match(banner, /missing="hidden" is neither "mask" nor "occluded"/);

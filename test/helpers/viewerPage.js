@@ -4,7 +4,7 @@
 
 /** Resolves once the viewer's volume has drawn twice (its frame and transfer function in). */
 export function viewerDrawn(page, timeout = 150000) {
-  return page.waitForFunction(() => (window.canyonViewer?.volume?._canyonDrawn ?? 0) > 1, {
+  return page.waitForFunction(() => (window.canyonViewer?.volume?.drawStats?.draws ?? 0) > 1, {
     timeout,
   });
 }
@@ -25,9 +25,9 @@ export async function viewerPicture(page) {
   await page.evaluate(async () => {
     document.getElementById('legend-box').style.visibility = 'hidden';
     const volume = window.canyonViewer.volume;
-    const drawn = volume._canyonDrawn;
+    const drawn = volume.drawStats?.draws;
     volume._nameSpace.doc.needRender = true;
-    for (let n = 0; n < 100 && volume._canyonDrawn === drawn; n++)
+    for (let n = 0; n < 100 && volume.drawStats?.draws === drawn; n++)
       await new Promise((resolve) => requestAnimationFrame(resolve));
   });
   const { PNG } = await import('pngjs');
@@ -45,7 +45,10 @@ export function differingPixels(actual, expected, tolerance = 2) {
 
 /** Resolves once the viewer's streamed volume has every brick in view at the level it needs. */
 export function bricksComplete(page, timeout = 120000) {
-  return page.waitForFunction(() => window.canyonViewer?.volume?._canyonDetail?.bricks?.complete, {
-    timeout,
-  });
+  return page.waitForFunction(
+    () => window.canyonViewer?.volume?.drawStats?.detail?.bricks?.complete,
+    {
+      timeout,
+    },
+  );
 }

@@ -70,7 +70,7 @@ const ready = () => {
     style.setOpacityFactor(opacity);
   } else style.setTransferFunction(benchTransferFunction(low, high, opacity));
   const poll = () =>
-    (volume._canyonDrawn ?? 0) > 1 ? (window.ready = true) : requestAnimationFrame(poll);
+    (volume.drawStats?.draws ?? 0) > 1 ? (window.ready = true) : requestAnimationFrame(poll);
   poll();
 };
 ready();

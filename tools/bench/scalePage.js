@@ -3,7 +3,7 @@
 // and transfer function) before the page's own scripts run: it watches every animation frame from the page's start for the volume's first draw
 // and for the moment its detail is complete, and draws timed frames still or orbiting.
 // Complete: every brick in view at its chosen level once the renderer reports bricks
-// (`_canyonDetail.bricks.complete`), else the whole-level loader's level === finest; a dataset
+// (`drawStats.detail.bricks.complete`), else the whole-level loader's level === finest; a dataset
 // of PNG atlases has no detail (null) and is complete at its first draw. Times are ms since the
 // navigation started (performance.now()).
 /* global document, requestAnimationFrame */
@@ -22,9 +22,9 @@ const times = { firstImage: null, complete: null };
 globalThis.scaleTimes = times;
 const watch = () => {
   const node = volume();
-  if (node && (node._canyonDrawn ?? 0) >= 1) {
+  if (node && (node.drawStats?.draws ?? 0) >= 1) {
     times.firstImage ??= performance.now();
-    if (times.complete === null && detailComplete(node._canyonDetail))
+    if (times.complete === null && detailComplete(node.drawStats?.detail))
       times.complete = performance.now();
   }
   if (times.complete === null) requestAnimationFrame(watch);
@@ -35,8 +35,8 @@ requestAnimationFrame(watch);
 globalThis.scaleState = () => {
   const node = volume();
   return {
-    drawn: node?._canyonDrawn ?? 0,
-    detail: node?._canyonDetail ?? null,
+    drawn: node?.drawStats?.draws ?? 0,
+    detail: node?.drawStats?.detail ?? null,
     heapBytes: performance.memory?.usedJSHeapSize ?? null,
   };
 };

@@ -9,7 +9,7 @@ const byId = (id) => document.getElementById(id);
 export function detailPanel({ volume }) {
   const label = byId('detail');
   const update = () => {
-    const detail = volume._canyonDetail;
+    const detail = volume.drawStats?.detail;
     label.hidden = !detail;
     if (!detail) return;
     const [text, more] = detail.bricks ? brickText(detail) : [levelText(detail), ''];

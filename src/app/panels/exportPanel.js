@@ -49,8 +49,8 @@ async function framesDrawn(x3dElement, volume, ready) {
     x3dElement.runtime.canvas.doc.needRender = true;
     await new Promise((resolve) => requestAnimationFrame(resolve));
     if (!ready()) continue;
-    const drawn = volume._canyonDrawn ?? 0;
-    for (let m = 0; m < 300 && (volume._canyonDrawn ?? 0) < drawn + 2; m++) {
+    const drawn = volume.drawStats?.draws ?? 0;
+    for (let m = 0; m < 300 && (volume.drawStats?.draws ?? 0) < drawn + 2; m++) {
       x3dElement.runtime.canvas.doc.needRender = true;
       await new Promise((resolve) => requestAnimationFrame(resolve));
     }

@@ -82,8 +82,8 @@ export function recordPanel({ x3dElement, volume, wind, frames, show, navigation
 /** Resolves once the view has drawn the picture asked for: the volume twice, the lines in. */
 async function pictureReady(x3dElement, volume, wind) {
   const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
-  const drawn = volume._canyonDrawn ?? 0;
-  for (let n = 0; n < 600 && (volume._canyonDrawn ?? 0) < drawn + 2; n++) {
+  const drawn = volume.drawStats?.draws ?? 0;
+  for (let n = 0; n < 600 && (volume.drawStats?.draws ?? 0) < drawn + 2; n++) {
     x3dElement.runtime.canvas.doc.needRender = true;
     await frame();
   }
