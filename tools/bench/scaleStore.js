@@ -10,7 +10,7 @@ import os from 'node:os';
 import { WorkerPool } from '../lib/workerPool.js';
 import { outputFormats } from '../lib/zarr/convertStore.js';
 import { BRICK, GZIP_LEVEL, storeKeys, writeStoreMetadata } from '../lib/zarr/storeLayout.js';
-import { DATASET_FILE, datasetJsonText } from '../../src/shared/dataset/contract.js';
+import { DATASET_FILE, datasetJsonText, newDataset } from '../../src/shared/dataset/contract.js';
 import { FRAME_SECONDS, SCALE_RANGE, scaleGrid } from './scaleField.js';
 import { SCALE_TASKS } from './scaleTasks.js';
 
@@ -19,12 +19,9 @@ const VARIABLE = 'temperature';
 /** dataset.json of a scale dataset before its frames are written (the store's keys included). */
 export function scaleDataset(dimensions, frames, { png = true } = {}) {
   const layout = png ? outputFormats(dimensions, 'zarr').png : null;
-  const dataset = {
-    format: 'canyon-dataset',
-    version: 1,
-    name: `scale-${dimensions.join('x')}`,
+  const dataset = newDataset(`scale-${dimensions.join('x')}`, {
     grid: scaleGrid(dimensions),
-    ...(layout ? { atlas: layout } : {}),
+    atlas: layout,
     times: Array.from({ length: frames }, (_, t) => t * FRAME_SECONDS),
     variables: {
       [VARIABLE]: {
@@ -45,7 +42,7 @@ export function scaleDataset(dimensions, frames, { png = true } = {}) {
       },
     },
     sources: { [VARIABLE]: 'procedural (tools/bench/scaleField.js)' },
-  };
+  });
   const keys = storeKeys(dimensions, [VARIABLE]);
   dataset.store = keys.store;
   Object.assign(dataset.variables[VARIABLE], keys.variables[VARIABLE]);

@@ -32,15 +32,24 @@ export class DatasetError extends Error {
   }
 }
 
-/** A new, empty dataset description (no grid, no frames) named `name`. */
-export function newDataset(name) {
+/**
+ * A dataset description named `name`, the one place its skeleton is made (the converter, the
+ * difference, a foreign store, the scale benchmark): empty without `parts`, else with them in
+ * the contract's order (format, version, name, grid, atlas, times, startTime, variables, then the
+ * rest as given), so that the same dataset is always the same dataset.json.
+ */
+export function newDataset(name, parts = {}) {
+  const { grid = null, atlas, times = [], startTime, variables = {}, ...rest } = parts;
   return {
     format: DATASET_FORMAT,
     version: DATASET_VERSION,
     name,
-    grid: null,
-    times: [],
-    variables: {},
+    grid,
+    ...(atlas ? { atlas } : {}),
+    times,
+    ...(startTime ? { startTime } : {}),
+    variables,
+    ...rest,
   };
 }
 

@@ -9,12 +9,7 @@
 // store ends in one message naming the store and the key, never in a TypeError or a wrong picture.
 import { openZarrArray, fromV2 } from './zarrArray.js';
 import { setStoreRange } from './zarrFrames.js';
-import {
-  DATASET_FORMAT,
-  DATASET_VERSION,
-  FOREIGN_STORE_FORMAT,
-  validateDataset,
-} from '../dataset/contract.js';
+import { FOREIGN_STORE_FORMAT, newDataset, validateDataset } from '../dataset/contract.js';
 
 /**
  * @param {string} store the store's URL (its folder, ending in .zarr, no '/')
@@ -60,16 +55,13 @@ async function datasetOf(store, ranges) {
   const times = timeName ? await timesOf(store, arrays, timeName, first.shape[0]) : [0];
   const variables = await variablesOf(store, data, first, ranges);
   const dataset = validateDataset(
-    {
-      format: DATASET_FORMAT,
-      version: DATASET_VERSION,
-      name: folderName(store),
+    newDataset(folderName(store), {
       grid,
       times,
       variables,
       // the store is the dataset's folder itself: its frames are #NAME/T there
       store: { path: '', format: FOREIGN_STORE_FORMAT, levels: 1 },
-    },
+    }),
     store,
   );
   // the ranges the frames are coded over, once the contract has accepted them
