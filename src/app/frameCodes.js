@@ -1,11 +1,9 @@
 // The codes of a frame as the viewer's tools read them (the probe, the plots, the sections and
 // their map): fetched and decoded once for all of them, the few last used kept, so a probe after
 // a section move or a drag over one frame costs no second decode. Codes are one byte per voxel,
-// i + nx (j + ny k), as the dataset contract lays them out; a frame of a Zarr store gives its
-// grid's level.
-import { unpackAtlas } from '../shared/atlasLayout.js';
-import { imagePixels } from '../render/imagePixels.js';
-import { isZarrFrame, zarrFrameVolume } from '../shared/zarr/zarrFrames.js';
+// i + nx (j + ny k), as the dataset contract lays them out, from the frame's source
+// (src/frames/: an atlas's pixels, a store's grid level).
+import { frameSource } from '../frames/index.js';
 
 // the time series reads every frame in turn; the others mostly the frame shown and its neighbours
 const KEPT = 4;
@@ -28,11 +26,6 @@ export function frameCodes(url, atlas) {
   return codes;
 }
 
-async function decode(url, atlas) {
-  // a store's frame: its finest level, the grid itself
-  if (isZarrFrame(url)) return (await zarrFrameVolume(url, 0)).codes;
-  const response = await fetch(url);
-  if (!response.ok) throw new Error(`cannot load the frame ${url} (HTTP ${response.status})`);
-  const image = await imagePixels(await response.blob());
-  return unpackAtlas(image.data, atlas, 4, 1);
+function decode(url, atlas) {
+  return frameSource(url).codes(url, atlas);
 }

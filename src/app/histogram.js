@@ -1,26 +1,5 @@
-// The histogram of a frame's codes (missing voxels left out), drawn behind the transfer-function
-// sliders over the window they span.
-
-/**
- * Counts of each code 1..255 in RGBA atlas pixels (red = code; code 0 or alpha 0 is missing).
- * Returns 256 counts (index = code; index 0 stays 0).
- */
-export function codeHistogram(rgba) {
-  const counts = new Float64Array(256);
-  for (let p = 0; p < rgba.length; p += 4) {
-    const code = rgba[p];
-    if (code !== 0 && rgba[p + 3] !== 0) counts[code]++;
-  }
-  return counts;
-}
-
-/** Counts of each code 1..255 in codes one per voxel (0, missing, left out). */
-export function codeCounts(codes) {
-  const counts = new Float64Array(256);
-  for (const code of codes) counts[code]++;
-  counts[0] = 0;
-  return counts;
-}
+// The histogram of a frame's codes (missing voxels left out; counted by its frame source,
+// src/frames/), drawn behind the transfer-function sliders over the window they span.
 
 /** Draws log-scaled bars of the codes in [low, high] across a canvas. */
 export function drawHistogram(canvas, counts, [low, high]) {

@@ -7,7 +7,7 @@ import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
 import { viridis } from '../shared/colorMap.js';
 import { openPageDataset } from './datasetLoader.js';
 import { drawContours } from './sliceContours.js';
-import { imagePixels } from '../render/imagePixels.js';
+import { imagePixels } from '../frames/imagePixels.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);

@@ -4,7 +4,7 @@
 // buildings in the opaque pass: the temperature volume in front veils it, and it hides what is
 // behind it. A new frame or new options make new lines; a failure is a message, not silence.
 import StreamlineWorker from './streamlineWorker.js?worker&inline';
-import { imagePixels } from './imagePixels.js';
+import { imagePixels } from '../frames/imagePixels.js';
 import { readPngText } from '../shared/pngText.js';
 
 const round = (value) => Math.round(value * 1000) / 1000;

@@ -1,18 +1,16 @@
-// GPU textures for volumes: atlas frames (PNG atlases, or NRRD volumes packed into one, or a
-// frame of a Zarr store, level by level, as 3D textures only; decoded
+// GPU textures for volumes, the GPU half of the frame sources (src/frames/): atlas frames (PNG
+// atlases, or any source's volume, such as an NRRD's, packed into one, or a frame of a Zarr
+// store, level by level or in bricks, as 3D textures only; decoded
 // once into red = code, green = validity, so that missing voxels never bleed through filtering;
 // on WebGL2 also copied into 3D textures, one fetch a sample, with and without the validity),
 // transfer functions (from an image, a texture's pixels or a table, classified for the current
 // opacity, light and step, resampled for nearest-entry reads), kept in a small cache so that
 // playing frames does not reload them, and loaded in the background.
-import { readPngText } from '../shared/pngText.js';
-import { isZarrFrame } from '../shared/zarr/zarrFrames.js';
+import { frameSource } from '../frames/index.js';
+import { imagePixels } from '../frames/imagePixels.js';
 import { loadZarrFrame } from './zarrTextures.js';
 import { openBrickStream } from './bricks/brickStream.js';
-import { codesOfNrrd, isNrrd, readNrrd } from '../shared/nrrd.js';
 import { atlasLayout, packAtlas } from '../shared/atlasLayout.js';
-import { imagePixels } from './imagePixels.js';
-import { checkImageSize, pngSize } from '../shared/frameBounds.js';
 import { fillMissing } from '../shared/missingFill.js';
 import { blockRanges } from '../shared/blockRanges.js';
 import { levelMap } from '../shared/levels.js';
@@ -89,31 +87,15 @@ export class VolumeTextures {
     return entry;
   }
 
+  /** Loads a frame from its source (src/frames/): what it decodes, uploaded; a store's, by level. */
   async load(entry) {
-    if (isZarrFrame(entry.url)) return loadZarrFrame(this, entry);
-    const response = await fetch(entry.url);
-    if (!response.ok)
-      throw new Error(`cannot load the atlas ${entry.url} (HTTP ${response.status})`);
-    // a server's page for missing files (an HTML fallback) is no atlas
-    if (/^text\/html\b/i.test(response.headers.get('content-type') ?? ''))
-      throw new Error(`cannot load the atlas ${entry.url} (the server answered with a web page)`);
-    const bytes = await response.arrayBuffer();
-    if (isNrrd(bytes)) return this.loadNrrd(entry, bytes);
-    if (isDicom(bytes))
-      throw new Error(
-        `${entry.url} is DICOM, which Canyon does not read: convert the series to NRRD (e.g. with 3D Slicer or plastimatch)`,
-      );
-    const text = readPngText(bytes);
+    const source = frameSource(entry.url);
+    if (source.kind === 'store') return loadZarrFrame(this, entry);
     const gl = this.gl;
     const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-    const size = pngSize(bytes);
-    if (size) checkImageSize(`the atlas ${entry.url}`, size, largest);
-    let image;
-    try {
-      image = await imagePixels(new Blob([bytes]));
-    } catch {
-      throw new Error(`the atlas ${entry.url} is not an image the browser can decode`);
-    }
+    const decoded = await source.decode(entry.url, { largest });
+    if (decoded.volume) return this.uploadVolume(entry, decoded.volume);
+    const image = decoded.atlas;
     if (image.width > largest || image.height > largest)
       throw new Error(
         `the atlas ${entry.url} is ${image.width}×${image.height} pixels, more than this GPU's ` +
@@ -132,29 +114,27 @@ export class VolumeTextures {
     entry.coded = coded;
     entry.width = image.width;
     entry.height = image.height;
-    entry.layout = text['canyon:atlas'] ? JSON.parse(text['canyon:atlas']) : null;
+    entry.layout = image.layout;
     entry.state = 'ready';
     this.onChange(entry);
   }
 
   /**
-   * An NRRD volume (ImageTexture3D, PixelTexture3D) as an atlas entry like a PNG's: its values
-   * made codes (src/shared/nrrd.js), packed into the dataset contract's atlas with its layout.
+   * A volume's codes (an NRRD volume of ImageTexture3D or PixelTexture3D, or any frame source's)
+   * as an atlas entry like a PNG's, packed into the dataset contract's atlas with its layout.
    */
-  async loadNrrd(entry, bytes) {
-    const nrrd = await readNrrd(bytes, nrrdName(entry.url));
-    const codes = codesOfNrrd(nrrd);
+  uploadVolume(entry, { codes, sizes, spacings, name }) {
     let layout;
     try {
-      layout = atlasLayout(nrrd.sizes);
+      layout = atlasLayout(sizes);
     } catch (error) {
-      throw new Error(`${nrrdName(entry.url, nrrd)}: ${error.message}`, { cause: error });
+      throw new Error(`${name}: ${error.message}`, { cause: error });
     }
     const gl = this.gl;
     const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE);
     if (layout.width > largest || layout.height > largest)
       throw new Error(
-        `${nrrdName(entry.url, nrrd)} needs an atlas of ${layout.width}×${layout.height} pixels, more than this GPU's largest texture (${largest}); subsample it`,
+        `${name} needs an atlas of ${layout.width}×${layout.height} pixels, more than this GPU's largest texture (${largest}); subsample it`,
       );
     const voxels = new Uint8Array(codes.length * 2);
     for (let n = 0; n < codes.length; n++) {
@@ -167,7 +147,7 @@ export class VolumeTextures {
     entry.width = layout.width;
     entry.height = layout.height;
     entry.layout = layout;
-    entry.spacings = nrrd.spacings;
+    entry.spacings = spacings;
     entry.state = 'ready';
     this.onChange(entry);
   }
@@ -412,16 +392,4 @@ export class VolumeTextures {
     entry.classified.set(style.id, classified);
     return classified;
   }
-}
-
-/** How an NRRD is named in errors: its content (a PixelTexture3D's) or its URL. */
-function nrrdName(url, nrrd = null) {
-  if (nrrd?.content) return nrrd.content;
-  return url.startsWith('blob:') ? 'a PixelTexture3D' : `the NRRD volume ${url}`;
-}
-
-/** Whether bytes are a DICOM file (its preamble, then "DICM"). */
-function isDicom(bytes) {
-  if (bytes.byteLength < 132) return false;
-  return String.fromCharCode(...new Uint8Array(bytes, 128, 4)) === 'DICM';
 }

@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { formatValue, niceTicks } from '../../src/app/legend.js';
-import { codeHistogram } from '../../src/app/histogram.js';
+import { codeHistogram } from '../../src/frames/codeCounts.js';
 
 test('ticks are round values inside the range', () => {
   assert.deepEqual(niceTicks(300.43, 306.4), [302, 304, 306]);

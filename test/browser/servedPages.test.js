@@ -64,6 +64,7 @@ test(
     const elsewhere = await serve({ '/': folder });
     const local = path.join(REPOSITORY, `public/datasets/.served-${process.pid}`);
     fs.rmSync(local, { recursive: true, force: true });
+    fs.mkdirSync(local, { recursive: true });
     process.on('exit', () => fs.rmSync(local, { recursive: true, force: true }));
     smallDatasetVariants(local)('leaks', (d) => (d.buildings = 'buildings.x3d'), {
       'buildings.x3d': LEAKS(elsewhere.origin),

@@ -2,7 +2,7 @@
 // those their region crosses.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { regionChunks } from '../../src/app/frameVolume.js';
+import { regionChunks } from '../../src/frames/storeFrames.js';
 
 const dimensions = [300, 200, 100];
 const shape = [64, 64, 64];
