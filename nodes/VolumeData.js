@@ -7,7 +7,9 @@
 // `missing` says how missing voxels are treated: "mask" (the default) or "occluded". `levels`
 // places unevenly spaced slices at their heights (src/shared/levels.js). A Zarr store's frame
 // (`store.zarr#VARIABLE/T` as the voxels' url) streams in bricks within `gpuBudget` MB.
-export const VOLUMES = new Set();
+import { VOLUMES } from '../src/render/volumeNodes.js';
+
+export { VOLUMES };
 
 export function defineVolumeData(x3dom) {
   return defineClass(

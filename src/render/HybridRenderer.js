@@ -10,7 +10,7 @@ import { assembleShader, compileProgram, definesKey } from './shaderSource.js';
 import { VolumeTextures } from './volumeTextures.js';
 import { forgetX3domGl } from './contextRestore.js';
 import { StreamlineLayer } from './streamlineLayer.js';
-import { VOLUMES } from '../../nodes/index.js';
+import { VOLUMES } from './volumeNodes.js';
 import { styleProgram, prepareStyles, bindStyles } from './styles/styleProgram.js';
 import { resolveLayout } from './atlasLayout.js';
 import { sceneLights } from './sceneLights.js';
