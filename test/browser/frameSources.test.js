@@ -129,7 +129,10 @@ test(
       );
       assert.ok(coverage(png.picture.data, [0, 0, 0], 30) > 0.01, 'the volume is drawn');
       assert.deepEqual(procedural.seen, png.seen);
-    assert.ok(png.seen.hits.some((hit) => hit?.kind === 'volume'), 'a probe hits the volume');
+      assert.ok(
+        png.seen.hits.some((hit) => hit?.kind === 'volume'),
+        'a probe hits the volume',
+      );
       assert.equal(
         procedural.seen.histogram.reduce((a, b) => a + b, 0),
         8 * 6 * 3,

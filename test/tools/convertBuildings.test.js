@@ -11,7 +11,7 @@ import { readBuildingsX3d, shapeTriangles } from '../helpers/x3dBuildings.js';
 import { readDatasetJson } from '../../tools/lib/datasetReader.js';
 import { writePolygonShapefile } from '../../tools/lib/shapefileWriter.js';
 import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
-import { insideRing } from '../../tools/lib/buildings/buildingGeometry.js';
+import { insideRing } from '../../tools/buildings/geometry/buildingGeometry.js';
 
 const folder = temporaryFolder();
 const convert = (...args) => runTool('tools/convert.js', args);

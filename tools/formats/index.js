@@ -1,5 +1,7 @@
 // The converter's input formats, one folder each, listed here once. A format module exports
-//   name                      the frame kind it reads ('netcdf', 'slices', 'eulag')
+//   name                      the frame kind it reads ('netcdf', 'slices', 'envimet', 'eulag')
+//   describes                 what it reads, in a few words, for the message on a file of no
+//                             format ("Z-slice PNG stacks")
 //   detect(head, file)        'bytes' when the file's first bytes are its signature, 'text' when
 //                             they are plausible text for it, else null; never by the extension
 //   misnamed                  optional: names that promise this format; a file so named whose
@@ -12,6 +14,8 @@
 //                             a frame, units, longName, grid, times, startTime and notes (lines
 //                             for the log); frames are plain data ({ kind: name, … }) that a
 //                             worker reads
+//   label(frame)              a frame as a message names it (its file, folder or time step),
+//                             printable (printablePath)
 //   readFrame(frame, options) in a worker: { values (voxel order, NaN missing), grid, points,
 //                             bytes, min, max, missing }
 //   readFrameBands(frame, options, onBand)
@@ -66,4 +70,18 @@ export function formatNamed(name) {
   const format = FORMATS.find((candidate) => candidate.name === name);
   if (!format) throw new Error(`no input format "${name}"`);
   return format;
+}
+
+/** A frame as a message names it, in the words of its format. */
+export function frameLabel(frame) {
+  return formatNamed(frame.kind).label(frame);
+}
+
+/** What to tell a user whose file is of no format: what Canyon reads instead. */
+export function unknownFormatMessage(file) {
+  const formats = new Intl.ListFormat('en', { type: 'conjunction' });
+  return (
+    `${file}: unknown format (its first bytes match none Canyon knows); Canyon reads ` +
+    formats.format(FORMATS.map((format) => format.describes))
+  );
 }

@@ -15,6 +15,7 @@ import path from 'node:path';
 import { InputError } from './InputError.js';
 import { WorkerPool } from './workerPool.js';
 import { resolveSource } from './sources.js';
+import { frameLabel } from '../formats/index.js';
 import { checkStoreNames, outputFormats, writeStore } from './zarr/convertStore.js';
 import { OutputFolder } from './OutputFolder.js';
 import { readDatasetJson, readFrameCodes } from './datasetReader.js';
@@ -24,7 +25,7 @@ import {
   datasetJsonText,
   newDataset,
 } from '../../src/shared/dataset/contract.js';
-import { BUILDINGS_FILE, convertBuildings } from './buildings/convertBuildings.js';
+import { BUILDINGS_FILE, convertBuildings } from '../buildings/convertBuildings.js';
 import { SPEED_QUANTITY, speedName } from './derivedSpeed.js';
 import { checkDeclaredGrid, checkFreeSpace } from './conversionLimits.js';
 import { printablePath } from './printable.js';
@@ -403,8 +404,8 @@ async function convertVolume(options, output, hooks) {
         );
       variables[source.name] = {
         kind: 'scalar',
-        units: units[source.name] ?? source.netcdf?.units ?? null,
-        ...(source.netcdf?.longName ? { longName: source.netcdf.longName } : {}),
+        units: units[source.name] ?? source.metadata?.units ?? null,
+        ...(source.metadata?.longName ? { longName: source.metadata.longName } : {}),
         range,
         encoding: 'uint8',
         missing: 0,
@@ -429,7 +430,7 @@ async function convertVolume(options, output, hooks) {
       }
       const windUnits = new Set(
         components.map(
-          (source) => units[source.name] ?? units.wind ?? source.netcdf?.units ?? null,
+          (source) => units[source.name] ?? units.wind ?? source.metadata?.units ?? null,
         ),
       );
       if (windUnits.size > 1)
@@ -773,13 +774,6 @@ function sameVector(a, b) {
   return a.every(
     (value, n) => value === b[n] || Math.abs(value - b[n]) <= 1e-6 * Math.max(1, Math.abs(value)),
   );
-}
-
-function frameLabel(frame) {
-  if (frame.kind === 'eulag') return printablePath(frame.file);
-  if (frame.kind === 'slices') return printablePath(path.dirname(frame.files[0]));
-  const { file, variable } = frame.description;
-  return `${printablePath(file)}:${printablePath(variable)} time step ${frame.t}`;
 }
 
 function dataRange(summaries, name) {

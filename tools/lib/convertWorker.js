@@ -9,7 +9,7 @@
 // (zarr/pyramidWriter.js).
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
-import { formatNamed } from '../formats/index.js';
+import { formatNamed, frameLabel } from '../formats/index.js';
 import { finiteSummary } from '../../src/shared/valueEncoding.js';
 import { encodeAtlasPng } from './atlasEncoder.js';
 import { writeSpeedFrame } from './derivedSpeed.js';
@@ -61,12 +61,6 @@ async function read({ frame, options, rawFile }) {
         ]
       : [];
   return { result: { ...summary, ...counts }, warnings };
-}
-
-function frameLabel(frame) {
-  if (frame.kind === 'eulag') return frame.file;
-  if (frame.kind === 'slices') return frame.files[0];
-  return `${frame.description.file}:${frame.description.variable} time step ${frame.t}`;
 }
 
 async function encode({ rawFiles, kind, range, layout, pngFile, variable }) {

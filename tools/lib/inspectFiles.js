@@ -2,7 +2,7 @@
 // dimensions, variables with their axes and staggering, the time axis, grid, CRS and fill), and a
 // convert command to start from. It reads headers and coordinates, never a whole variable.
 import { InputError } from './InputError.js';
-import { detectFormat, readHead } from '../formats/index.js';
+import { detectFormat, readHead, unknownFormatMessage } from '../formats/index.js';
 
 /** @returns {Promise<string>} the report, one block per file */
 export async function inspectFiles(files) {
@@ -16,7 +16,7 @@ export async function inspectFiles(files) {
 async function inspectFile(file) {
   const head = readHead(file);
   const format = detectFormat(head, file);
-  if (!format) return `${file}: unknown format (not NetCDF, HDF5, PNG or text)\n`;
+  if (!format) return `${unknownFormatMessage(file)}\n`;
   const handle = await format.open([file], { name: 'inspect', spec: file });
   try {
     const variables = format.variables(handle);

@@ -2,7 +2,7 @@
 // outer rings clockwise, holes counter-clockwise, every ring closed. Used by the sample generator
 // and by tests that need footprints.
 import fs from 'node:fs';
-import { insideRing } from './buildings/buildingGeometry.js';
+import { insideRing } from '../buildings/geometry/buildingGeometry.js';
 
 const POLYGON = 5;
 

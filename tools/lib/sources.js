@@ -6,16 +6,15 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { globSync } from 'tinyglobby';
 import { InputError } from './InputError.js';
-import { detectFormat, readHead } from '../formats/index.js';
+import { detectFormat, readHead, unknownFormatMessage } from '../formats/index.js';
 
 const naturalOrder = new Intl.Collator('en', { numeric: true, sensitivity: 'base' }).compare;
 
 /**
  * @param {string} name the variable's name in the dataset
  * @param {string} spec what follows NAME= in --var
- * @returns {Promise<{ name: string, kind: string, frames: any[], label: string, metadata: object,
- *   netcdf?: object }>} metadata: what the format knows before reading a frame (see
- *   tools/formats/index.js); netcdf: the same, where it includes the grid
+ * @returns {Promise<{ name: string, kind: string, frames: any[], label: string, metadata: object }>}
+ *   metadata: what the format knows before reading a frame (see tools/formats/index.js)
  */
 export async function resolveSource(name, spec, options = {}) {
   const { files, variable } = sourceFiles(name, spec);
@@ -42,8 +41,6 @@ export async function resolveSource(name, spec, options = {}) {
       label: metadata.label,
       frames: metadata.frames,
       metadata,
-      // the name convertVolume reads units and long names under, from its NetCDF-only days
-      ...(metadata.grid ? { netcdf: metadata } : {}),
     };
   } finally {
     format.close(handle);
@@ -103,10 +100,7 @@ function formatOfFiles(name, spec, files) {
     const head = readHead(file);
     const format = detectFormat(head, file);
     if (!format) {
-      throw new InputError(
-        `${file}: unknown format (not NetCDF, HDF5, PNG or text); Canyon reads NetCDF-3/4 ` +
-          'files, Z-slice PNGs and text dumps',
-      );
+      throw new InputError(unknownFormatMessage(file));
     }
     first ??= { format, file };
     if (format !== first.format) {

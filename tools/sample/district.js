@@ -2,7 +2,7 @@
 // from the grid's south-west corner), with courtyard blocks (a hole), L-shaped and two-part
 // buildings, mid-rise blocks and a few towers, and the voxel mask they occupy.
 
-import { footprintColumns } from '../lib/buildings/footprintColumns.js';
+import { footprintColumns } from '../buildings/geometry/footprintColumns.js';
 import { seededRandom } from '../../src/shared/seededRandom.js';
 
 const rectangle = (x0, y0, x1, y1) => [

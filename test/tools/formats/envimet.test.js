@@ -13,7 +13,9 @@ import {
   writeEnvimetRun,
 } from '../../helpers/envimetRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
-import { convertOk } from '../../helpers/runTool.js';
+import { convertOk, runTool } from '../../helpers/runTool.js';
+import { writeEulagDump } from '../../../tools/lib/eulagWriter.js';
+import { frameLabel } from '../../../tools/formats/index.js';
 import * as envimet from '../../../tools/formats/envimet/index.js';
 import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReader.js';
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
@@ -135,3 +137,46 @@ test(
     assert.equal(dataset.buildingsCoverMissing, true);
   },
 );
+
+test(
+  'a variable on another grid than an ENVI-met one is named, whichever comes first',
+  { skip: header.skip },
+  () => {
+    const edx = writeRun('grids');
+    const body = edx.replace(/\.EDX$/, '.EDT');
+    const dump = path.join(folder, 'grids', 'u_0.txt');
+    writeEulagDump(dump, new Float32Array(4 * 3 * 2).fill(1), {
+      dimensions: [4, 3, 2],
+      spacing: [2, 2, 2],
+    });
+    const convert = (...vars) =>
+      runTool('tools/convert.js', ['--quiet', '--out', path.join(folder, 'grids-out'), ...vars]);
+    const envimetFirst = convert('--var', `t=${edx}:Air Temperature`, '--var', `u=${dump}`);
+    const dumpFirst = convert('--var', `u=${dump}`, '--var', `t=${edx}:Air Temperature`);
+    for (const result of [envimetFirst, dumpFirst]) {
+      assert.equal(result.code, 1);
+      assert.doesNotMatch(result.stderr, /TypeError/);
+    }
+    const edt = body.replaceAll(/[.()]/g, '\\$&');
+    assert.match(
+      envimetFirst.stderr,
+      new RegExp(
+        `u_0\\.txt: grid 4×3×2 .* differs from t \\(${edt}\\): 100×100×30 .*frames of all variables must match`,
+      ),
+    );
+    assert.match(
+      dumpFirst.stderr,
+      new RegExp(
+        `^error: ${edt}: grid 100×100×30 .* differs from u \\(.*u_0\\.txt\\): 4×3×2 .*frames of all variables must match`,
+      ),
+    );
+  },
+);
+
+// The converter's other message naming a frame, the worker's warning on values that are not
+// finite, cannot come from ENVI-met (readFrame makes them missing); its label is this one.
+test('an ENVI-met frame is named by its EDT body', { skip: header.skip }, async () => {
+  const edx = writeRun('label');
+  const meta = envimet.metadata(await envimet.open([edx]), 'Air Temperature');
+  assert.equal(frameLabel(meta.frames[0]), edx.replace(/\.EDX$/, '.EDT'));
+});

@@ -4,7 +4,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { detectFormat, FORMATS } from '../../../tools/formats/index.js';
+import { detectFormat, FORMATS, frameLabel } from '../../../tools/formats/index.js';
 import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { runTool } from '../../helpers/runTool.js';
@@ -17,9 +17,41 @@ const detect = (bytes, file) => detectFormat(Buffer.from(bytes), file)?.name ?? 
 
 test('every format exports the registry interface', () => {
   for (const format of FORMATS) {
-    for (const key of ['detect', 'open', 'variables', 'metadata', 'readFrame', 'close'])
+    for (const key of ['detect', 'open', 'variables', 'metadata', 'label', 'readFrame', 'close'])
       assert.equal(typeof format[key], 'function', `${format.name}.${key}`);
+    assert.equal(typeof format.describes, 'string', `${format.name}.describes`);
   }
+});
+
+test('a file of no format is refused, converted or inspected, naming every format', () => {
+  const file = path.join(folder, 'dump.txt.gz');
+  fs.writeFileSync(file, Buffer.from([0x1f, 0x8b, 0x08, 0x00, 0, 0, 0, 0, 0, 3, 0x01, 0x02]));
+  const converted = convert('--out', path.join(folder, 'gz'), '--var', `t=${file}`);
+  assert.equal(converted.code, 1);
+  const inspected = runTool('tools/convert.js', ['--inspect', file]);
+  for (const output of [converted.stderr, inspected.stdout]) {
+    assert.match(
+      output,
+      /dump\.txt\.gz: unknown format \(its first bytes match none Canyon knows\)/,
+    );
+    for (const format of FORMATS) assert.ok(output.includes(format.describes), format.name);
+  }
+});
+
+test('every format labels its frames, printable', () => {
+  const labels = {
+    eulag: { kind: 'eulag', file: 'run/T_0.txt' },
+    slices: { kind: 'slices', files: ['run/000/s0.png', 'run/000/s1.png'] },
+    envimet: { kind: 'envimet', file: 'run/a.EDT', offset: 0 },
+    netcdf: { kind: 'netcdf', description: { file: 'run/\u0007.nc', variable: 'T' }, t: 3 },
+  };
+  assert.deepEqual(Object.keys(labels).sort(), FORMATS.map((format) => format.name).sort());
+  assert.deepEqual(Object.values(labels).map(frameLabel), [
+    'run/T_0.txt',
+    'run/000',
+    'run/a.EDT',
+    'run/\\x07.nc:T time step 3',
+  ]);
 });
 
 test('detection by magic bytes: CDF 1, 2, 5, HDF5, PNG, text; names only explain broken files', () => {

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { writeE15, writeFixed, writeEulagDump } from '../../../tools/lib/eulagWriter.js';
-import { readEulagDump } from '../../../tools/lib/eulagDump.js';
+import { readEulagDump } from '../../../tools/formats/eulag/eulagDump.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 
 const folder = temporaryFolder();

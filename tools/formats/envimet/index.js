@@ -7,8 +7,10 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { InputError } from '../../lib/InputError.js';
+import { printablePath } from '../../lib/printable.js';
 
 export const name = 'envimet';
+export const describes = 'ENVI-met output (an EDX header with its EDT body) as FILE.EDX:NAME';
 
 /** ENVI-met's value for "no data" in an EDT body. */
 const NO_DATA = -999;
@@ -58,6 +60,11 @@ export function metadata(headers, variable) {
     startTime: Number.isFinite(start) ? new Date(start).toISOString() : null,
     notes: first.notes,
   };
+}
+
+/** A frame is one output time: its EDT body. */
+export function label(frame) {
+  return printablePath(frame.file);
 }
 
 /** One variable of one EDT body, read at its offset: nothing else of the file is loaded. */

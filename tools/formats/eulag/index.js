@@ -1,8 +1,10 @@
 // EULAG-style text dumps ("x y z value" lines), one file per time step, in natural order. The
-// reader itself is tools/lib/eulagDump.js.
-import { eulagWorkspace, readEulagDump } from '../../lib/eulagDump.js';
+// reader itself is eulagDump.js, beside this file.
+import { eulagWorkspace, readEulagDump } from './eulagDump.js';
+import { printablePath } from '../../lib/printable.js';
 
 export const name = 'eulag';
+export const describes = 'EULAG-style text dumps (lines "x y z value")';
 
 /**
  * Text: at most a tenth of the first bytes are control bytes other than tab, line feed and
@@ -29,6 +31,11 @@ export function metadata(files) {
     label: `${files.length} text dump(s)`,
     frames: files.map((file) => ({ kind: name, file })),
   };
+}
+
+/** A frame is its file. */
+export function label(frame) {
+  return printablePath(frame.file);
 }
 
 let workspace = null;

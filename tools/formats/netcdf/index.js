@@ -8,6 +8,7 @@ import { derivedVariables, describeWrfVariable, isWrf, readWrfFrame } from './wr
 import { printablePath } from '../../lib/printable.js';
 
 export const name = 'netcdf';
+export const describes = 'NetCDF-3/NetCDF-4 files (CF, WRF, PALM, DALES) as FILE:VARIABLE';
 export const misnamed = /\.(nc|nc3|nc4|cdf|netcdf|h5|hdf5)$/i;
 
 const HDF5 = [0x89, 0x48, 0x44, 0x46, 0x0d, 0x0a, 0x1a, 0x0a];
@@ -94,6 +95,12 @@ export function metadata(files, variable, options) {
     notes: [...new Set([...series.parts.flatMap((part) => part.notes), ...notes])],
     description: first,
   };
+}
+
+/** A frame is a time step of a variable of a file. */
+export function label(frame) {
+  const { file, variable } = frame.description;
+  return `${printablePath(file)}:${printablePath(variable)} time step ${frame.t}`;
 }
 
 const openFiles = new Map();

@@ -1,10 +1,12 @@
 // Z-slice PNG stacks, one folder per time step (folders and slices in natural order), as the seed
-// paper's Madrid data. The reader itself is tools/lib/sliceStack.js.
+// paper's Madrid data. The reader itself is sliceStack.js, beside this file.
 import path from 'node:path';
 import { InputError } from '../../lib/InputError.js';
-import { readSliceStack } from '../../lib/sliceStack.js';
+import { readSliceStack } from './sliceStack.js';
+import { printablePath } from '../../lib/printable.js';
 
 export const name = 'slices';
+export const describes = 'Z-slice PNG stacks';
 export const misnamed = /\.png$/i;
 
 const PNG = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
@@ -46,6 +48,11 @@ export function metadata(stacks) {
     label: `${count} PNG slices in ${stacks.length} folder(s)`,
     frames: stacks.map((files) => ({ kind: name, files })),
   };
+}
+
+/** A frame is its folder of slices. */
+export function label(frame) {
+  return printablePath(path.dirname(frame.files[0]));
 }
 
 export async function readFrame(frame, options) {

@@ -13,7 +13,7 @@ import { readCfFrame } from '../../../../tools/formats/netcdf/cfVariable.js';
 import { describeWrfVariable, isWrf, readWrfFrame } from '../../../../tools/formats/netcdf/wrf.js';
 import { followTerrain } from '../../../../tools/formats/netcdf/wrfLevels.js';
 import { wrfProjection } from '../../../../tools/formats/netcdf/wrfProjection.js';
-import { isGeographic, projector } from '../../../../tools/lib/buildings/crs.js';
+import { isGeographic, projector } from '../../../../tools/buildings/geometry/crs.js';
 import { levelFaces } from '../../../../src/shared/levels.js';
 import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
 import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';

@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { footprintColumns } from '../../../../tools/lib/buildings/footprintColumns.js';
-import { insideRing } from '../../../../tools/lib/buildings/buildingGeometry.js';
+import { footprintColumns } from '../../../../tools/buildings/geometry/footprintColumns.js';
+import { insideRing } from '../../../../tools/buildings/geometry/buildingGeometry.js';
 import { seededRandom } from '../../../../src/shared/seededRandom.js';
 
 /** The columns by testing every centre against every ring (the definition). */

@@ -4,7 +4,7 @@ import earcut from 'earcut';
 import {
   simplifyLargeRings,
   triangulateFlat,
-} from '../../../../tools/lib/buildings/largePolygon.js';
+} from '../../../../tools/buildings/geometry/largePolygon.js';
 import { seededRandom } from '../../../../src/shared/seededRandom.js';
 
 const areaOf = (flat, a, b, c) =>

@@ -15,8 +15,8 @@
 // before; --mask-buildings marks the cells missing and the viewer can tell whether the
 // buildings hide every missing voxel.
 import fs from 'node:fs';
-import { InputError } from '../InputError.js';
-import { layerCentre } from '../../../src/shared/levels.js';
+import { InputError } from '../lib/InputError.js';
+import { layerCentre } from '../../src/shared/levels.js';
 
 const BINARY_HEADER = 84;
 const BINARY_TRIANGLE = 50;
@@ -26,6 +26,9 @@ const JITTER = 1.2345e-6;
 // metres within which a triangle lies at the floor (STL coordinates are 32-bit floats)
 const FLOOR_TOLERANCE = 1e-3;
 
+export const name = 'stl';
+export const describes = 'an STL file (ASCII or binary)';
+
 /** Whether a file is STL, by its bytes: a binary one's size matches its count, or ASCII "solid … facet". */
 export function isStl(file) {
   let fd;
@@ -33,15 +36,31 @@ export function isStl(file) {
     fd = fs.openSync(file, 'r');
     const head = Buffer.alloc(512);
     const read = fs.readSync(fd, head, 0, 512, 0);
-    const size = fs.fstatSync(fd).size;
-    if (read >= BINARY_HEADER && size === BINARY_HEADER + BINARY_TRIANGLE * head.readUInt32LE(80))
-      return true;
-    return /^\s*solid\b[\s\S]*\bfacet\b/i.test(head.subarray(0, read).toString('latin1'));
+    return stlBytes(head.subarray(0, read), fs.fstatSync(fd).size);
   } catch {
     return false;
   } finally {
     if (fd !== undefined) fs.closeSync(fd);
   }
+}
+
+/** isStl from the first bytes the registry read (null: the file cannot be read). */
+export function detect(file, head) {
+  if (!head) return false;
+  try {
+    return stlBytes(head, fs.statSync(file).size);
+  } catch {
+    return false;
+  }
+}
+
+function stlBytes(head, size) {
+  if (
+    head.length >= BINARY_HEADER &&
+    size === BINARY_HEADER + BINARY_TRIANGLE * head.readUInt32LE(80)
+  )
+    return true;
+  return /^\s*solid\b[\s\S]*\bfacet\b/i.test(head.toString('latin1'));
 }
 
 /** The triangles of an STL file as a Float64Array of 9 numbers per triangle. */
@@ -75,7 +94,7 @@ export function readStlTriangles(file) {
   return triangles;
 }
 
-export async function openStlBuildings(file) {
+export async function open(file) {
   const triangles = readStlTriangles(file);
   const count = triangles.length / 9;
   const skipped = {};

@@ -4,14 +4,17 @@
 // rectangles, walls where the height drops). Coordinates are the model's: the driver's cell
 // faces from 0 plus its origin_x, origin_y and origin_z, so they join a PALM output dataset,
 // whose grid origin comes from the same attributes.
-import { InputError } from '../InputError.js';
-import { openNetcdf } from '../../formats/netcdf/netcdfFile.js';
-import { gridMappingCrs } from '../../formats/netcdf/cfGeoreference.js';
+import { InputError } from '../lib/InputError.js';
+import { openNetcdf } from '../formats/netcdf/netcdfFile.js';
+import { gridMappingCrs } from '../formats/netcdf/cfGeoreference.js';
 import { blocksFromHeights } from './maskSource.js';
-import { fromGridFrame } from '../../../src/shared/gridRotation.js';
+import { fromGridFrame } from '../../src/shared/gridRotation.js';
+
+export const name = 'palm-static';
+export const describes = 'a PALM static driver (NetCDF with buildings_2d or buildings_3d)';
 
 /** Whether a file is a PALM static driver: NetCDF with buildings_2d or buildings_3d. */
-export async function isPalmStaticDriver(file) {
+export async function detect(file) {
   try {
     const nc = await openNetcdf(file);
     const found = nc.variables.has('buildings_2d') || nc.variables.has('buildings_3d');
@@ -22,7 +25,7 @@ export async function isPalmStaticDriver(file) {
   }
 }
 
-export async function openPalmStaticBuildings(file) {
+export async function open(file) {
   const nc = await openNetcdf(file);
   try {
     const x = axis(nc, file, 'x');

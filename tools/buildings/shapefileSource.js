@@ -4,8 +4,16 @@
 // times the storey height; feet converted to metres.
 import fs from 'node:fs';
 import * as shapefile from 'shapefile';
-import { InputError } from '../InputError.js';
-import { crsFromPrj } from './crs.js';
+import { InputError } from '../lib/InputError.js';
+import { crsFromPrj } from './geometry/crs.js';
+
+export const name = 'shapefile';
+export const describes = 'a shapefile (.shp)';
+
+/** By its name: a .shp. */
+export function detect(file) {
+  return /\.shp$/i.test(file);
+}
 
 const HEIGHT_FIELDS = [
   'height',
@@ -76,7 +84,7 @@ const findField = (fields, names) => {
  * @param {string} file the .shp
  * @param {{ heightField?: string, heightUnit?: 'm'|'ft', storeyHeight?: number }} options
  */
-export async function openShapefileBuildings(file, options = {}) {
+export async function open(file, options = {}) {
   if (!fs.existsSync(file)) throw new InputError(`${file}: no such file; check --buildings`);
   const dbf = sibling(file, 'dbf');
   if (!dbf)

@@ -5,9 +5,17 @@
 // and Ground semantics, or an LoD0 footprint extruded by measuredHeight.
 import fs from 'node:fs';
 import { SaxesParser } from 'saxes';
-import { InputError } from '../InputError.js';
-import { epsgFromName, horizontalCrs } from './crs.js';
-import { SURFACE_TYPES } from './buildingGeometry.js';
+import { InputError } from '../lib/InputError.js';
+import { epsgFromName, horizontalCrs } from './geometry/crs.js';
+import { SURFACE_TYPES } from './geometry/buildingGeometry.js';
+
+export const name = 'citygml';
+export const describes = 'a CityGML file (.gml, .citygml, .xml)';
+
+/** By its name. */
+export function detect(file) {
+  return /\.(gml|citygml|xml)$/i.test(file);
+}
 
 const CHUNK_BYTES = 1 << 20;
 const LOD_PREFERENCE = [2, 1, 3, 4];
@@ -29,7 +37,7 @@ function xmlEncoding(file) {
 }
 
 /** @param {string} file */
-export async function openCityGmlBuildings(file) {
+export async function open(file) {
   if (!fs.existsSync(file)) throw new InputError(`${file}: no such file; check --buildings`);
   let crs = null;
   const extent = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];

@@ -5,10 +5,18 @@
 // their Building; the LoD closest to 2 chosen per building.
 import fs from 'node:fs';
 import readline from 'node:readline';
-import { InputError } from '../InputError.js';
-import { epsgFromName, horizontalCrs } from './crs.js';
-import { SURFACE_TYPES } from './buildingGeometry.js';
-import { printable } from '../printable.js';
+import { InputError } from '../lib/InputError.js';
+import { epsgFromName, horizontalCrs } from './geometry/crs.js';
+import { SURFACE_TYPES } from './geometry/buildingGeometry.js';
+import { printable } from '../lib/printable.js';
+
+export const name = 'cityjson';
+export const describes = 'a CityJSON file (.json, .jsonl)';
+
+/** By its name. */
+export function detect(file) {
+  return /\.(json|jsonl)$/i.test(file);
+}
 
 const VERSIONS = ['1.0', '1.1', '2.0'];
 
@@ -45,7 +53,7 @@ function checkTransform(where, transform) {
 }
 
 /** @param {string} file a .json CityJSON file or a .jsonl CityJSON Text Sequence */
-export async function openCityJsonBuildings(file) {
+export async function open(file) {
   if (!fs.existsSync(file)) throw new InputError(`${file}: no such file; check --buildings`);
   const sequence = /\.jsonl$/i.test(file);
   const skipped = {};

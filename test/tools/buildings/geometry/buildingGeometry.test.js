@@ -5,7 +5,7 @@ import {
   surfaceTriangles,
   triangleNormal,
   triangulatePolygon,
-} from '../../../../tools/lib/buildings/buildingGeometry.js';
+} from '../../../../tools/buildings/geometry/buildingGeometry.js';
 
 const all = (mesh) => [...mesh.roof, ...mesh.wall, ...mesh.ground];
 const area = ([a, b, c]) => {

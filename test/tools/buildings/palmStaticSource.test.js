@@ -5,12 +5,12 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
-import { convertOk } from '../../../helpers/runTool.js';
-import { temporaryFolder } from '../../../helpers/temporary.js';
-import { sharedData } from '../../../helpers/sharedData.js';
-import { readBuildingsX3d, shapeTriangles } from '../../../helpers/x3dBuildings.js';
-import { readDatasetJson } from '../../../../tools/lib/datasetReader.js';
+import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
+import { convertOk } from '../../helpers/runTool.js';
+import { temporaryFolder } from '../../helpers/temporary.js';
+import { sharedData } from '../../helpers/sharedData.js';
+import { readBuildingsX3d, shapeTriangles } from '../../helpers/x3dBuildings.js';
+import { readDatasetJson } from '../../../tools/lib/datasetReader.js';
 
 const driver = sharedData('palm/urban_environment_static');
 const output = sharedData('palm/canyon_urban_nc4_3d.000.nc');

@@ -2,9 +2,9 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { readSliceStack } from '../../../tools/lib/sliceStack.js';
-import { writePng } from '../../../tools/lib/pngFile.js';
-import { temporaryFolder } from '../../helpers/temporary.js';
+import { readSliceStack } from '../../../../tools/formats/slices/sliceStack.js';
+import { writePng } from '../../../../tools/lib/pngFile.js';
+import { temporaryFolder } from '../../../helpers/temporary.js';
 
 const folder = temporaryFolder();
 

@@ -3,10 +3,18 @@
 // heights are merged into rectangles for the roofs, and walls are only made where the height
 // changes, merged along runs, so the mesh is compact (not one box per voxel). Coordinates are in
 // the grid's own frame (metres from its origin).
-import { readDatasetJson, readFrameCodes } from '../datasetReader.js';
+import { readDatasetJson, readFrameCodes } from '../lib/datasetReader.js';
 import { Worker } from 'node:worker_threads';
-import { InputError } from '../InputError.js';
-import { levelFaces } from '../../../src/shared/levels.js';
+import { InputError } from '../lib/InputError.js';
+import { levelFaces } from '../../src/shared/levels.js';
+
+export const name = 'mask';
+export const describes = '"mask" (blocks from the volume\'s missing cells)';
+
+/** The word "mask", not a file. */
+export function detect(file) {
+  return file === 'mask';
+}
 
 /** Column heights (in voxels) of missing voxels standing on the ground, voxel order i + nx * j. */
 export function columnHeights(codes, dimensions, channels = 1) {
@@ -174,7 +182,7 @@ export function blocksFromHeights(heights, nx, ny, spacing) {
 
 /**
  * What the mask source is made of, read and computed from a dataset folder: the first
- * variable's frame 0, its column heights and the blocks (run in a worker by openMaskBuildings).
+ * variable's frame 0, its column heights and the blocks (run in a worker by open).
  */
 export function maskBlocks(folder) {
   const dataset = readDatasetJson(folder);
@@ -205,11 +213,15 @@ export function maskBlocks(folder) {
 }
 
 /**
- * The mask source for `--buildings mask` on a dataset folder. The frame is decoded and the
+ * The mask source for `--buildings mask` on the dataset folder. The frame is decoded and the
  * blocks made in a worker thread, so that Ctrl-C and SIGTERM act meanwhile on a large grid.
  */
-export async function openMaskBuildings(folder) {
-  const { name, crs, nx, ny, heights, floating, blocks } = await inWorker(folder);
+export async function open(_file, { datasetFolder }) {
+  if (!datasetFolder)
+    throw new InputError(
+      '--buildings mask: needs a dataset (with --var, or an existing --out folder)',
+    );
+  const { name, crs, nx, ny, heights, floating, blocks } = await inWorker(datasetFolder);
   const skipped =
     floating > 0
       ? { [`missing voxels not standing on the ground (not taken as buildings)`]: floating }

@@ -2,8 +2,8 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { readEulagDump } from '../../../tools/lib/eulagDump.js';
-import { temporaryFolder } from '../../helpers/temporary.js';
+import { readEulagDump } from '../../../../tools/formats/eulag/eulagDump.js';
+import { temporaryFolder } from '../../../helpers/temporary.js';
 
 const folder = temporaryFolder();
 let counter = 0;

@@ -1,7 +1,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { blocksFromHeights, columnHeights } from '../../../../tools/lib/buildings/maskSource.js';
-import { surfaceTriangles } from '../../../../tools/lib/buildings/buildingGeometry.js';
+import { blocksFromHeights, columnHeights } from '../../../tools/buildings/maskSource.js';
+import { surfaceTriangles } from '../../../tools/buildings/geometry/buildingGeometry.js';
 
 test('column heights count the missing voxels standing on the ground, and the others', () => {
   // 3 × 1 × 4: column 0 is 2 high, column 1 is free with a floating missing voxel, column 2 is 4

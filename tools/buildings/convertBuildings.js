@@ -1,44 +1,24 @@
-// Turns a building source (shapefile, CityGML, CityJSON, or a dataset's mask) into the dataset's
-// buildings.x3d, in the grid's frame: metres east, north and up from the grid origin, in the
-// grid's CRS (reprojected with proj4 when the source has another), so that the page places the
-// buildings and the volume with no Transform between them. Buildings are streamed: read,
-// triangulated and written one at a time.
+// Turns a building source (one of those index.js lists: shapefile, CityGML, CityJSON, STL, a PALM
+// static driver or a dataset's mask) into the dataset's buildings.x3d, in the grid's frame: metres
+// east, north and up from the grid origin, in the grid's CRS (reprojected with proj4 when the
+// source has another), so that the page places the buildings and the volume with no Transform
+// between them. Buildings are streamed: read, triangulated and written one at a time.
 import path from 'node:path';
-import { InputError } from '../InputError.js';
-import { extrudeFootprintSteps, runStepsAsync, surfaceTrianglesSteps } from './buildingGeometry.js';
-import { offThreadTriangulator } from './offThreadTriangulator.js';
+import { InputError } from '../lib/InputError.js';
+import {
+  extrudeFootprintSteps,
+  runStepsAsync,
+  surfaceTrianglesSteps,
+} from './geometry/buildingGeometry.js';
+import { offThreadTriangulator } from './geometry/offThreadTriangulator.js';
 import { X3dBuildingsWriter } from './x3dBuildingsWriter.js';
-import { isGeographic, projector, utmZoneCrs } from './crs.js';
-import { openShapefileBuildings } from './shapefileSource.js';
-import { openCityGmlBuildings } from './cityGmlSource.js';
-import { openCityJsonBuildings } from './cityJsonSource.js';
-import { openMaskBuildings } from './maskSource.js';
-import { isPalmStaticDriver, openPalmStaticBuildings } from './palmStaticSource.js';
-import { isStl, openStlBuildings } from './stlSource.js';
-import { footprintColumns } from './footprintColumns.js';
-import { toGridFrame } from '../../../src/shared/gridRotation.js';
-import { layerCentre } from '../../../src/shared/levels.js';
+import { isGeographic, projector, utmZoneCrs } from './geometry/crs.js';
+import { openBuildingSource } from './index.js';
+import { footprintColumns } from './geometry/footprintColumns.js';
+import { toGridFrame } from '../../src/shared/gridRotation.js';
+import { layerCentre } from '../../src/shared/levels.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
-
-/** Opens the source `--buildings` names: a NetCDF file (a PALM static driver) by its contents, others by their extension. */
-export async function openBuildingSource(file, options, datasetFolder) {
-  if (file === 'mask') {
-    if (!datasetFolder)
-      throw new InputError(
-        '--buildings mask: needs a dataset (with --var, or an existing --out folder)',
-      );
-    return openMaskBuildings(datasetFolder);
-  }
-  if (await isPalmStaticDriver(file)) return openPalmStaticBuildings(file);
-  if (isStl(file)) return openStlBuildings(file);
-  if (/\.shp$/i.test(file)) return openShapefileBuildings(file, options);
-  if (/\.(gml|citygml|xml)$/i.test(file)) return openCityGmlBuildings(file);
-  if (/\.(json|jsonl)$/i.test(file)) return openCityJsonBuildings(file);
-  throw new InputError(
-    `--buildings ${file}: unknown format; give a .shp, a CityGML .gml or a CityJSON .json/.jsonl file, a PALM static driver, an STL file, or "mask"`,
-  );
-}
 
 /**
  * @param {object} options { buildings: file|'mask', heightField, heightUnit, storeyHeight, crs }

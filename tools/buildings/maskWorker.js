@@ -1,5 +1,5 @@
 // Worker thread of `--buildings mask`: decodes the dataset's frame and makes the blocks, off the
-// main thread (see openMaskBuildings).
+// main thread (see maskSource.js).
 import { parentPort, workerData } from 'node:worker_threads';
 import { maskBlocks } from './maskSource.js';
 
