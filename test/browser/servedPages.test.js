@@ -139,6 +139,34 @@ test(
         },
       );
 
+      await t.test('the slice view opens a dataset of another site that allows it', async () => {
+        const page = await browser.newPage();
+        const errors = [];
+        page.on('pageerror', (error) => errors.push(error.message));
+        await page.goto(`${started.origin}/slices.html?dataset=${dataset}`);
+        await page.waitForSelector('#banner .confirm-origin button', { timeout: 60000 });
+        await page.evaluate(() =>
+          [...document.querySelectorAll('.confirm-origin button')]
+            .find((b) => b.textContent === 'Open it')
+            .click(),
+        );
+        await page.waitForFunction(() => document.getElementById('legend-low').textContent, {
+          timeout: 60000,
+        });
+        const seen = await page.evaluate(() => {
+          const canvas = document.getElementById('slice');
+          const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+          return {
+            banner: document.getElementById('banner').textContent,
+            painted: data.some((value, n) => n % 4 === 3 && value > 0),
+          };
+        });
+        assert.deepEqual(errors, []);
+        assert.equal(seen.banner.includes('Cannot load'), false, seen.banner);
+        assert.equal(seen.painted, true, 'the slice is drawn');
+        await page.close();
+      });
+
       await t.test(
         "a dataset's buildings.x3d fetches nothing from a site the page was not told of",
         async () => {
