@@ -9,13 +9,18 @@ import { readPngText } from '../shared/pngText.js';
 import { codeHistogram } from './codeCounts.js';
 import { imagePixels } from './imagePixels.js';
 
-/** The frame's bytes as a Blob, or an error naming it (a web page a server gave is no frame). */
-async function fetchFrame(url, what = 'the frame') {
+/**
+ * The frame's bytes as a Blob, or an error saying why (`refused(reason)` words it): a web page a
+ * server gave for a missing file is no frame.
+ */
+async function fetchFrame(
+  url,
+  refused = (reason) => `the frame ${url} cannot be loaded (${reason})`,
+) {
   const response = await fetch(url);
-  if (!response.ok) throw new Error(`${what} ${url} cannot be loaded (HTTP ${response.status})`);
-  // a server's page for missing files (an HTML fallback) is no frame
+  if (!response.ok) throw new Error(refused(`HTTP ${response.status}`));
   if (/^text\/html\b/i.test(response.headers.get('content-type') ?? ''))
-    throw new Error(`${what} ${url} cannot be loaded (the server answered with a web page)`);
+    throw new Error(refused('the server answered with a web page'));
   return response.blob();
 }
 
@@ -44,7 +49,8 @@ function isDicom(bytes) {
 
 /** An image frame for the GPU (see index.js): an atlas's pixels, or an NRRD volume's codes. */
 async function decode(url, { largest } = {}) {
-  const bytes = await (await fetchFrame(url, 'the atlas')).arrayBuffer();
+  const refused = (reason) => `cannot load the atlas ${url} (${reason})`;
+  const bytes = await (await fetchFrame(url, refused)).arrayBuffer();
   if (isNrrd(bytes)) {
     const nrrd = await readNrrd(bytes, nrrdName(url));
     return {

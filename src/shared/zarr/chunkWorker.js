@@ -1,5 +1,6 @@
 // The worker that decodes Zarr chunks for a page (chunkDecoder.js), so that a large or hostile
-// chunk never holds the page's thread: it answers { id, bytes } or { id, error }.
+// chunk never holds the page's thread: it says { ready } once loaded, then answers each chunk
+// with { id, bytes } or { id, error }.
 import { decodeChunk } from './chunkCodecs.js';
 
 self.onmessage = async ({ data: { id, bytes, compressors, expected, where } }) => {
@@ -14,3 +15,6 @@ self.onmessage = async ({ data: { id, bytes, compressors, expected, where } }) =
     self.postMessage({ id, error: error.message });
   }
 };
+
+// its modules are in: the page may hand it chunks
+self.postMessage({ ready: true });
