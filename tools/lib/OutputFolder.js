@@ -106,7 +106,8 @@ process.on('exit', releaseAllLocks);
 /**
  * Takes the lock beside the target (.NAME.lock: the holder's pid and start time), made whole
  * and at once (a hard link of a written file, which fails where one exists). A lock whose
- * process is dead is taken over; a live one is refused, naming its holder.
+ * process is dead is taken over; a live one is refused, naming its holder; a file of that name
+ * that is no lock is left as it is and refused.
  */
 function takeLock(given, target) {
   const lock = path.join(path.dirname(target), `.${path.basename(target)}.lock`);
@@ -129,7 +130,13 @@ function takeLock(given, target) {
             `${printablePath(other.started)}) is writing it; wait for it to end or choose another ` +
             `--out (nothing was changed). If no conversion runs, remove ${printablePath(lock)}`,
         );
-      // its holder is dead (or it is no lock): taken over, unless it changed meanwhile
+      // a file of that name that is no lock is someone's: never removed
+      if (text !== null && !other)
+        throw new InputError(
+          `--out ${printablePath(given)}: ${printablePath(lock)} is there and is not a Canyon ` +
+            'lock; move it, or choose another --out (nothing was changed)',
+        );
+      // its holder is dead: taken over, unless it changed meanwhile
       if (text !== null && readText(lock) === text) fs.rmSync(lock, { force: true });
     }
     throw lockError(given, lock, { code: 'EEXIST' });

@@ -318,3 +318,22 @@ test('a lock left by a dead converter is taken over, and released at the end', (
   const held = fs.readdirSync(folder).filter((name) => /\.lock(\.\d+)?$/.test(name));
   assert.deepEqual(held, []);
 });
+
+test("a file beside --out with the lock's name that is no lock is left as it is", () => {
+  const out = path.join(folder, 'notes-lock');
+  const file = path.join(folder, '.notes-lock.lock');
+  fs.writeFileSync(file, 'my notes\n');
+  const { code, stderr } = convert(
+    '--out',
+    out,
+    '--var',
+    `t=${writeDumps('notes-lock-run')}/T_*.txt`,
+  );
+  assert.equal(code, 1);
+  assert.match(
+    stderr,
+    /^error: --out .*notes-lock: .*\.notes-lock\.lock is there and is not a Canyon lock; move it/m,
+  );
+  assert.equal(fs.readFileSync(file, 'utf8'), 'my notes\n');
+  assert.equal(fs.existsSync(out), false);
+});
