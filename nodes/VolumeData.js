@@ -16,28 +16,7 @@ export function defineVolumeData(x3dom) {
     x3dom.nodeTypes.X3DChildNode,
     function VolumeData(context) {
       x3dom.nodeTypes.VolumeData.superClass.call(this, context);
-      this.addField_SFVec3f(context, 'dimensions', 1, 1, 1);
-      this.addField_SFNode('voxels', x3dom.nodeTypes.X3DTextureNode);
-      this.addField_SFNode('renderStyle', x3dom.nodeTypes.X3DNode);
-      this.addField_SFBool(context, 'allowViewpointInside', true);
-      this.addField_SFFloat(context, 'sampleDistance', 0.5);
-      this.addField_SFInt32(context, 'numberOfSlices', 0);
-      this.addField_SFInt32(context, 'slicesOverX', 0);
-      this.addField_SFInt32(context, 'slicesOverY', 0);
-      this.addField_SFBool(context, 'render', true);
-      // "mask": missing voxels (code 0) contribute nothing and never bleed; "occluded": the
-      // scene's opaque geometry hides them (buildings made from the mask), so they are filled
-      // from the air beside them and no mask is applied per sample (faster)
-      this.addField_SFString(context, 'missing', 'mask');
-      // irregular layers (WRF eta levels, stretched grids): the height of each slice's centre
-      // above the box's bottom face, in the box's units; empty for evenly spaced slices
-      this.addField_MFFloat(context, 'levels', []);
-      // a Canyon extension: each ray starts a varying fraction of a step in, so that a fixed
-      // step leaves no wood-grain rings (false: every ray starts the same, as x3dom's do)
-      this.addField_SFBool(context, 'jitter', true);
-      // a Canyon extension: the GPU memory (MB) a streamed store's bricks may take (the brick
-      // pool, shared by its frames); the view draws coarser bricks rather than exceed it
-      this.addField_SFFloat(context, 'gpuBudget', 512);
+      addVolumeFields(this, context, x3dom);
       this._frames = null;
       this._frame = 0;
       this._blend = 0;
@@ -77,47 +56,78 @@ export function defineVolumeData(x3dom) {
       },
       /** The volume as plain data for the renderer. */
       describeVolume() {
-        const voxels = this._cf.voxels.node;
-        const given = voxels?.describeAtlas?.() ?? {
-          url: voxels?._vf.url?.[0] ? voxels._nameSpace.getURL(voxels._vf.url[0]) : null,
-          numberOfSlices: this._vf.numberOfSlices,
-          slicesOverX: this._vf.slicesOverX,
-          slicesOverY: this._vf.slicesOverY,
-        };
-        const frames = this._frames ?? (given.url ? [given.url] : []);
-        const index = Math.min(this._frame, Math.max(0, frames.length - 1));
-        // no style: the renderer's default (an opacity map with the X3D ramp); a node that is no
-        // render style is named, so the renderer can say it is not drawn
-        const styleNode = this._cf.renderStyle.node;
-        const style = styleNode
-          ? (styleNode.describeStyle?.() ?? { kind: `<${styleNode.typeName()}>` })
-          : null;
-        const d = this._vf.dimensions;
-        return {
-          render: this._vf.render,
-          boxSize: [d.x, d.y, d.z],
-          atlas: {
-            numberOfSlices: given.numberOfSlices,
-            slicesOverX: given.slicesOverX,
-            slicesOverY: given.slicesOverY,
-          },
-          frame: index,
-          url: frames[index] ?? null,
-          nextUrl: frames[Math.min(index + 1, frames.length - 1)] ?? null,
-          prefetch: frames.slice(index + 2, index + 4),
-          blend: this._blend,
-          sampleDistance: this._vf.sampleDistance,
-          allowViewpointInside: this._vf.allowViewpointInside,
-          missing: this._vf.missing,
-          levels: Array.from(this._vf.levels ?? []),
-          jitter: this._vf.jitter !== false,
-          budget: Math.max(1, this._vf.gpuBudget) * 2 ** 20,
-          style,
-          unknown: (this._unknown ??= unknownChildren(this._xmlNode)),
-        };
+        return describeVolume(this);
       },
     },
   );
+}
+
+/** A VolumeData's fields, X3D's and Canyon's extensions, with their defaults. */
+function addVolumeFields(node, context, x3dom) {
+  node.addField_SFVec3f(context, 'dimensions', 1, 1, 1);
+  node.addField_SFNode('voxels', x3dom.nodeTypes.X3DTextureNode);
+  node.addField_SFNode('renderStyle', x3dom.nodeTypes.X3DNode);
+  node.addField_SFBool(context, 'allowViewpointInside', true);
+  node.addField_SFFloat(context, 'sampleDistance', 0.5);
+  node.addField_SFInt32(context, 'numberOfSlices', 0);
+  node.addField_SFInt32(context, 'slicesOverX', 0);
+  node.addField_SFInt32(context, 'slicesOverY', 0);
+  node.addField_SFBool(context, 'render', true);
+  // "mask": missing voxels (code 0) contribute nothing and never bleed; "occluded": the
+  // scene's opaque geometry hides them (buildings made from the mask), so they are filled
+  // from the air beside them and no mask is applied per sample (faster)
+  node.addField_SFString(context, 'missing', 'mask');
+  // irregular layers (WRF eta levels, stretched grids): the height of each slice's centre
+  // above the box's bottom face, in the box's units; empty for evenly spaced slices
+  node.addField_MFFloat(context, 'levels', []);
+  // a Canyon extension: each ray starts a varying fraction of a step in, so that a fixed
+  // step leaves no wood-grain rings (false: every ray starts the same, as x3dom's do)
+  node.addField_SFBool(context, 'jitter', true);
+  // a Canyon extension: the GPU memory (MB) a streamed store's bricks may take (the brick
+  // pool, shared by its frames); the view draws coarser bricks rather than exceed it
+  node.addField_SFFloat(context, 'gpuBudget', 512);
+}
+
+/** The volume as plain data for the renderer: its box, its atlas, the frame shown, its style. */
+function describeVolume(node) {
+  const voxels = node._cf.voxels.node;
+  const given = voxels?.describeAtlas?.() ?? {
+    url: voxels?._vf.url?.[0] ? voxels._nameSpace.getURL(voxels._vf.url[0]) : null,
+    numberOfSlices: node._vf.numberOfSlices,
+    slicesOverX: node._vf.slicesOverX,
+    slicesOverY: node._vf.slicesOverY,
+  };
+  const frames = node._frames ?? (given.url ? [given.url] : []);
+  const index = Math.min(node._frame, Math.max(0, frames.length - 1));
+  // no style: the renderer's default (an opacity map with the X3D ramp); a node that is no
+  // render style is named, so the renderer can say it is not drawn
+  const styleNode = node._cf.renderStyle.node;
+  const style = styleNode
+    ? (styleNode.describeStyle?.() ?? { kind: `<${styleNode.typeName()}>` })
+    : null;
+  const d = node._vf.dimensions;
+  return {
+    render: node._vf.render,
+    boxSize: [d.x, d.y, d.z],
+    atlas: {
+      numberOfSlices: given.numberOfSlices,
+      slicesOverX: given.slicesOverX,
+      slicesOverY: given.slicesOverY,
+    },
+    frame: index,
+    url: frames[index] ?? null,
+    nextUrl: frames[Math.min(index + 1, frames.length - 1)] ?? null,
+    prefetch: frames.slice(index + 2, index + 4),
+    blend: node._blend,
+    sampleDistance: node._vf.sampleDistance,
+    allowViewpointInside: node._vf.allowViewpointInside,
+    missing: node._vf.missing,
+    levels: Array.from(node._vf.levels ?? []),
+    jitter: node._vf.jitter !== false,
+    budget: Math.max(1, node._vf.gpuBudget) * 2 ** 20,
+    style,
+    unknown: (node._unknown ??= unknownChildren(node._xmlNode)),
+  };
 }
 
 /**

@@ -1,26 +1,21 @@
 // The hybrid ray caster: one ray per pixel through a VolumeData's box, entering and leaving it
 // analytically (perspective or orthographic, camera inside or out), ending at the opaque scene
-// depth (a building hit point), stepping a fixed number of voxels (the last step partial). What a
-// ray makes of its samples is the render style's chunk (<style>: the opacity map composites a
-// classified table front to back and stops once nearly opaque; projections take the maximum …).
-// Missing voxels are a mask.
-// Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); TEXTURE_3D (the atlas copied
-// into a 3D texture: one trilinear fetch a sample instead of two bilinear ones, the same values);
-// MASK_MISSING (validity-weighted samples; without it, with TEXTURE_3D, a code-only texture whose
-// missing voxels the opaque scene hides, filled beside the air so nothing bleeds); LEVELS
-// (unevenly spaced slices: a table turns the height in the box into the slice coordinate);
-// JITTER (each ray's first step a partial one of a length varying over the pixels); SKIP_EMPTY
-// (a block of voxels whose codes the transfer function shows none of is stepped over whole);
-// BRICKED (the volume streamed as bricks of several levels of detail through an indirection
-// table, sampleBricks; with TEXTURE_3D, the pool its u_volume).
+// depth (a building hit point), marching in strides of whole steps of a fixed number of voxels
+// (the last one partial). Where the voxels come from is the volume source's chunk (<source>,
+// src/render/sources/: a 2D atlas, a 3D texture or streamed bricks), which samples the frame and
+// says how many steps its sample stands for; what a ray makes of its samples is the render
+// style's chunk (<style>: the opacity map composites a classified table front to back and stops
+// once nearly opaque; projections take the maximum …). Missing voxels are a mask.
+// Defines: MAX_STEPS; FRAME_BLEND (mix two frames by u_frameBlend); MASK_MISSING
+// (validity-weighted samples; without it, a code-only texture whose missing voxels the opaque
+// scene hides, filled beside the air so nothing bleeds); LEVELS (unevenly spaced slices: a table
+// turns the height in the box into the slice coordinate); JITTER (each ray's first step a partial
+// one of a length varying over the pixels); SKIP_EMPTY (a block of voxels whose codes the
+// transfer function shows none of is stepped over whole); and the source's own.
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
 
-uniform sampler2D u_atlas;
-uniform sampler2D u_atlasNext;
-uniform sampler3D u_volume;
-uniform sampler3D u_volumeNext;
 uniform float u_frameBlend;
 uniform sampler2D u_sceneDepth;
 uniform vec2 u_viewportSize;
@@ -28,7 +23,6 @@ uniform mat4 u_clipToModel;
 uniform vec3 u_boxSizeMC;
 uniform vec2 u_tilePixels;
 uniform vec3 u_atlasSlices;
-uniform vec2 u_atlasSize;
 uniform float u_sampleDistanceVoxels;
 uniform sampler2D u_levelMap;
 uniform float u_levelMapSize;
@@ -37,28 +31,13 @@ uniform float u_levelScale;
 uniform sampler3D u_blocks;
 uniform vec3 u_blockCount;
 uniform vec2 u_visible;
-#ifdef BRICKED
-uniform highp usampler3D u_bricks;
-uniform highp usampler3D u_bricksNext;
-uniform float u_brickSize;
-uniform vec3 u_poolSize;
-// the table's bricks (the grid's finest level's) along x, y, z
-uniform ivec3 u_brickCount;
-// the steps a ray may take from the last sample (the coarsest level of the bricks there), and
-// the ray's step (texture coordinates), which bounds them by the brick's far side
-float brickStride = 1.0;
-float brickLeave = 1e9;
-vec3 brickRayStep = vec3(0.0);
-#endif
 
 out vec4 fragColor;
 
 #include <rayBox>
 #include <depthReconstruction>
-#include <sampleAtlas>
-#ifdef BRICKED
-#include <sampleBricks>
-#endif
+// the volume source (src/render/sources/): sourceSample, sourceRay, sourceStride
+#include <source>
 #include <transferFunction>
 
 // a sample of the volume: (code-weighted sum, validity) as sampleFrame gives it, where it was
@@ -89,44 +68,9 @@ vec3 volumeCoordinate(vec3 position) {
   return position;
 }
 
-// position: texture coordinates of the volume (0..1 over the box)
+// the sample (code-weighted sum, validity) at texture coordinates of the box (0..1)
 vec2 sampleFrame(vec3 position, vec3 voxels) {
-  position = volumeCoordinate(position);
-#ifdef BRICKED
-  float stride, leave;
-  vec2 value = sampleBricks(u_volume, u_bricks, position, voxels, u_brickSize, u_poolSize, brickRayStep, stride, leave);
-#ifdef FRAME_BLEND
-  float strideNext, leaveNext;
-  value = mix(value, sampleBricks(u_volumeNext, u_bricksNext, position, voxels, u_brickSize, u_poolSize, brickRayStep, strideNext, leaveNext), u_frameBlend);
-  stride = min(stride, strideNext);
-  leave = min(leave, leaveNext);
-#endif
-  brickLeave = leave;
-#ifndef MASK_MISSING
-  // the filled codes: valid wherever a brick is drawn
-  value = vec2(value.x, value.x > 0.0 ? 1.0 : 0.0);
-#endif
-  brickStride = stride;
-#elif defined(TEXTURE_3D) && !defined(MASK_MISSING)
-  // codes only, the missing voxels beside valid ones filled: valid everywhere a ray goes
-  float code = textureLod(u_volume, position, 0.0).r;
-#ifdef FRAME_BLEND
-  code = mix(code, textureLod(u_volumeNext, position, 0.0).r, u_frameBlend);
-#endif
-  vec2 value = vec2(code, 1.0);
-#elif defined(TEXTURE_3D)
-  vec2 value = textureLod(u_volume, position, 0.0).rg;
-#ifdef FRAME_BLEND
-  value = mix(value, textureLod(u_volumeNext, position, 0.0).rg, u_frameBlend);
-#endif
-#else
-  vec3 voxel = position * voxels;
-  vec2 value = sampleAtlas(u_atlas, voxel, u_tilePixels, u_atlasSlices, u_atlasSize);
-#ifdef FRAME_BLEND
-  value = mix(value, sampleAtlas(u_atlasNext, voxel, u_tilePixels, u_atlasSlices, u_atlasSize), u_frameBlend);
-#endif
-#endif
-  return value;
+  return sourceSample(volumeCoordinate(position), voxels);
 }
 
 // the code (0..1) of the valid voxels about a position, or `fallback` where none is valid
@@ -205,6 +149,7 @@ void main() {
   vec3 rayDirection = normalize(direction);
   RayState state = styleBegin();
   float path = lengthVoxels / u_sampleDistanceVoxels;
+  sourceRay(stepTC);
 #ifdef JITTER
   // a partial first step of a length that varies from pixel to pixel (and not with time): the
   // whole steps after it no longer fall on the same depths in every ray, which turns the rings
@@ -218,60 +163,36 @@ void main() {
   start += first * stepTC;
   path -= first;
 #endif
-  // whole steps (the small slack keeps a path of exactly n steps from becoming n + a sliver),
-  // then one partial step for what is left
-  float steps = floor(path + 1e-3);
-  float rest = max(path - steps, 0.0);
-  vec3 position = start + 0.5 * stepTC;
-#ifdef SKIP_EMPTY
-  float nextCheck = 0.0;
-#endif
-#ifdef BRICKED
-  // strides of as many steps as the bricks' level allows (1 at full resolution, so a fully
-  // refined volume is sampled where a whole texture would be), the last one partial
+  // strides of as many whole steps as the source's sample stands for (1 but through a streamed
+  // volume's coarse bricks), the last one partial (the small slack keeps a path of exactly n
+  // steps from becoming n and a sliver)
   float done = 0.0;
   float stride = 1.0;
-  brickRayStep = stepTC;
-#ifdef LEVELS
-  // heights are not linear in the slices: the far side is found across x and y only
-  brickRayStep.z = 0.0;
+#ifdef SKIP_EMPTY
+  float nextCheck = 0.0;
 #endif
   for (int n = 0; n < MAX_STEPS; n++) {
     float left = path - done;
     if (left < 1e-3 || styleDone(state)) break;
+#ifdef SKIP_EMPTY
+    // (between whole steps: the last, partial one is always taken)
+    if (done >= nextCheck && left >= 1.0 - 1e-3) {
+      float blockAhead = blockSteps(start + (done + 0.5) * stepTC, stepTC);
+      nextCheck = done + abs(blockAhead);
+      if (blockAhead > 0.0) {
+        // an empty block: on to where the ray leaves it
+        done += min(blockAhead, floor(left + 1e-3));
+        continue;
+      }
+    }
+#endif
     float advance = left >= stride - 1e-3 ? stride : left;
     vec3 at = start + (done + 0.5 * advance) * stepTC;
     Sample s = Sample(sampleFrame(at, voxels), at, rayDirection);
     if (advance == 1.0) styleSample(state, s);
     else styleSampleLast(state, s, advance);
     done += advance;
-    // from the stride's end (half of it past the sample), whole steps inside the brick
-    stride = clamp(floor(brickLeave - 0.5 * advance + 1e-3), 1.0, brickStride);
-  }
-  fragColor = styleEnd(state);
-  return;
-#endif
-  for (int n = 0; n < MAX_STEPS; n++) {
-    if (float(n) >= steps || styleDone(state)) break;
-#ifdef SKIP_EMPTY
-    if (float(n) >= nextCheck) {
-      float blockAhead = blockSteps(position, stepTC);
-      nextCheck = float(n) + abs(blockAhead);
-      if (blockAhead > 0.0) {
-        // an empty block: jump to where the ray leaves it (the loop's own step adds one)
-        float jump = min(blockAhead, steps - float(n));
-        n += int(jump) - 1;
-        position += jump * stepTC;
-        continue;
-      }
-    }
-#endif
-    styleSample(state, Sample(sampleFrame(position, voxels), position, rayDirection));
-    position += stepTC;
-  }
-  if (rest > 1e-3 && !styleDone(state)) {
-    vec3 last = start + (steps + 0.5 * rest) * stepTC;
-    styleSampleLast(state, Sample(sampleFrame(last, voxels), last, rayDirection), rest);
+    stride = sourceStride(advance);
   }
   fragColor = styleEnd(state);
 }

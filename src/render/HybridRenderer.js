@@ -14,7 +14,7 @@ import { VOLUMES } from './volumeNodes.js';
 import { styleProgram, prepareStyles, bindStyles } from './styles/styleProgram.js';
 import { resolveLayout } from './atlasLayout.js';
 import { sceneLights } from './sceneLights.js';
-import { showBrickIndicator } from './brickIndicator.js';
+import { prepareSource } from './sources/index.js';
 import { overlayBox } from './sceneOverlay.js';
 
 const STEP_LIMITS = [256, 1024, 4096, 16384];
@@ -103,20 +103,7 @@ export class HybridRenderer {
     this.streamlines = new StreamlineLayer((message) => showError(x3dElem, message));
     this.lost = false;
     this.restored = 0;
-    // failed frames in one line, however many: "3 frames cannot be drawn; the first: …"
-    const failed = new Set();
-    this.textures = this.webgl2
-      ? new VolumeTextures(gl, (entry) => {
-          if (entry.state === 'error' && entry.kind === 'atlas' && !failed.has(entry.url)) {
-            failed.add(entry.url);
-            const count = failed.size === 1 ? '1 frame' : `${failed.size} frames`;
-            showError(x3dElem, `${count} cannot be drawn; the first: ${entry.error}`, 'frames');
-          } else if (entry.state === 'error' && entry.kind !== 'atlas')
-            showError(x3dElem, entry.error);
-          for (const volume of VOLUMES)
-            if (volume._nameSpace?.doc) volume._nameSpace.doc.needRender = true;
-        })
-      : null;
+    this.textures = this.webgl2 ? new VolumeTextures(gl, this.texturesChanged()) : null;
     // x3dom binds the default framebuffer (null) for its main pass; send it to ours instead
     const bind = gl.bindFramebuffer.bind(gl);
     this.bindFramebuffer = bind;
@@ -125,6 +112,36 @@ export class HybridRenderer {
         target,
         framebuffer === null && this.redirect ? this.targets.sceneFramebuffer : framebuffer,
       );
+    this.hookRenderScene(context);
+    this.watchContext(context);
+  }
+
+  /**
+   * What the textures' changes do: a frame that cannot be drawn is said over the scene (failed
+   * frames in one line, however many: "3 frames cannot be drawn; the first: …"), and every
+   * volume's scene is drawn again.
+   */
+  texturesChanged() {
+    const failed = new Set();
+    const x3dElem = this.x3dElem;
+    return (entry) => {
+      if (entry.state === 'error' && entry.kind === 'atlas' && !failed.has(entry.url)) {
+        failed.add(entry.url);
+        const count = failed.size === 1 ? '1 frame' : `${failed.size} frames`;
+        showError(x3dElem, `${count} cannot be drawn; the first: ${entry.error}`, 'frames');
+      } else if (entry.state === 'error' && entry.kind !== 'atlas') showError(x3dElem, entry.error);
+      for (const volume of VOLUMES)
+        if (volume._nameSpace?.doc) volume._nameSpace.doc.needRender = true;
+    };
+  }
+
+  /**
+   * x3dom's renderScene, ours: wind volumes become line geometry in x3dom's own pass, which is
+   * drawn into our framebuffer; then the other volumes are ray-cast over it.
+   */
+  hookRenderScene(context) {
+    const gl = this.gl;
+    const x3dElem = this.x3dElem;
     const renderScene = context.renderScene.bind(context);
     context.renderScene = (viewarea, vrFrameData) => {
       if (this.lost || gl.isContextLost()) return;
@@ -162,8 +179,15 @@ export class HybridRenderer {
       this.drawVolumes(viewarea, volumes);
       this.frames++;
     };
-    // a lost context: nothing is drawn until it comes back; then every GL object (ours and
-    // x3dom's) is made again and the scene redrawn
+  }
+
+  /**
+   * A lost context: nothing is drawn until it comes back; then every GL object (ours and
+   * x3dom's) is made again and the scene redrawn.
+   */
+  watchContext(context) {
+    const gl = this.gl;
+    const x3dom = this.x3dom;
     gl.canvas.addEventListener?.('webglcontextlost', () => {
       this.lost = true;
     });
@@ -180,14 +204,16 @@ export class HybridRenderer {
     });
   }
 
-  /** A program, built once per shader, defines and render style source (the `<style>` include). */
-  program(name, defines, vertexName = 'fullscreenVertex', styleSource = null) {
-    const key = `${name}|${vertexName}|${definesKey(defines)}|${styleSource}`;
+  /**
+   * A program, built once per shader, defines and own chunks (the volume's `<style>` and
+   * `<source>` includes).
+   */
+  program(name, defines, vertexName = 'fullscreenVertex', own = {}) {
+    const key = `${name}|${vertexName}|${definesKey(defines)}|${own.source}|${own.style}`;
     if (!this.programs.has(key)) {
       // a program that fails to build is remembered as failed, not rebuilt every frame
       try {
-        const chunks = styleSource ? { ...CHUNKS, style: styleSource } : CHUNKS;
-        const fragment = assembleShader(SHADERS[name], chunks, defines);
+        const fragment = assembleShader(SHADERS[name], { ...CHUNKS, ...own }, defines);
         const vertex = assembleShader(SHADERS[vertexName], CHUNKS);
         this.programs.set(key, compileProgram(this.gl, vertex, fragment));
       } catch (error) {
@@ -428,7 +454,7 @@ export class HybridRenderer {
     return { ...this.textures.levelMap(levels), scale: levels.length / (reduced * slices) };
   }
 
-  drawVolume(description, { modelToClip, clipToModel, lights }, volume) {
+  drawVolume(description, matrices, volume) {
     if (!description.url) {
       showError(
         this.x3dElem,
@@ -436,127 +462,139 @@ export class HybridRenderer {
       );
       return;
     }
-    const atlas = this.textures.atlas(description.url);
+    const frame = this.textures.atlas(description.url);
     const next =
       description.blend > 0 && description.nextUrl !== description.url
         ? this.textures.atlas(description.nextUrl)
-        : atlas;
+        : frame;
     for (const url of description.prefetch) this.textures.atlas(url);
+    const gl = this.gl;
     const styles = this.styleProgram(description);
     const prepared = prepareStyles(styles, {
       textures: this.textures,
       // a store's coarser level: each step of its voxels crosses 2^level of the grid's, and the
       // transfer function's opacity is per grid voxel
-      sampleDistance: description.sampleDistance * (atlas.voxelScale ?? 1),
+      sampleDistance: description.sampleDistance * (frame.voxelScale ?? 1),
       frame: description.frame ?? 0,
       blend: description.blend,
     });
-    if (atlas.state !== 'ready' || next.state !== 'ready' || !prepared) return;
-    const layout = resolveLayout(description.atlas, atlas);
+    if (frame.state !== 'ready' || next.state !== 'ready' || !prepared) return;
+    const layout = resolveLayout(description.atlas, frame);
     if (typeof layout === 'string') throw new Error(`${description.url}: ${layout}`);
-    const gl = this.gl;
-    const tile = [atlas.width / layout.slicesOverX, atlas.height / layout.slicesOverY];
-    const diagonal = Math.hypot(tile[0], tile[1], layout.numberOfSlices);
-    const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
-    const maxSteps = STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
-    const blend = next !== atlas;
+    this.checkMissing(description);
+    // empty space is stepped over when one opacity map classifies (a second volume or a
+    // shading style would see what it hides) one frame (a blend sees both)
+    const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
+    const visible = this.skipEmpty && only && next === frame ? prepared[0].visible : null;
+    const source = this.prepareSource(description, {
+      frame,
+      next,
+      layout,
+      matrices,
+      volume,
+      visible,
+    });
+    if (source.waiting) return;
+    const levels = this.levels(description, layout, frame);
+    const skipping = visible && source.blocks && !levels ? { ...source.blocks, visible } : null;
+    const { program, uniforms } = this.program(
+      'volumeFragment',
+      {
+        MAX_STEPS: maxSteps(description, frame, layout),
+        FRAME_BLEND: next !== frame,
+        MASK_MISSING: source.mask,
+        LEVELS: Boolean(levels),
+        JITTER: description.jitter !== false,
+        SKIP_EMPTY: Boolean(skipping),
+        ...source.defines,
+        ...styles.defines,
+      },
+      'boxVertex',
+      { style: styles.source, source: CHUNKS[source.chunk] },
+    );
+    gl.useProgram(program);
+    const binder = this.binder(uniforms);
+    source.bind(binder);
+    bindStyles(styles, prepared, binder.styles);
+    this.bindRay(uniforms, { description, frame, layout, matrices, levels, skipping });
+    this.drawBox(program);
+    recordDraw(volume, source.detail);
+  }
+
+  /** The volume source that draws a frame (src/render/sources/), prepared for this view. */
+  prepareSource(description, { frame, next, layout, matrices, volume, visible }) {
+    const source = prepareSource({
+      gl: this.gl,
+      textures: this.textures,
+      description,
+      frame,
+      next,
+      layout,
+      matrices,
+      viewport: [this.targets.width, this.targets.height],
+      visible: visible ?? [0, 1],
+      volume,
+      x3dElem: this.x3dElem,
+      texture3D: this.useTexture3D,
+    });
+    if (!source)
+      throw new Error(
+        `${description.url}: a frame of a Zarr store draws only through 3D textures (not with ?canyon-atlas-2d)`,
+      );
+    return source;
+  }
+
+  /** Says (once) that a VolumeData's `missing` is neither of its two ways. */
+  checkMissing(description) {
     if (description.missing !== 'mask' && description.missing !== 'occluded')
       showError(
         this.x3dElem,
         `a VolumeData's missing="${description.missing}" is neither "mask" nor "occluded"; its missing voxels are masked`,
       );
-    // empty blocks are stepped over when one opacity map classifies (a second volume or a
-    // shading style would see what it hides) one frame (a blend sees both)
-    const only = styles.instances.length === 1 && styles.instances[0].module.kind === 'opacityMap';
-    const visible = this.skipEmpty && only && !blend ? prepared[0].visible : [0, 1];
-    const bricked = atlas.bricks
-      ? this.brickViews(description, atlas, next, { modelToClip, clipToModel }, visible, volume)
-      : null;
-    if (atlas.bricks && !bricked) return;
-    const volumes = this.useTexture3D && !bricked ? this.textures.volume(atlas, layout) : null;
-    const nextVolumes = volumes && blend ? this.textures.volume(next, layout) : volumes;
-    const texture3D = Boolean(bricked || (volumes && nextVolumes));
-    if (!texture3D && !(atlas.texture && next.texture))
-      throw new Error(
-        `${description.url}: a frame of a Zarr store draws only through 3D textures (not with ?canyon-atlas-2d)`,
-      );
-    // missing voxels hidden by the opaque scene need no mask, nor frames without any (the 2D
-    // atlas path always masks)
-    const unmasked =
-      description.missing === 'occluded' || (volumes?.complete && nextVolumes?.complete);
-    const mask = !(texture3D && unmasked);
-    const kind = mask ? 'mask' : 'occluded';
-    const levels = this.levels(description, layout, atlas);
-    const skipping =
-      this.skipEmpty &&
-      only &&
-      !bricked &&
-      texture3D &&
-      !levels &&
-      volumes.blocks &&
-      nextVolumes === volumes &&
-      prepared[0].visible
-        ? { blocks: volumes.blocks, count: volumes.blockCount, visible: prepared[0].visible }
-        : null;
-    const { program, uniforms } = this.program(
-      'volumeFragment',
-      {
-        MAX_STEPS: maxSteps,
-        FRAME_BLEND: blend,
-        TEXTURE_3D: texture3D,
-        MASK_MISSING: mask,
-        LEVELS: Boolean(levels),
-        JITTER: description.jitter !== false,
-        SKIP_EMPTY: Boolean(skipping),
-        BRICKED: Boolean(bricked),
-        ...styles.defines,
+  }
+
+  /**
+   * How a program's textures are bound: a source's on the units it names, the styles' on the
+   * units the ray caster leaves free.
+   */
+  binder(uniforms) {
+    const gl = this.gl;
+    const texture = (unit, target, bound, location) => {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(target, bound);
+      gl.uniform1i(location, unit);
+    };
+    const units = [2, 7, 8, 9, 10, 11, 12, 13, 14];
+    const styles = {
+      gl,
+      uniforms,
+      texture: (location, bound, target = gl.TEXTURE_2D) => {
+        const unit = units.shift();
+        if (unit === undefined)
+          throw new Error('the render styles need more textures than a GPU has');
+        texture(unit, target, bound, location);
       },
-      'boxVertex',
-      styles.source,
-    );
-    gl.useProgram(program);
+    };
+    return { gl, uniforms, texture, styles };
+  }
+
+  /** The ray caster's own uniforms: the box, the grid, the scene depth, the levels, the lights. */
+  bindRay(uniforms, { description, frame, layout, matrices, levels, skipping }) {
+    const gl = this.gl;
     if (levels) {
       this.bindTexture(6, levels.texture, uniforms.u_levelMap);
       gl.uniform1f(uniforms.u_levelMapSize, levels.entries);
       gl.uniform1f(uniforms.u_levelScale, levels.scale);
     }
-    if (bricked) this.bindBricks(bricked, kind, uniforms);
-    else if (texture3D) {
-      for (const [unit, texture, location] of [
-        [4, volumes[kind], uniforms.u_volume],
-        [5, nextVolumes[kind], uniforms.u_volumeNext],
-      ]) {
-        gl.activeTexture(gl.TEXTURE0 + unit);
-        gl.bindTexture(gl.TEXTURE_3D, texture);
-        gl.uniform1i(location, unit);
-      }
-    } else {
-      this.bindTexture(0, atlas.texture, uniforms.u_atlas);
-      this.bindTexture(1, next.texture, uniforms.u_atlasNext);
-    }
-    // the styles' textures on the units the ray caster leaves free
-    const units = [2, 7, 8, 9, 10, 11, 12, 13, 14];
-    bindStyles(styles, prepared, {
-      gl,
-      uniforms,
-      texture: (location, texture, target = gl.TEXTURE_2D) => {
-        const unit = units.shift();
-        if (unit === undefined)
-          throw new Error('the render styles need more textures than a GPU has');
-        gl.activeTexture(gl.TEXTURE0 + unit);
-        gl.bindTexture(target, texture);
-        gl.uniform1i(location, unit);
-      },
-    });
     if (skipping) {
       gl.activeTexture(gl.TEXTURE0 + BLOCK_UNIT);
-      gl.bindTexture(gl.TEXTURE_3D, skipping.blocks);
+      gl.bindTexture(gl.TEXTURE_3D, skipping.texture);
       gl.uniform1i(uniforms.u_blocks, BLOCK_UNIT);
       gl.uniform3fv(uniforms.u_blockCount, skipping.count);
       gl.uniform2fv(uniforms.u_visible, skipping.visible);
     }
     if (uniforms.u_lightCount) {
-      const { count, vectors, colours, spots } = lights();
+      const { count, vectors, colours, spots } = matrices.lights();
       gl.uniform1i(uniforms.u_lightCount, count);
       gl.uniform4fv(uniforms['u_lightVector[0]'], vectors);
       gl.uniform3fv(uniforms['u_lightColour[0]'], colours);
@@ -565,19 +603,22 @@ export class HybridRenderer {
     this.bindTexture(3, this.targets.sceneDepth, uniforms.u_sceneDepth);
     gl.uniform1f(uniforms.u_frameBlend, description.blend);
     gl.uniform2f(uniforms.u_viewportSize, this.targets.width, this.targets.height);
-    gl.uniformMatrix4fv(uniforms.u_clipToModel, false, clipToModel.toGL());
-    gl.uniformMatrix4fv(uniforms.u_modelToClip, false, modelToClip.toGL());
+    gl.uniformMatrix4fv(uniforms.u_clipToModel, false, matrices.clipToModel.toGL());
+    gl.uniformMatrix4fv(uniforms.u_modelToClip, false, matrices.modelToClip.toGL());
     gl.uniform3fv(uniforms.u_boxSizeMC, description.boxSize);
-    gl.uniform2fv(uniforms.u_tilePixels, tile);
+    gl.uniform2fv(uniforms.u_tilePixels, tilePixels(frame, layout));
     gl.uniform3f(
       uniforms.u_atlasSlices,
       layout.slicesOverX,
       layout.slicesOverY,
       layout.numberOfSlices,
     );
-    gl.uniform2f(uniforms.u_atlasSize, atlas.width, atlas.height);
     gl.uniform1f(uniforms.u_sampleDistanceVoxels, description.sampleDistance);
-    // the box's back faces: each covered pixel once, camera inside or out
+  }
+
+  /** Draws the box's back faces: each covered pixel once, camera inside or out. */
+  drawBox(program) {
+    const gl = this.gl;
     gl.bindVertexArray(this.boxArray(program));
     gl.enable(gl.CULL_FACE);
     gl.cullFace(gl.FRONT);
@@ -587,92 +628,18 @@ export class HybridRenderer {
     gl.cullFace(gl.BACK);
     gl.disable(gl.CULL_FACE);
     gl.bindVertexArray(null);
-    // what a store's frame is drawn at: its level of detail, and the finest it will reach
-    recordDraw(
-      volume,
-      bricked
-        ? bricked.detail
-        : atlas.level === undefined
-          ? null
-          : { level: atlas.level, finest: atlas.finestLevel },
-    );
-  }
-
-  /**
-   * The bricks of a streamed frame and the one it blends into for this view (brickStream.js),
-   * or null while they have nothing to draw; the page's indicator says what is resident.
-   */
-  brickViews(description, atlas, next, { modelToClip, clipToModel }, visible, volume) {
-    const gl = this.gl;
-    const stream = atlas.bricks;
-    const frames =
-      next !== atlas && next.bricks === stream ? [atlas.time, next.time] : [atlas.time];
-    const prefetch = [];
-    for (const url of [description.nextUrl, ...description.prefetch]) {
-      const entry = url && this.textures.atlas(url);
-      if (entry?.bricks === stream && !frames.includes(entry.time)) prefetch.push(entry.time);
-    }
-    const matrix = modelToClip.toGL();
-    // the eye in model coordinates: where the clip space's w vanishes (none: orthographic)
-    const eye = eyeOf(clipToModel.toGL());
-    const camera = {
-      modelToClip: matrix,
-      boxSize: description.boxSize,
-      viewport: [this.targets.width, this.targets.height],
-      eye,
-      key: `${Array.from(matrix, (v) => v.toPrecision(5)).join()}|${this.targets.width}x${this.targets.height}`,
-    };
-    const kind = description.missing === 'occluded' ? 'occluded' : 'mask';
-    const views = stream.draw(gl, {
-      frames,
-      prefetch,
-      camera,
-      visible,
-      kind,
-      budget: description.budget,
-    });
-    if (!views) {
-      showBrickIndicator(this.x3dElem, volume, null);
-      return null;
-    }
-    const [shown] = views;
-    const detail = {
-      level: shown.levels[1],
-      finest: Math.min(shown.levels[1], shown.bricks.finest),
-      levels: shown.levels,
-      bricks: {
-        ...shown.bricks,
-        complete: views.every((view) => view.bricks.complete),
-        limited: views.some((view) => view.bricks.limited),
-      },
-    };
-    showBrickIndicator(this.x3dElem, volume, detail);
-    return { stream, views, detail };
-  }
-
-  bindBricks({ stream, views }, kind, uniforms) {
-    const gl = this.gl;
-    const pool = stream.pool.texture(kind);
-    const tables = [views[0].texture, (views[1] ?? views[0]).texture];
-    for (const [unit, target, texture, location] of [
-      [4, gl.TEXTURE_3D, pool, uniforms.u_volume],
-      [5, gl.TEXTURE_3D, pool, uniforms.u_volumeNext],
-      [0, gl.TEXTURE_3D, tables[0], uniforms.u_bricks],
-      [1, gl.TEXTURE_3D, tables[1], uniforms.u_bricksNext],
-    ]) {
-      gl.activeTexture(gl.TEXTURE0 + unit);
-      gl.bindTexture(target, texture);
-      gl.uniform1i(location, unit);
-    }
-    gl.uniform1f(uniforms.u_brickSize, stream.grid.brick);
-    gl.uniform3fv(uniforms.u_poolSize, stream.pool.size);
-    gl.uniform3iv(uniforms.u_brickCount, stream.grid.levels[0].count);
   }
 }
 
-/** The eye of a view in model coordinates (clip-to-model, column-major), null when orthographic. */
-function eyeOf(m) {
-  // the clip-space point (0, 0, -1, 0) is the eye of a perspective projection
-  const [x, y, z, w] = [0, 1, 2, 3].map((i) => -m[8 + i]);
-  return Math.abs(w) < 1e-12 ? null : [x / w, y / w, z / w];
+/** A frame's grid voxels along x and y: its atlas tiles' pixels. */
+function tilePixels(frame, layout) {
+  return [frame.width / layout.slicesOverX, frame.height / layout.slicesOverY];
+}
+
+/** The steps a ray through a frame may take: the box's diagonal in samples, rounded up to a limit. */
+function maxSteps(description, frame, layout) {
+  const [width, height] = tilePixels(frame, layout);
+  const diagonal = Math.hypot(width, height, layout.numberOfSlices);
+  const needed = Math.ceil(diagonal / description.sampleDistance) + 2;
+  return STEP_LIMITS.find((limit) => limit >= needed) ?? STEP_LIMITS.at(-1);
 }

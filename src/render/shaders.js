@@ -1,6 +1,7 @@
 // The shader files, as text (Vite's ?raw imports), by name: the programs, the chunks of
-// shaders/chunks/ by their file name, and the render styles' chunks of shaders/styles/ as
-// `styles/<file name>`. A new chunk file needs no line here.
+// shaders/chunks/ by their file name, the render styles' chunks of shaders/styles/ as
+// `styles/<file name>` and the volume sources' of shaders/sources/ as `sources/<file name>`. A
+// new chunk file needs no line here.
 import fullscreenVertex from '../../shaders/fullscreen.vert.glsl?raw';
 import boxVertex from '../../shaders/box.vert.glsl?raw';
 import volumeFragment from '../../shaders/volume.frag.glsl?raw';
@@ -34,5 +35,13 @@ export const CHUNKS = {
       eager: true,
     }),
     'styles/',
+  ),
+  ...files(
+    import.meta.glob('../../shaders/sources/*.glsl', {
+      query: '?raw',
+      import: 'default',
+      eager: true,
+    }),
+    'sources/',
   ),
 };
