@@ -74,11 +74,23 @@ export async function makeSample({
   quiet = false,
 } = {}) {
   const say = quiet ? () => {} : (line) => process.stdout.write(`${line}\n`);
-  const grid = SAMPLE_GRID;
-  const size = grid.dimensions.map((n, a) => n * grid.spacing[a]);
   const dumps = path.join(work, 'dumps');
   fs.mkdirSync(dumps, { recursive: true });
+  const buildings = writeSampleBuildings(work);
+  say(`wrote ${path.join(work, 'buildings.shp')}: ${buildings} buildings`);
+  const seconds = await writeSampleDumps(dumps, frames, quiet);
+  say(`wrote ${frames} frames of temperature, u, v, w to ${dumps}/ in ${seconds.toFixed(1)} s`);
+  const dataset = await convertSample(out, work, dumps, { quiet, say });
+  if (!keepDumps) fs.rmSync(dumps, { recursive: true, force: true });
+  if (path.resolve(out) === path.resolve(SAMPLE_DATASET)) writeFigure2Files(out, 'public/figure2');
+  say(`wrote ${out}${keepDumps ? '' : ` (removed the dumps; --keep-dumps keeps them)`}`);
+  return dataset;
+}
 
+/** The district's buildings as WORK/buildings.shp (with its .shx, .dbf, .prj, .cpg): how many. */
+function writeSampleBuildings(work) {
+  const grid = SAMPLE_GRID;
+  const size = grid.dimensions.map((n, a) => n * grid.spacing[a]);
   const buildings = generateDistrict({ size, seed: SEED });
   const records = buildings.map((building) => ({
     rings: building.parts
@@ -98,8 +110,12 @@ export async function makeSample({
     { name: 'storeys', type: 'N', length: 3 },
   ];
   writePolygonShapefile(path.join(work, 'buildings'), records, fields, ETRS89_UTM30N_WKT);
-  say(`wrote ${path.join(work, 'buildings.shp')}: ${buildings.length} buildings`);
+  return buildings.length;
+}
 
+/** The frames' text dumps, written by two workers, with a progress bar: the seconds taken. */
+async function writeSampleDumps(dumps, frames, quiet) {
+  const grid = SAMPLE_GRID;
   const bar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !quiet });
   const pool = new WorkerPool(
     new URL('./sample/sampleWorker.js', import.meta.url),
@@ -127,10 +143,11 @@ export async function makeSample({
     bar.done();
     await pool.close();
   }
-  say(
-    `wrote ${frames} frames of temperature, u, v, w to ${dumps}/ in ${((performance.now() - started) / 1000).toFixed(1)} s`,
-  );
+  return (performance.now() - started) / 1000;
+}
 
+/** Converts the dumps and the buildings into the dataset `out`, as npm run convert would. */
+async function convertSample(out, work, dumps, { quiet, say }) {
   const convertBar = progressBar(process.stderr, { enabled: process.stderr.isTTY && !quiet });
   const dataset = await convertDataset(
     {
@@ -159,9 +176,6 @@ export async function makeSample({
     },
   );
   convertBar.done();
-  if (!keepDumps) fs.rmSync(dumps, { recursive: true, force: true });
-  if (path.resolve(out) === path.resolve(SAMPLE_DATASET)) writeFigure2Files(out, 'public/figure2');
-  say(`wrote ${out}${keepDumps ? '' : ` (removed the dumps; --keep-dumps keeps them)`}`);
   return dataset;
 }
 

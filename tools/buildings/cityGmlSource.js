@@ -39,146 +39,189 @@ function xmlEncoding(file) {
 /** @param {string} file */
 export async function open(file) {
   if (!fs.existsSync(file)) throw new InputError(`${file}: no such file; check --buildings`);
-  let crs = null;
-  const extent = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
-  const skipped = {};
+  // what the parse learns of the model as it goes: its CRS, the envelope's extent
+  const model = {
+    crs: null,
+    extent: [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity],
+    skipped: {},
+  };
   return {
     format: 'citygml',
     /** known once the parse has passed the srsName (usually the CityModel's envelope) */
     get crs() {
-      return crs;
+      return model.crs;
     },
     get extent() {
-      return Number.isFinite(extent[0]) ? extent : null;
+      return Number.isFinite(model.extent[0]) ? model.extent : null;
     },
-    skipped,
+    skipped: model.skipped,
     choice:
       'geometry from LoD2 surfaces where present, else LoD1 solids, else LoD0 footprints × measuredHeight',
     async *buildings() {
-      const decoder = xmlEncoding(file);
-      const parser = new SaxesParser({ position: true });
-      const done = [];
-      const stack = [];
-      let building = null; // the top-level bldg:Building being read
-      let buildingDepth = -1;
-      let polygon = null;
-      let ring = null;
-      let text = '';
-      let dimension = 3;
-      let count = 0;
-      let version = null;
-      const fail = (message) => {
-        throw new InputError(`${file}:${parser.line}: ${message}`);
-      };
-      parser.on('doctype', (doctype) => {
-        if (/<!ENTITY/i.test(doctype))
-          fail(
-            'the DTD declares entities; Canyon never expands them (an XML bomb or an external entity); remove the DOCTYPE',
-          );
-      });
-      parser.on('error', (error) =>
-        fail(`not well-formed XML (${error.message.replace(/^.*?:\d+:\d+: /, '')})`),
-      );
-      parser.on('opentag', (node) => {
-        const name = localName(node.name);
-        stack.push(name);
-        text = '';
-        if (version === null && name === 'CityModel') {
-          const namespace =
-            Object.values(node.attributes).find((value) => /citygml\/(\d\.\d)$/.test(value)) ?? '';
-          version = /citygml\/(\d\.\d)$/.exec(namespace)?.[1] ?? 'unknown';
-        }
-        const srsName = node.attributes.srsName;
-        if (srsName && crs === null) crs = horizontalCrs(epsgFromName(srsName)) ?? srsName;
-        const srsDimension = node.attributes.srsDimension;
-        if (srsDimension) dimension = Number(srsDimension);
-        if (name === 'Building' && !building) {
-          building = {
-            id: node.attributes['gml:id'] ?? `building-${count + 1}`,
-            measuredHeight: null,
-            polygons: [],
-            parts: 0,
-          };
-          buildingDepth = stack.length;
-        } else if (name === 'BuildingPart' && building) building.parts++;
-        else if (name === 'Polygon' && building)
-          polygon = { id: node.attributes['gml:id'] ?? null, rings: [], context: context(stack) };
-        else if (name === 'LinearRing' && polygon) ring = [];
-      });
-      parser.on('text', (chunk) => {
-        text += chunk;
-      });
-      parser.on('closetag', (node) => {
-        const name = localName(node.name);
-        if (building) {
-          if ((name === 'posList' || name === 'pos' || name === 'coordinates') && ring) {
-            const values = text
-              .trim()
-              .split(/[\s,]+/)
-              .map(Number);
-            if (values.some(Number.isNaN))
-              fail(`<${node.name}> holds something other than numbers`);
-            const step = name === 'coordinates' ? 3 : dimension;
-            for (let n = 0; n + 1 < values.length; n += step)
-              ring.push([values[n], values[n + 1], step > 2 ? values[n + 2] : 0]);
-          } else if (name === 'LinearRing' && polygon && ring) {
-            polygon.rings.push(ring);
-            ring = null;
-          } else if (name === 'Polygon' && polygon) {
-            building.polygons.push(polygon);
-            polygon = null;
-          } else if (name === 'measuredHeight') {
-            const uom = node.attributes.uom ?? '';
-            building.measuredHeight = Number(text) * (/ft|foot|feet/i.test(uom) ? 0.3048 : 1);
-          }
-        }
-        if (
-          name === 'lowerCorner' ||
-          name === 'upperCorner' ||
-          (name === 'pos' && stack.at(-2) === 'Envelope')
-        ) {
-          const values = text.trim().split(/\s+/).map(Number);
-          for (let axis = 0; axis < Math.min(3, values.length); axis++) {
-            extent[axis] = Math.min(extent[axis], values[axis]);
-            extent[axis + 3] = Math.max(extent[axis + 3], values[axis]);
-          }
-        }
-        if (name === 'Building' && building && stack.length === buildingDepth) {
-          count++;
-          done.push(finishBuilding(building, skipped));
-          building = null;
-        }
-        stack.pop();
-        text = '';
-      });
-      const fd = fs.openSync(file, 'r');
-      try {
-        const buffer = Buffer.allocUnsafe(CHUNK_BYTES);
-        for (;;) {
-          const read = fs.readSync(fd, buffer, 0, CHUNK_BYTES, null);
-          if (read === 0) break;
-          parser.write(decoder.decode(buffer.subarray(0, read), { stream: true }));
-          while (done.length > 0) {
-            const next = done.shift();
-            if (next) yield next;
-          }
-        }
-        parser.write(decoder.decode());
-        parser.close();
-      } finally {
-        fs.closeSync(fd);
-      }
+      yield* readBuildings(file, model);
+    },
+  };
+}
+
+/**
+ * The file's buildings, streamed: the file is parsed a chunk at a time, and the buildings that
+ * closed in a chunk are handed on before the next is read.
+ */
+async function* readBuildings(file, model) {
+  const decoder = xmlEncoding(file);
+  const reading = buildingParser(file, model);
+  const { parser, done } = reading;
+  const fd = fs.openSync(file, 'r');
+  try {
+    const buffer = Buffer.allocUnsafe(CHUNK_BYTES);
+    for (;;) {
+      const read = fs.readSync(fd, buffer, 0, CHUNK_BYTES, null);
+      if (read === 0) break;
+      parser.write(decoder.decode(buffer.subarray(0, read), { stream: true }));
       while (done.length > 0) {
         const next = done.shift();
         if (next) yield next;
       }
-      if (count === 0) {
-        throw new InputError(
-          `${file}: no bldg:Building elements${version ? ` in this CityGML ${version} file` : ''}; is it a CityGML building model?`,
-        );
-      }
-    },
+    }
+    parser.write(decoder.decode());
+    parser.close();
+  } finally {
+    fs.closeSync(fd);
+  }
+  while (done.length > 0) {
+    const next = done.shift();
+    if (next) yield next;
+  }
+  if (reading.count === 0) {
+    throw new InputError(
+      `${file}: no bldg:Building elements${reading.version ? ` in this CityGML ${reading.version} file` : ''}; is it a CityGML building model?`,
+    );
+  }
+}
+
+/**
+ * A SAX parser that collects each top-level bldg:Building into `done` as it closes (null for one
+ * without usable geometry), with the state of the parse: the open elements (`stack`), the
+ * building, polygon and ring being read, the text of the element, the coordinates' dimension,
+ * the buildings counted and the CityGML version.
+ */
+function buildingParser(file, model) {
+  const parser = new SaxesParser({ position: true });
+  const reading = {
+    file,
+    model,
+    parser,
+    done: [],
+    stack: [],
+    building: null, // the top-level bldg:Building being read
+    buildingDepth: -1,
+    polygon: null,
+    ring: null,
+    text: '',
+    dimension: 3,
+    count: 0,
+    version: null,
   };
+  parser.on('doctype', (doctype) => {
+    if (/<!ENTITY/i.test(doctype))
+      fail(
+        reading,
+        'the DTD declares entities; Canyon never expands them (an XML bomb or an external entity); remove the DOCTYPE',
+      );
+  });
+  parser.on('error', (error) =>
+    fail(reading, `not well-formed XML (${error.message.replace(/^.*?:\d+:\d+: /, '')})`),
+  );
+  parser.on('opentag', (node) => openTag(reading, node));
+  parser.on('text', (chunk) => {
+    reading.text += chunk;
+  });
+  parser.on('closetag', (node) => closeTag(reading, node));
+  return reading;
+}
+
+function fail(reading, message) {
+  throw new InputError(`${reading.file}:${reading.parser.line}: ${message}`);
+}
+
+/** An element opens: the version, CRS and dimension it names; a building, polygon or ring starts. */
+function openTag(reading, node) {
+  const { model, stack } = reading;
+  const name = localName(node.name);
+  stack.push(name);
+  reading.text = '';
+  if (reading.version === null && name === 'CityModel') {
+    const namespace =
+      Object.values(node.attributes).find((value) => /citygml\/(\d\.\d)$/.test(value)) ?? '';
+    reading.version = /citygml\/(\d\.\d)$/.exec(namespace)?.[1] ?? 'unknown';
+  }
+  const srsName = node.attributes.srsName;
+  if (srsName && model.crs === null) model.crs = horizontalCrs(epsgFromName(srsName)) ?? srsName;
+  const srsDimension = node.attributes.srsDimension;
+  if (srsDimension) reading.dimension = Number(srsDimension);
+  const { building } = reading;
+  if (name === 'Building' && !building) {
+    reading.building = {
+      id: node.attributes['gml:id'] ?? `building-${reading.count + 1}`,
+      measuredHeight: null,
+      polygons: [],
+      parts: 0,
+    };
+    reading.buildingDepth = stack.length;
+  } else if (name === 'BuildingPart' && building) building.parts++;
+  else if (name === 'Polygon' && building)
+    reading.polygon = { id: node.attributes['gml:id'] ?? null, rings: [], context: context(stack) };
+  else if (name === 'LinearRing' && reading.polygon) reading.ring = [];
+}
+
+/** An element closes: its text read into the building or the extent; a building finished. */
+function closeTag(reading, node) {
+  const { model, stack } = reading;
+  const name = localName(node.name);
+  if (reading.building) closeBuildingTag(reading, node, name);
+  if (
+    name === 'lowerCorner' ||
+    name === 'upperCorner' ||
+    (name === 'pos' && stack.at(-2) === 'Envelope')
+  ) {
+    const values = reading.text.trim().split(/\s+/).map(Number);
+    for (let axis = 0; axis < Math.min(3, values.length); axis++) {
+      model.extent[axis] = Math.min(model.extent[axis], values[axis]);
+      model.extent[axis + 3] = Math.max(model.extent[axis + 3], values[axis]);
+    }
+  }
+  if (name === 'Building' && reading.building && stack.length === reading.buildingDepth) {
+    reading.count++;
+    reading.done.push(finishBuilding(reading.building, model.skipped));
+    reading.building = null;
+  }
+  stack.pop();
+  reading.text = '';
+}
+
+/** An element inside a building closes: coordinates into the ring, a ring or polygon done. */
+function closeBuildingTag(reading, node, name) {
+  const { building, polygon, ring, text } = reading;
+  if ((name === 'posList' || name === 'pos' || name === 'coordinates') && ring) {
+    const values = text
+      .trim()
+      .split(/[\s,]+/)
+      .map(Number);
+    if (values.some(Number.isNaN))
+      fail(reading, `<${node.name}> holds something other than numbers`);
+    const step = name === 'coordinates' ? 3 : reading.dimension;
+    for (let n = 0; n + 1 < values.length; n += step)
+      ring.push([values[n], values[n + 1], step > 2 ? values[n + 2] : 0]);
+  } else if (name === 'LinearRing' && polygon && ring) {
+    polygon.rings.push(ring);
+    reading.ring = null;
+  } else if (name === 'Polygon' && polygon) {
+    building.polygons.push(polygon);
+    reading.polygon = null;
+  } else if (name === 'measuredHeight') {
+    const uom = node.attributes.uom ?? '';
+    building.measuredHeight = Number(text) * (/ft|foot|feet/i.test(uom) ? 0.3048 : 1);
+  }
 }
 
 /** The semantic surface and LoD a polygon lies in, from its ancestors. */

@@ -20,6 +20,8 @@ import { layerCentre } from '../../src/shared/levels.js';
 
 export const BUILDINGS_FILE = 'buildings.x3d';
 
+const SEMANTICS = ['roof', 'wall', 'ground'];
+
 /**
  * @param {object} options { buildings: file|'mask', heightField, heightUnit, storeyHeight, crs }
  * @param {{ grid: object|null, datasetFolder: string|null, outputFile: string }} target grid is
@@ -43,90 +45,38 @@ export async function convertBuildings(options, target, hooks = {}) {
     triangles: 0,
     shapes: 0,
   };
-  let writer = null;
-  let transform = null;
-  let grid = target.grid;
-  let sourceCrs = null;
   const started = performance.now();
-  const pause = pauser();
-  // large footprints are triangulated in a worker: signals act while it works
-  const triangulator = offThreadTriangulator();
-
-  /** Fixes the frame once the first building is read (CityGML names its CRS as it goes). */
-  const setUp = (first) => {
-    sourceCrs = source.crs ?? options.crs ?? null;
-    if (source.gridFrame) {
-      // geometry in a grid's frame with no grid yet (an STL alone): its own frame is the grid's
-      grid ??= { dimensions: null, spacing: null, origin: [0, 0, 0], crs: sourceCrs };
-      // a source in the model's frame says where the grid lies in it (an STL of the whole
-      // domain on one tile of a parallel run)
-      const [ox, oy, oz] = source.gridOffset?.(grid) ?? [0, 0, 0];
-      transform =
-        ox || oy || oz
-          ? (point) => [point[0] - ox, point[1] - oy, point[2] - oz]
-          : (point) => point;
-      if (ox || oy || oz)
-        log(`buildings: placed by the grid's origin ${[ox, oy, oz].join(',')} in their frame`);
-    } else if (grid) {
-      if (!sourceCrs && grid.crs) {
-        throw new InputError(
-          `${options.buildings}: the buildings name no CRS and the dataset is in ${grid.crs}; give --crs EPSG:CODE for the buildings`,
-        );
-      }
-      if (sourceCrs && !grid.crs) {
-        throw new InputError(
-          `${options.buildings}: the buildings are in ${String(sourceCrs).slice(0, 40)} but the dataset has no CRS; georeference the volume with --crs and --origin`,
-        );
-      }
-      const project = projector(sourceCrs, grid.crs);
-      const [ox, oy, oz] = grid.origin;
-      // a grid turned on the map (PALM's rotation_angle): map offsets turned into its frame
-      const rotation = grid.rotation ?? 0;
-      transform = (point) => {
-        const [x, y] = project(point);
-        const [gx, gy] = rotation ? toGridFrame([x - ox, y - oy], rotation) : [x - ox, y - oy];
-        return [gx, gy, (point[2] ?? 0) - oz];
-      };
-      if (sourceCrs && sourceCrs !== grid.crs)
-        log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${grid.crs}`);
-    } else {
-      // a buildings-only dataset: a metric CRS (UTM for degrees), origin near the buildings
-      const targetCrs =
-        sourceCrs && isGeographic(sourceCrs) ? utmZoneCrs(...firstPoint(first)) : sourceCrs;
-      const project = projector(sourceCrs, targetCrs);
-      // a header's extent that is not numbers (a damaged .shp bounding box) is no extent
-      const extent = source.extent?.every(Number.isFinite) ? source.extent : null;
-      const corner = extent ? project([extent[0], extent[1]]) : project(firstPoint(first));
-      const origin = [
-        Math.floor(corner[0]),
-        Math.floor(corner[1]),
-        extent ? Math.floor(extent[2]) : 0,
-      ];
-      grid = {
-        dimensions: null,
-        spacing: null,
-        origin,
-        crs: targetCrs && /^EPSG:\d+$/.test(targetCrs) ? targetCrs : targetCrs ? 'WKT' : null,
-      };
-      transform = (point) => {
-        const [x, y] = project(point);
-        return [x - origin[0], y - origin[1], (point[2] ?? 0) - origin[2]];
-      };
-      if (targetCrs !== sourceCrs)
-        log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${targetCrs}`);
-    }
-    writer = new X3dBuildingsWriter(target.outputFile, {
-      crs: grid.crs,
-      origin: grid.origin,
-      source: label,
-    });
-  };
-
+  const { grid } = target;
   const extent = grid?.dimensions ? grid.dimensions.map((n, a) => n * grid.spacing[a]) : null;
   // the grid's cells inside the buildings: extruded footprints (centre inside, between base and
   // roof) and the cells of sources that know them; they tell whether the buildings hide every
   // missing voxel
   const hidden = grid?.dimensions ? new Uint8Array(grid.dimensions.reduce((a, b) => a * b)) : null;
+  const frame = await writeBuildings(source, options, target, {
+    label,
+    summary,
+    extent,
+    hidden,
+    log,
+  });
+  const seconds = (performance.now() - started) / 1000;
+  reportBuildings(summary, source.skipped, seconds, { log, warn });
+  // sources of their own cells (mask blocks) mark them too
+  if (hidden) source.markHidden?.(hidden, frame.grid);
+  return { grid: frame.grid, summary: { ...summary, seconds, crs: frame.sourceCrs, hidden } };
+}
+
+/**
+ * Reads, triangulates and writes the source's buildings one at a time into target.outputFile,
+ * counting in `summary` what it writes and leaves out; returns the frame they were placed in
+ * (fixed by the first building).
+ */
+async function writeBuildings(source, options, target, { label, summary, extent, hidden, log }) {
+  let frame = null;
+  let writer = null;
+  const pause = pauser();
+  // large footprints are triangulated in a worker: signals act while it works
+  const triangulator = offThreadTriangulator();
   try {
     for await (const building of source.buildings()) {
       await pause();
@@ -135,51 +85,20 @@ export async function convertBuildings(options, target, hooks = {}) {
         summary.notFinite++;
         continue;
       }
-      if (!writer) setUp(building);
-      let triangles;
-      if (building.footprint) {
-        // base null: the footprint stands on the ground, the grid's bottom face, whatever the
-        // grid's origin height (PALM's origin_z is its terrain's); else an elevation on the map
-        const { base } = building.footprint;
-        const polygons = building.footprint.polygons.map((rings) =>
-          rings.map((ring) => ring.map((point) => transform([point[0], point[1], base ?? 0]))),
-        );
-        // (a record may hold parts without points: no height to stand on, nothing to draw)
-        const first = polygons.flat(2)[0];
-        const z0 = first && (base === null ? 0 : first[2]);
-        if (z0 === undefined) {
-          summary.empty++;
-          continue;
-        }
-        if (hidden) {
-          for (const rings of polygons)
-            markFootprint(hidden, rings, z0, z0 + building.height, grid);
-        }
-        triangles = { roof: [], wall: [], ground: [] };
-        for (const rings of polygons) {
-          const part = await runStepsAsync(
-            extrudeFootprintSteps(rings, z0, z0 + building.height),
-            triangulator.triangulate,
-          );
-          if (part.degenerate) summary.degenerate++;
-          if (part.distorted) summary.distorted++;
-          // (not push(...list): a footprint of 10⁶ vertices would overflow the stack)
-          for (const semantic of ['roof', 'wall', 'ground'])
-            for (const triangle of part[semantic]) triangles[semantic].push(triangle);
-        }
-      } else {
-        const surfaces = building.surfaces.map((surface) => ({
-          semantic: surface.semantic,
-          rings: surface.rings.map((ring) => ring.map(transform)),
-        }));
-        triangles = await runStepsAsync(
-          surfaceTrianglesSteps(surfaces, { trustOrientation: building.oriented }),
-          triangulator.triangulate,
-        );
-        summary.degenerate += triangles.degenerate;
-        summary.distorted += triangles.distorted;
+      if (!writer) {
+        // fixed once the first building is read (CityGML names its CRS as it goes)
+        frame = buildingsFrame(source, options, target.grid, building, log);
+        writer = new X3dBuildingsWriter(target.outputFile, {
+          crs: frame.grid.crs,
+          origin: frame.grid.origin,
+          source: label,
+        });
       }
-      if (!['roof', 'wall', 'ground'].some((semantic) => triangles[semantic].length > 0)) {
+      const triangles = building.footprint
+        ? await footprintTriangles(building, frame, { hidden, triangulator, summary })
+        : await surfaceTriangles(building, frame, { triangulator, summary });
+      // (null: a footprint without points)
+      if (!triangles || !SEMANTICS.some((semantic) => triangles[semantic].length > 0)) {
         summary.empty++;
         continue;
       }
@@ -187,17 +106,7 @@ export async function convertBuildings(options, target, hooks = {}) {
         summary.outside++;
         continue;
       }
-      const height = building.height ?? heightOf(triangles);
-      // extruded footprints and blocks Canyon made face outward by construction; a file's
-      // surfaces are oriented as a whole (surfaceTriangles) but may hold single faces wound inward
-      const outward = Boolean(building.footprint || building.oriented);
-      const steps = writer.adding({ id: building.id, height }, triangles, { outward });
-      let step;
-      while (!(step = steps.next()).done) await pause();
-      if (step.value) {
-        summary.buildings++;
-        summary.parts += building.parts ?? 0;
-      }
+      await writeBuilding(writer, building, triangles, { pause, summary });
     }
     if (summary.buildings === 0) throw noBuildings(options.buildings, summary, source.skipped);
     Object.assign(summary, writer.finish());
@@ -207,11 +116,164 @@ export async function convertBuildings(options, target, hooks = {}) {
   } finally {
     await triangulator.close();
   }
-  const seconds = (performance.now() - started) / 1000;
+  return frame;
+}
+
+/**
+ * The frame the buildings are written in, from the source, the dataset's grid (null when there
+ * is none) and the first building: { grid, transform (a source point to the grid's frame),
+ * sourceCrs }.
+ */
+function buildingsFrame(source, options, grid, first, log) {
+  const sourceCrs = source.crs ?? options.crs ?? null;
+  if (source.gridFrame) return { ...modelFrame(source, grid, sourceCrs, log), sourceCrs };
+  if (grid) {
+    const transform = datasetTransform(options.buildings, grid, sourceCrs, log);
+    return { grid, transform, sourceCrs };
+  }
+  return { ...ownFrame(source, sourceCrs, first, log), sourceCrs };
+}
+
+/** Geometry in the grid's frame (an STL, mask blocks): moved by the grid's place in it. */
+function modelFrame(source, grid, sourceCrs, log) {
+  // geometry in a grid's frame with no grid yet (an STL alone): its own frame is the grid's
+  grid ??= { dimensions: null, spacing: null, origin: [0, 0, 0], crs: sourceCrs };
+  // a source in the model's frame says where the grid lies in it (an STL of the whole
+  // domain on one tile of a parallel run)
+  const [ox, oy, oz] = source.gridOffset?.(grid) ?? [0, 0, 0];
+  const transform =
+    ox || oy || oz ? (point) => [point[0] - ox, point[1] - oy, point[2] - oz] : (point) => point;
+  if (ox || oy || oz)
+    log(`buildings: placed by the grid's origin ${[ox, oy, oz].join(',')} in their frame`);
+  return { grid, transform };
+}
+
+/** Buildings on a map, joining a dataset's grid: reprojected into its CRS, from its origin. */
+function datasetTransform(file, grid, sourceCrs, log) {
+  if (!sourceCrs && grid.crs) {
+    throw new InputError(
+      `${file}: the buildings name no CRS and the dataset is in ${grid.crs}; give --crs EPSG:CODE for the buildings`,
+    );
+  }
+  if (sourceCrs && !grid.crs) {
+    throw new InputError(
+      `${file}: the buildings are in ${String(sourceCrs).slice(0, 40)} but the dataset has no CRS; georeference the volume with --crs and --origin`,
+    );
+  }
+  const project = projector(sourceCrs, grid.crs);
+  const [ox, oy, oz] = grid.origin;
+  // a grid turned on the map (PALM's rotation_angle): map offsets turned into its frame
+  const rotation = grid.rotation ?? 0;
+  const transform = (point) => {
+    const [x, y] = project(point);
+    const [gx, gy] = rotation ? toGridFrame([x - ox, y - oy], rotation) : [x - ox, y - oy];
+    return [gx, gy, (point[2] ?? 0) - oz];
+  };
+  if (sourceCrs && sourceCrs !== grid.crs)
+    log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${grid.crs}`);
+  return transform;
+}
+
+/**
+ * A buildings-only dataset's frame: a metric CRS (UTM for degrees), the origin near the
+ * buildings (the source's extent, else the first building).
+ */
+function ownFrame(source, sourceCrs, first, log) {
+  const targetCrs =
+    sourceCrs && isGeographic(sourceCrs) ? utmZoneCrs(...firstPoint(first)) : sourceCrs;
+  const project = projector(sourceCrs, targetCrs);
+  // a header's extent that is not numbers (a damaged .shp bounding box) is no extent
+  const extent = source.extent?.every(Number.isFinite) ? source.extent : null;
+  const corner = extent ? project([extent[0], extent[1]]) : project(firstPoint(first));
+  const origin = [Math.floor(corner[0]), Math.floor(corner[1]), extent ? Math.floor(extent[2]) : 0];
+  const grid = {
+    dimensions: null,
+    spacing: null,
+    origin,
+    crs: targetCrs && /^EPSG:\d+$/.test(targetCrs) ? targetCrs : targetCrs ? 'WKT' : null,
+  };
+  const transform = (point) => {
+    const [x, y] = project(point);
+    return [x - origin[0], y - origin[1], (point[2] ?? 0) - origin[2]];
+  };
+  if (targetCrs !== sourceCrs)
+    log(`buildings: reprojected from ${String(sourceCrs).slice(0, 40)} to ${targetCrs}`);
+  return { grid, transform };
+}
+
+/**
+ * A footprint extruded to its height, in the frame: { roof, wall, ground } triangles, or null
+ * when it has no point; its cells marked in `hidden`.
+ */
+async function footprintTriangles(
+  building,
+  { grid, transform },
+  { hidden, triangulator, summary },
+) {
+  // base null: the footprint stands on the ground, the grid's bottom face, whatever the
+  // grid's origin height (PALM's origin_z is its terrain's); else an elevation on the map
+  const { base } = building.footprint;
+  const polygons = building.footprint.polygons.map((rings) =>
+    rings.map((ring) => ring.map((point) => transform([point[0], point[1], base ?? 0]))),
+  );
+  // (a record may hold parts without points: no height to stand on, nothing to draw)
+  const first = polygons.flat(2)[0];
+  const z0 = first && (base === null ? 0 : first[2]);
+  if (z0 === undefined) return null;
+  if (hidden) {
+    for (const rings of polygons) markFootprint(hidden, rings, z0, z0 + building.height, grid);
+  }
+  const triangles = { roof: [], wall: [], ground: [] };
+  for (const rings of polygons) {
+    const part = await runStepsAsync(
+      extrudeFootprintSteps(rings, z0, z0 + building.height),
+      triangulator.triangulate,
+    );
+    if (part.degenerate) summary.degenerate++;
+    if (part.distorted) summary.distorted++;
+    // (not push(...list): a footprint of 10⁶ vertices would overflow the stack)
+    for (const semantic of SEMANTICS)
+      for (const triangle of part[semantic]) triangles[semantic].push(triangle);
+  }
+  return triangles;
+}
+
+/** A building's surfaces (from a file, or blocks) triangulated in the frame. */
+async function surfaceTriangles(building, { transform }, { triangulator, summary }) {
+  const surfaces = building.surfaces.map((surface) => ({
+    semantic: surface.semantic,
+    rings: surface.rings.map((ring) => ring.map(transform)),
+  }));
+  const triangles = await runStepsAsync(
+    surfaceTrianglesSteps(surfaces, { trustOrientation: building.oriented }),
+    triangulator.triangulate,
+  );
+  summary.degenerate += triangles.degenerate;
+  summary.distorted += triangles.distorted;
+  return triangles;
+}
+
+/** Adds one building's triangles to the file, letting the event loop run between steps. */
+async function writeBuilding(writer, building, triangles, { pause, summary }) {
+  const height = building.height ?? heightOf(triangles);
+  // extruded footprints and blocks Canyon made face outward by construction; a file's
+  // surfaces are oriented as a whole (surfaceTriangles) but may hold single faces wound inward
+  const outward = Boolean(building.footprint || building.oriented);
+  const steps = writer.adding({ id: building.id, height }, triangles, { outward });
+  let step;
+  while (!(step = steps.next()).done) await pause();
+  if (step.value) {
+    summary.buildings++;
+    summary.parts += building.parts ?? 0;
+  }
+}
+
+/** The summary line, and a warning for each kind of building left out or drawn as it could. */
+function reportBuildings(summary, skipped, seconds, { log, warn }) {
   log(
     `buildings: ${summary.buildings} buildings${summary.parts ? ` (${summary.parts} parts)` : ''}, ${summary.triangles} triangles in ${summary.shapes} shapes, ${seconds.toFixed(2)} s`,
   );
-  for (const [reason, count] of Object.entries(source.skipped))
+  for (const [reason, count] of Object.entries(skipped))
     warn(`warning: buildings: skipped ${count} ${reason}`);
   if (summary.outside)
     warn(
@@ -227,9 +289,6 @@ export async function convertBuildings(options, target, hooks = {}) {
     warn(
       `warning: buildings: ${summary.distorted} self-intersecting polygon(s) triangulated as well as possible`,
     );
-  // sources of their own cells (mask blocks) mark them too
-  if (hidden) source.markHidden?.(hidden, grid);
-  return { grid, summary: { ...summary, seconds, crs: sourceCrs, hidden } };
 }
 
 /** Why no building was written: each reason counted, with what to check. */

@@ -43,10 +43,19 @@ export function columnHeights(codes, dimensions, channels = 1) {
  * @returns {{ id: string, height: number, surfaces: { semantic: string, rings: number[][][] }[] }[]}
  */
 export function blocksFromHeights(heights, nx, ny, spacing) {
-  const [dx, dy, dz] = spacing;
+  const { label, blocks } = labelBlocks(heights, nx, ny, spacing[2]);
+  addRoofs(blocks, label, heights, nx, ny, spacing);
+  addWalls(blocks, label, heights, nx, ny, spacing);
+  return blocks.map(({ id, height, surfaces }) => ({ id, height, surfaces, oriented: true }));
+}
+
+/**
+ * The 4-connected groups of columns with a height, as blocks with no surfaces yet; `label`
+ * holds each column's block (-1 for none).
+ */
+function labelBlocks(heights, nx, ny, dz) {
   const label = new Int32Array(nx * ny).fill(-1);
   const blocks = [];
-  const at = (i, j) => (i < 0 || j < 0 || i >= nx || j >= ny ? 0 : heights[i + nx * j]);
   for (let start = 0; start < nx * ny; start++) {
     if (heights[start] === 0 || label[start] >= 0) continue;
     const id = blocks.length;
@@ -76,7 +85,11 @@ export function blocksFromHeights(heights, nx, ny, spacing) {
     }
     blocks.push({ id: `block-${id + 1}`, height: top * dz, cells, surfaces: [] });
   }
-  // roofs: greedy rectangles of equal height inside one block
+  return { label, blocks };
+}
+
+/** Roofs: greedy rectangles of equal height inside one block, row by row from the south-west. */
+function addRoofs(blocks, label, heights, nx, ny, [dx, dy, dz]) {
   const used = new Uint8Array(nx * ny);
   for (let j = 0; j < ny; j++) {
     for (let i = 0; i < nx; i++) {
@@ -106,78 +119,80 @@ export function blocksFromHeights(heights, nx, ny, spacing) {
       });
     }
   }
-  // walls: across each cell edge where the height drops, merged along the edge's line
-  const wall = (block, a, b, low, high) => {
-    const [ax, ay] = a;
-    const [bx, by] = b;
-    blocks[block].surfaces.push({
-      semantic: 'wall',
-      rings: [
-        [
-          [ax, ay, low * dz],
-          [bx, by, low * dz],
-          [bx, by, high * dz],
-          [ax, ay, high * dz],
-        ],
+}
+
+/**
+ * Walls across each cell edge where the height drops, merged along the edge's line: faces
+ * looking east (+x) and west (-x) on lines x = const with runs along j, then north (+y) and
+ * south (-y) on lines y = const with runs along i.
+ */
+function addWalls(blocks, label, heights, nx, ny, [dx, dy, dz]) {
+  const at = (i, j) => (i < 0 || j < 0 || i >= nx || j >= ny ? 0 : heights[i + nx * j]);
+  for (const axis of [0, 1]) {
+    const [lines, length, across, along] = axis === 0 ? [nx, ny, dx, dy] : [ny, nx, dy, dx];
+    // (line, n): the n-th cell of a line, as (i, j); a point (on the line, along it) as (x, y)
+    const cell = axis === 0 ? (line, n) => [line, n] : (line, n) => [n, line];
+    const point = axis === 0 ? (a, b) => [a, b] : (a, b) => [b, a];
+    for (const side of [1, -1]) {
+      // outward: seen from outside, an east wall runs south to north, a north wall east to west
+      const forward = (axis === 0) === side > 0;
+      for (let line = 0; line < lines; line++) {
+        // the wall's line: the cells' far face (side 1) or near face (side -1)
+        const face = (side > 0 ? line + 1 : line) * across;
+        const drop = (n) => {
+          const [i, j] = cell(line, n);
+          const [ni, nj] = axis === 0 ? [i + side, j] : [i, j + side];
+          return [at(i, j), at(ni, nj), label[i + nx * j]];
+        };
+        eachDrop(length, drop, (run) => {
+          const a = point(face, run.start * along);
+          const b = point(face, (run.end + 1) * along);
+          const [from, to] = forward ? [a, b] : [b, a];
+          blocks[run.block].surfaces.push(wallSurface(from, to, run.low * dz, run.high * dz));
+        });
+      }
+    }
+  }
+}
+
+/**
+ * The runs of one line of cells whose height drops to the neighbour's across the line: cells in
+ * a row of one block with the same height and the same neighbour's height make one run
+ * { block, low, high, start, end }, handed to `emit`. `drop(n)` gives cell n's [height,
+ * neighbour's height, block].
+ */
+function eachDrop(length, drop, emit) {
+  let run = null;
+  for (let n = 0; n < length; n++) {
+    const [high, low, block] = drop(n);
+    if (high > low) {
+      if (run && run.block === block && run.low === low && run.high === high && run.end === n - 1)
+        run.end = n;
+      else {
+        if (run) emit(run);
+        run = { block, low, high, start: n, end: n };
+      }
+    } else if (run) {
+      emit(run);
+      run = null;
+    }
+  }
+  if (run) emit(run);
+}
+
+/** A wall from the line a-b (x, y) at height low up to high, wound from a to b. */
+function wallSurface([ax, ay], [bx, by], low, high) {
+  return {
+    semantic: 'wall',
+    rings: [
+      [
+        [ax, ay, low],
+        [bx, by, low],
+        [bx, by, high],
+        [ax, ay, high],
       ],
-    });
+    ],
   };
-  // faces looking east (+x) and west (-x): lines x = const, runs along j
-  for (const side of [1, -1]) {
-    for (let i = 0; i < nx; i++) {
-      let run = null;
-      const close = () => {
-        if (!run) return;
-        const x = (side > 0 ? i + 1 : i) * dx;
-        // outward normal +x: walk south to north seen from the east is (x, j0) -> (x, j1)
-        if (side > 0) wall(run.block, [x, run.j0 * dy], [x, (run.j1 + 1) * dy], run.low, run.high);
-        else wall(run.block, [x, (run.j1 + 1) * dy], [x, run.j0 * dy], run.low, run.high);
-        run = null;
-      };
-      for (let j = 0; j < ny; j++) {
-        const h = at(i, j);
-        const low = at(i + side, j);
-        const block = label[i + nx * j];
-        if (h > low) {
-          if (run && run.block === block && run.low === low && run.high === h && run.j1 === j - 1)
-            run.j1 = j;
-          else {
-            close();
-            run = { block, low, high: h, j0: j, j1: j };
-          }
-        } else close();
-      }
-      close();
-    }
-  }
-  // faces looking north (+y) and south (-y): lines y = const, runs along i
-  for (const side of [1, -1]) {
-    for (let j = 0; j < ny; j++) {
-      let run = null;
-      const close = () => {
-        if (!run) return;
-        const y = (side > 0 ? j + 1 : j) * dy;
-        if (side > 0) wall(run.block, [(run.i1 + 1) * dx, y], [run.i0 * dx, y], run.low, run.high);
-        else wall(run.block, [run.i0 * dx, y], [(run.i1 + 1) * dx, y], run.low, run.high);
-        run = null;
-      };
-      for (let i = 0; i < nx; i++) {
-        const h = at(i, j);
-        const low = at(i, j + side);
-        const block = label[i + nx * j];
-        if (h > low) {
-          if (run && run.block === block && run.low === low && run.high === h && run.i1 === i - 1)
-            run.i1 = i;
-          else {
-            close();
-            run = { block, low, high: h, i0: i, i1: i };
-          }
-        } else close();
-      }
-      close();
-    }
-  }
-  return blocks.map(({ id, height, surfaces }) => ({ id, height, surfaces, oriented: true }));
 }
 
 /**

@@ -170,6 +170,19 @@ function heightsFrom3d(nc, file, cells) {
 }
 
 /**
+ * The six faces of a cell wound outward, each with the neighbour that covers it (di, dj, dk):
+ * a face is a ring of the cell's corners, numbered by bits (x1 for bit 0, y1 bit 1, z1 bit 2).
+ */
+const CELL_FACES = [
+  { semantic: 'roof', corners: [4, 5, 7, 6], neighbour: [0, 0, 1] },
+  { semantic: 'ground', corners: [0, 2, 3, 1], neighbour: [0, 0, -1] },
+  { semantic: 'wall', corners: [1, 3, 7, 5], neighbour: [1, 0, 0] },
+  { semantic: 'wall', corners: [0, 4, 6, 2], neighbour: [-1, 0, 0] },
+  { semantic: 'wall', corners: [2, 6, 7, 3], neighbour: [0, 1, 0] },
+  { semantic: 'wall', corners: [0, 1, 5, 4], neighbour: [0, -1, 0] },
+];
+
+/**
  * The building cells above open air (overhangs, bridges, arcades) as one building of cell faces:
  * each face of such a cell that borders no other building cell, wound outward (roof up, ground
  * down, walls aside).
@@ -188,72 +201,15 @@ export function overhangFaces({ overhangCells, solid, layers }, nx, ny, [dx, dy]
   for (const [n, k] of overhangCells) {
     const i = n % nx;
     const j = (n - i) / nx;
-    const [x0, x1, y0, y1] = [i * dx, (i + 1) * dx, j * dy, (j + 1) * dy];
-    const [z0, z1] = [layers.bottom(k), layers.top(k)];
-    const faces = [
-      [
-        isSolid(i, j, k + 1),
-        'roof',
-        [
-          [x0, y0, z1],
-          [x1, y0, z1],
-          [x1, y1, z1],
-          [x0, y1, z1],
-        ],
-      ],
-      [
-        isSolid(i, j, k - 1),
-        'ground',
-        [
-          [x0, y0, z0],
-          [x0, y1, z0],
-          [x1, y1, z0],
-          [x1, y0, z0],
-        ],
-      ],
-      [
-        isSolid(i + 1, j, k),
-        'wall',
-        [
-          [x1, y0, z0],
-          [x1, y1, z0],
-          [x1, y1, z1],
-          [x1, y0, z1],
-        ],
-      ],
-      [
-        isSolid(i - 1, j, k),
-        'wall',
-        [
-          [x0, y0, z0],
-          [x0, y0, z1],
-          [x0, y1, z1],
-          [x0, y1, z0],
-        ],
-      ],
-      [
-        isSolid(i, j + 1, k),
-        'wall',
-        [
-          [x0, y1, z0],
-          [x0, y1, z1],
-          [x1, y1, z1],
-          [x1, y1, z0],
-        ],
-      ],
-      [
-        isSolid(i, j - 1, k),
-        'wall',
-        [
-          [x0, y0, z0],
-          [x1, y0, z0],
-          [x1, y0, z1],
-          [x0, y0, z1],
-        ],
-      ],
-    ];
-    for (const [covered, semantic, ring] of faces)
-      if (!covered) surfaces.push({ semantic, rings: [ring] });
+    const x = [i * dx, (i + 1) * dx];
+    const y = [j * dy, (j + 1) * dy];
+    const z = [layers.bottom(k), layers.top(k)];
+    for (const { semantic, corners, neighbour } of CELL_FACES) {
+      const [di, dj, dk] = neighbour;
+      if (isSolid(i + di, j + dj, k + dk)) continue;
+      const ring = corners.map((corner) => [x[corner & 1], y[(corner >> 1) & 1], z[corner >> 2]]);
+      surfaces.push({ semantic, rings: [ring] });
+    }
   }
   return {
     id: 'overhangs',

@@ -85,6 +85,35 @@ const findField = (fields, names) => {
  * @param {{ heightField?: string, heightUnit?: 'm'|'ft', storeyHeight?: number }} options
  */
 export async function open(file, options = {}) {
+  const dbf = siblingsOf(file);
+  const fields = dbfFields(dbf);
+  const height = heightFrom(dbf, fields, options);
+  const idField = findField(fields, ID_FIELDS);
+  const prj = sibling(file, 'prj');
+  const crs = prj ? crsFromPrj(fs.readFileSync(prj, 'utf8')) : null;
+  const encoding = encodingOf(file);
+  let source;
+  try {
+    source = await shapefile.open(file, dbf, { encoding });
+  } catch (error) {
+    throw new InputError(`${file}: cannot read the shapefile (${error.message})`);
+  }
+  const [minX, minY, maxX, maxY] = source.bbox;
+  const skipped = {};
+  return {
+    format: 'shapefile',
+    crs,
+    choice: height.choice,
+    extent: [minX, minY, 0, maxX, maxY, 0],
+    skipped,
+    async *buildings() {
+      yield* readBuildings(source, { file, dbf, height, idField, skipped });
+    },
+  };
+}
+
+/** The .dbf beside the .shp; refuses a shapefile without it or its .shx. */
+function siblingsOf(file) {
   if (!fs.existsSync(file)) throw new InputError(`${file}: no such file; check --buildings`);
   const dbf = sibling(file, 'dbf');
   if (!dbf)
@@ -96,9 +125,18 @@ export async function open(file, options = {}) {
       `${file}: no .shx beside it; the shapefile is incomplete: restore the .shx (or rebuild it, e.g. ogr2ogr -f "ESRI Shapefile" out.shp in.shp)`,
     );
   }
-  const fields = dbfFields(dbf);
+  return dbf;
+}
+
+/**
+ * Where the heights come from: the field (--height-field, a common height field, else a
+ * storeys field), whether it is a height (heightField) or storeys (then storeyHeight metres
+ * each), in feet, and the choice in words.
+ */
+function heightFrom(dbf, fields, options) {
   const fieldList = fields.map((field) => field.name).join(', ') || 'none';
-  let heightField = null;
+  // (null where not found: findField's answer)
+  let heightField;
   let storeyField = null;
   let choice;
   if (options.heightField) {
@@ -125,69 +163,65 @@ export async function open(file, options = {}) {
   }
   const feet = options.heightUnit ? options.heightUnit === 'ft' : /(_ft|feet)$/i.test(field.name);
   if (feet && heightField) choice += ', feet converted to metres';
-  const idField = findField(fields, ID_FIELDS);
-  const prj = sibling(file, 'prj');
-  const crs = prj ? crsFromPrj(fs.readFileSync(prj, 'utf8')) : null;
-  const encoding = encodingOf(file);
-  let source;
-  try {
-    source = await shapefile.open(file, dbf, { encoding });
-  } catch (error) {
-    throw new InputError(`${file}: cannot read the shapefile (${error.message})`);
-  }
-  const [minX, minY, maxX, maxY] = source.bbox;
-  const skipped = {};
-  const skip = (reason) => (skipped[reason] = (skipped[reason] ?? 0) + 1);
   return {
-    format: 'shapefile',
-    crs,
+    field,
+    isHeight: heightField !== null,
+    storeyHeight: options.storeyHeight ?? 3,
+    feet,
     choice,
-    extent: [minX, minY, 0, maxX, maxY, 0],
-    skipped,
-    async *buildings() {
-      for (let record = 1; ; record++) {
-        let next;
-        try {
-          next = await source.read();
-        } catch (error) {
-          throw new InputError(
-            `${file}: record ${record}: cannot read (${error.message}); the file may be truncated or corrupt`,
-          );
-        }
-        if (next.done) return;
-        const { geometry, properties } = next.value;
-        if (!properties)
-          throw new InputError(
-            `${dbf}: record ${record} has no attributes: the .dbf holds fewer records than the .shp (truncated?); restore the .dbf`,
-          );
-        if (!geometry) {
-          skip('null shapes');
-          continue;
-        }
-        if (geometry.type !== 'Polygon' && geometry.type !== 'MultiPolygon') {
-          skip(`${geometry.type} shapes (not polygons)`);
-          continue;
-        }
-        const raw = Number(properties[field.name]);
-        let height = heightField ? raw : raw * (options.storeyHeight ?? 3);
-        if (feet && heightField) height *= FEET;
-        if (!(height > 0)) {
-          skip(`records without a positive "${field.name}"`);
-          continue;
-        }
-        const polygons =
-          geometry.type === 'Polygon' ? [geometry.coordinates] : geometry.coordinates;
-        yield {
-          id:
-            idField && properties[idField.name] !== null
-              ? String(properties[idField.name])
-              : String(record),
-          height,
-          // a shapefile's footprints stand on the ground
-          footprint: { polygons, base: null },
-          record,
-        };
-      }
-    },
   };
+}
+
+/** The records as buildings, counting in `skipped` those that are none (no polygon, no height). */
+async function* readBuildings(source, { file, dbf, height, idField, skipped }) {
+  const skip = (reason) => (skipped[reason] = (skipped[reason] ?? 0) + 1);
+  const { field } = height;
+  for (let record = 1; ; record++) {
+    let next;
+    try {
+      next = await source.read();
+    } catch (error) {
+      throw new InputError(
+        `${file}: record ${record}: cannot read (${error.message}); the file may be truncated or corrupt`,
+      );
+    }
+    if (next.done) return;
+    const { geometry, properties } = next.value;
+    if (!properties)
+      throw new InputError(
+        `${dbf}: record ${record} has no attributes: the .dbf holds fewer records than the .shp (truncated?); restore the .dbf`,
+      );
+    if (!geometry) {
+      skip('null shapes');
+      continue;
+    }
+    if (geometry.type !== 'Polygon' && geometry.type !== 'MultiPolygon') {
+      skip(`${geometry.type} shapes (not polygons)`);
+      continue;
+    }
+    const metres = recordHeight(properties, height);
+    if (!(metres > 0)) {
+      skip(`records without a positive "${field.name}"`);
+      continue;
+    }
+    const polygons = geometry.type === 'Polygon' ? [geometry.coordinates] : geometry.coordinates;
+    yield {
+      id:
+        idField && properties[idField.name] !== null
+          ? String(properties[idField.name])
+          : String(record),
+      height: metres,
+      // a shapefile's footprints stand on the ground
+      footprint: { polygons, base: null },
+      record,
+    };
+  }
+}
+
+/** A record's height in metres (NaN where its field holds no number). */
+function recordHeight(properties, { field, isHeight, storeyHeight, feet }) {
+  const raw = Number(properties[field.name]);
+  let height = isHeight ? raw : raw * storeyHeight;
+  if (feet && isHeight) height *= FEET;
+  return height;
 }

@@ -55,77 +55,62 @@ export function encodeValues(typeName, list) {
  */
 export function netcdf3Layout(spec) {
   const version = spec.version ?? 1;
-  const wide = version === 5;
   const dimensionNames = Object.keys(spec.dimensions);
-  const parts = [];
-  const length = () => parts.reduce((sum, part) => sum + part.length, 0);
-  const int = (value) => {
-    const b = Buffer.alloc(4);
-    b.writeUInt32BE(value);
-    parts.push(b);
-  };
-  const count = (value) => {
-    if (!wide) return int(value);
-    const b = Buffer.alloc(8);
-    b.writeBigUInt64BE(BigInt(value));
-    parts.push(b);
-  };
-  const offset = (value) => {
-    const b = Buffer.alloc(version === 1 ? 4 : 8);
-    if (version === 1) b.writeUInt32BE(value);
-    else b.writeBigUInt64BE(BigInt(value));
-    parts.push(b);
-    return b;
-  };
-  const padded = (bytes) => {
-    parts.push(bytes);
-    if (pad4(bytes.length)) parts.push(Buffer.alloc(pad4(bytes.length)));
-  };
-  const name = (text) => {
-    count(Buffer.byteLength(text));
-    padded(Buffer.from(text));
-  };
-  const attributes = (object = {}) => {
-    const entries = Object.entries(object);
-    int(entries.length === 0 ? 0 : 0x0c);
-    count(entries.length);
-    for (const [key, value] of entries) {
-      name(key);
-      const text = typeof value === 'string';
-      int(text ? TYPES.char : TYPES[value.type]);
-      count(text ? Buffer.byteLength(value) : value.values.length);
-      padded(text ? Buffer.from(value) : encodeValues(value.type, value.values));
-    }
-  };
-  parts.push(Buffer.from([0x43, 0x44, 0x46, version]));
+  const header = new HeaderBytes(version);
+  header.parts.push(Buffer.from([0x43, 0x44, 0x46, version]));
   const numrecs = spec.record ? spec.dimensions[spec.record] : 0;
-  count(numrecs);
-  int(dimensionNames.length === 0 ? 0 : 0x0a);
-  count(dimensionNames.length);
+  header.count(numrecs);
+  header.int(dimensionNames.length === 0 ? 0 : 0x0a);
+  header.count(dimensionNames.length);
   for (const dimension of dimensionNames) {
-    name(dimension);
-    count(dimension === spec.record ? 0 : spec.dimensions[dimension]);
+    header.name(dimension);
+    header.count(dimension === spec.record ? 0 : spec.dimensions[dimension]);
   }
-  attributes(spec.attributes);
-  int(spec.variables.length === 0 ? 0 : 0x0b);
-  count(spec.variables.length);
-  const variables = spec.variables.map((variable) => {
-    name(variable.name);
-    count(variable.dimensions.length);
-    for (const dimension of variable.dimensions) count(dimensionNames.indexOf(dimension));
-    attributes(variable.attributes);
-    const type = TYPES[variable.type];
-    int(type);
-    const record = variable.dimensions[0] === spec.record && spec.record !== undefined;
-    const values = variable.dimensions
-      .slice(record ? 1 : 0)
-      .reduce((n, d) => n * spec.dimensions[d], 1);
-    const bytes = values * SIZES[type];
-    count(Math.min(bytes + pad4(bytes), wide ? Number.MAX_SAFE_INTEGER : 2 ** 32 - 1));
-    return { ...variable, record, bytes, slot: offset(0) };
-  });
-  // data: the fixed-size variables one after the other, then the records
-  let begin = length();
+  header.attributes(spec.attributes);
+  header.int(spec.variables.length === 0 ? 0 : 0x0b);
+  header.count(spec.variables.length);
+  const variables = spec.variables.map((variable) =>
+    variableHeader(header, spec, dimensionNames, variable),
+  );
+  const { begin, records, recordSize } = placeData(variables, header.length());
+  for (const variable of variables) {
+    if (version === 1) variable.slot.writeUInt32BE(variable.begin);
+    else variable.slot.writeBigUInt64BE(BigInt(variable.begin));
+  }
+  return {
+    header: Buffer.concat(header.parts),
+    numrecs,
+    recordSize,
+    end: records.length > 0 ? records[0].begin + numrecs * recordSize : begin,
+    variables: variables.map(({ name, record, bytes, begin }) => ({ name, record, bytes, begin })),
+  };
+}
+
+/**
+ * One variable's entry in the header, its data's offset left as a `slot` to fill in once the
+ * header's length is known; with whether it is a record variable and its `bytes` (per record).
+ */
+function variableHeader(header, spec, dimensionNames, variable) {
+  header.name(variable.name);
+  header.count(variable.dimensions.length);
+  for (const dimension of variable.dimensions) header.count(dimensionNames.indexOf(dimension));
+  header.attributes(variable.attributes);
+  const type = TYPES[variable.type];
+  header.int(type);
+  const record = variable.dimensions[0] === spec.record && spec.record !== undefined;
+  const values = variable.dimensions
+    .slice(record ? 1 : 0)
+    .reduce((n, d) => n * spec.dimensions[d], 1);
+  const bytes = values * SIZES[type];
+  header.count(Math.min(bytes + pad4(bytes), header.wide ? Number.MAX_SAFE_INTEGER : 2 ** 32 - 1));
+  return { ...variable, record, bytes, slot: header.offset(0) };
+}
+
+/**
+ * Sets each variable's `begin`: the fixed-size variables one after the other from `begin`, then
+ * the records (a single record variable unpadded, as the format says).
+ */
+function placeData(variables, begin) {
   for (const variable of variables.filter((v) => !v.record)) {
     variable.begin = begin;
     begin += variable.bytes + pad4(variable.bytes);
@@ -136,17 +121,66 @@ export function netcdf3Layout(spec) {
     begin += records.length === 1 ? variable.bytes : variable.bytes + pad4(variable.bytes);
   }
   const recordSize = records.length === 1 ? records[0].bytes : begin - (records[0]?.begin ?? 0);
-  for (const variable of variables) {
-    if (version === 1) variable.slot.writeUInt32BE(variable.begin);
-    else variable.slot.writeBigUInt64BE(BigInt(variable.begin));
+  return { begin, records, recordSize };
+}
+
+/** A header as it is written: big-endian numbers, padded names and bytes, attribute lists. */
+class HeaderBytes {
+  constructor(version) {
+    this.version = version;
+    // CDF-5 counts in 64 bits
+    this.wide = version === 5;
+    this.parts = [];
   }
-  return {
-    header: Buffer.concat(parts),
-    numrecs,
-    recordSize,
-    end: records.length > 0 ? records[0].begin + numrecs * recordSize : begin,
-    variables: variables.map(({ name, record, bytes, begin }) => ({ name, record, bytes, begin })),
-  };
+
+  length() {
+    return this.parts.reduce((sum, part) => sum + part.length, 0);
+  }
+
+  int(value) {
+    const b = Buffer.alloc(4);
+    b.writeUInt32BE(value);
+    this.parts.push(b);
+  }
+
+  count(value) {
+    if (!this.wide) return this.int(value);
+    const b = Buffer.alloc(8);
+    b.writeBigUInt64BE(BigInt(value));
+    this.parts.push(b);
+  }
+
+  /** An offset (32 bits in CDF-1, else 64), returned so that it can be written later. */
+  offset(value) {
+    const b = Buffer.alloc(this.version === 1 ? 4 : 8);
+    if (this.version === 1) b.writeUInt32BE(value);
+    else b.writeBigUInt64BE(BigInt(value));
+    this.parts.push(b);
+    return b;
+  }
+
+  padded(bytes) {
+    this.parts.push(bytes);
+    if (pad4(bytes.length)) this.parts.push(Buffer.alloc(pad4(bytes.length)));
+  }
+
+  name(text) {
+    this.count(Buffer.byteLength(text));
+    this.padded(Buffer.from(text));
+  }
+
+  attributes(object = {}) {
+    const entries = Object.entries(object);
+    this.int(entries.length === 0 ? 0 : 0x0c);
+    this.count(entries.length);
+    for (const [key, value] of entries) {
+      this.name(key);
+      const text = typeof value === 'string';
+      this.int(text ? TYPES.char : TYPES[value.type]);
+      this.count(text ? Buffer.byteLength(value) : value.values.length);
+      this.padded(text ? Buffer.from(value) : encodeValues(value.type, value.values));
+    }
+  }
 }
 
 /** A whole file (every variable's `data` given) as one buffer. @param {Netcdf3Spec} spec */

@@ -43,25 +43,21 @@ export function prepareDistrict(mask, roof, grid) {
  * @returns {{ temperature: Float32Array, u: Float32Array, v: Float32Array, w: Float32Array }}
  */
 export function sampleFields(district, seconds) {
-  const { mask, blurred, gradientX, gradientY, heights, heightX, heightY, grid } = district;
+  const { mask, grid } = district;
   const [nx, ny, nz] = grid.dimensions;
   const [dx, dy, dz] = grid.spacing;
-  const from = ((FROM_DEGREES + 10 * Math.sin((2 * Math.PI * seconds) / 360)) * Math.PI) / 180;
-  const towardX = -Math.sin(from);
-  const towardY = -Math.cos(from);
-  const speed10 = profile(10);
-  const drift = 0.4 * speed10 * seconds;
-  const islandX = 380 + drift * towardX;
-  const islandY = 430 + drift * towardY;
-  const noise = [0, 1, 2, 3, 4].map((n) => valueNoise(1000 + n));
-  const temperature = new Float32Array(mask.length);
-  const u = new Float32Array(mask.length);
-  const v = new Float32Array(mask.length);
-  const w = new Float32Array(mask.length);
+  const weather = weatherAt(seconds);
+  const fields = {
+    temperature: new Float32Array(mask.length),
+    u: new Float32Array(mask.length),
+    v: new Float32Array(mask.length),
+    w: new Float32Array(mask.length),
+  };
+  const { temperature, u, v, w } = fields;
   for (let k = 0; k < nz; k++) {
     const z = (k + 0.5) * dz;
     const speed = profile(z);
-    const advected = 0.8 * speed * seconds;
+    const level = { k, z, speed, advected: 0.8 * speed * seconds };
     for (let j = 0; j < ny; j++) {
       const y = (j + 0.5) * dy;
       for (let i = 0; i < nx; i++) {
@@ -70,68 +66,116 @@ export function sampleFields(district, seconds) {
           temperature[cell] = u[cell] = v[cell] = w[cell] = NaN;
           continue;
         }
-        const x = (i + 0.5) * dx;
-        const column = i + nx * j;
-        // walls: remove the wind component into the nearest wall
-        const near = Math.min(1, 3 * blurred[cell]);
-        let normalX = gradientX[cell];
-        let normalY = gradientY[cell];
-        const length = Math.hypot(normalX, normalY);
-        let windX = speed * towardX;
-        let windY = speed * towardY;
-        if (length > 1e-6) {
-          normalX /= length;
-          normalY /= length;
-          const into = windX * normalX + windY * normalY;
-          windX -= near * into * normalX;
-          windY -= near * into * normalY;
-        } else {
-          normalY = 0;
-        }
-        // wakes: buildings upwind slow the flow
-        let shelter = 0;
-        for (let step = 1; step <= 12; step++) {
-          const distance = 6 * step;
-          const si = Math.round((x - distance * towardX) / dx - 0.5);
-          const sj = Math.round((y - distance * towardY) / dy - 0.5);
-          if (si < 0 || sj < 0 || si >= nx || sj >= ny) break;
-          shelter = Math.max(shelter, blurred[si + nx * (sj + ny * k)] * Math.exp(-distance / 60));
-        }
-        const slow = 1 - 0.65 * Math.min(1, 1.5 * shelter);
-        windX *= slow;
-        windY *= slow;
-        // flow over the (smoothed) roofs rises on the windward side, sinks in the lee
-        const above = Math.max(0, z - heights[column]);
-        let up = 0.25 * (windX * heightX[column] + windY * heightY[column]) * Math.exp(-above / 25);
-        // frozen turbulence, carried by the mean wind
-        const nxPos = (x - advected * towardX) / 20;
-        const nyPos = (y - advected * towardY) / 20;
-        const nzPos = z / 12;
-        const gust = 0.18 * speed;
-        windX += gust * noise[0](nxPos, nyPos, nzPos);
-        windY += gust * noise[1](nxPos, nyPos, nzPos);
-        up += 0.5 * gust * noise[2](nxPos, nyPos, nzPos);
-        u[cell] = windX;
-        v[cell] = windY;
-        w[cell] = up;
-        const island =
-          Math.exp(-((x - islandX) ** 2 + (y - islandY) ** 2) / (2 * 170 * 170)) *
-          Math.exp(-z / 30);
-        // the gradient points into the building: a building to the north means its sunlit south wall
-        const sunlitWall = Math.max(0, normalY) * near;
-        temperature[cell] =
-          300.6 +
-          0.004 * z +
-          1.8 * Math.exp(-z / 6) +
-          3.2 * island +
-          1.1 * sunlitWall +
-          0.7 * shelter * Math.exp(-z / 20) +
-          0.25 * noise[3](nxPos, nyPos, nzPos) +
-          0.1 * noise[4](x / 8, y / 8, seconds / 60);
+        sampleCell(district, weather, level, [(i + 0.5) * dx, y, i + nx * j, cell], fields);
       }
     }
   }
-  return { temperature, u, v, w };
+  return fields;
+}
+
+/**
+ * What holds over the whole district at a time: the wind's direction (veering slowly), the heat
+ * island's centre (drifting downwind) and the noise fields of the turbulence.
+ */
+function weatherAt(seconds) {
+  const from = ((FROM_DEGREES + 10 * Math.sin((2 * Math.PI * seconds) / 360)) * Math.PI) / 180;
+  const towardX = -Math.sin(from);
+  const towardY = -Math.cos(from);
+  const speed10 = profile(10);
+  const drift = 0.4 * speed10 * seconds;
+  return {
+    seconds,
+    towardX,
+    towardY,
+    islandX: 380 + drift * towardX,
+    islandY: 430 + drift * towardY,
+    noise: [0, 1, 2, 3, 4].map((n) => valueNoise(1000 + n)),
+  };
+}
+
+/**
+ * The wind (u, v, w) and temperature of one open cell at x, y (metres) on a level, written into
+ * `fields` at `cell` (column: the cell's index in the level).
+ */
+function sampleCell(district, weather, level, [x, y, column, cell], fields) {
+  const { blurred, gradientX, gradientY, heights, heightX, heightY } = district;
+  const { towardX, towardY, noise } = weather;
+  const { z, speed, advected } = level;
+  // walls: remove the wind component into the nearest wall
+  const near = Math.min(1, 3 * blurred[cell]);
+  let normalX = gradientX[cell];
+  let normalY = gradientY[cell];
+  const length = Math.hypot(normalX, normalY);
+  let windX = speed * towardX;
+  let windY = speed * towardY;
+  if (length > 1e-6) {
+    normalX /= length;
+    normalY /= length;
+    const into = windX * normalX + windY * normalY;
+    windX -= near * into * normalX;
+    windY -= near * into * normalY;
+  } else {
+    normalY = 0;
+  }
+  const shelter = shelterAt(district, weather, x, y, level.k);
+  const slow = 1 - 0.65 * Math.min(1, 1.5 * shelter);
+  windX *= slow;
+  windY *= slow;
+  // flow over the (smoothed) roofs rises on the windward side, sinks in the lee
+  const above = Math.max(0, z - heights[column]);
+  let up = 0.25 * (windX * heightX[column] + windY * heightY[column]) * Math.exp(-above / 25);
+  // frozen turbulence, carried by the mean wind
+  const nxPos = (x - advected * towardX) / 20;
+  const nyPos = (y - advected * towardY) / 20;
+  const nzPos = z / 12;
+  const gust = 0.18 * speed;
+  windX += gust * noise[0](nxPos, nyPos, nzPos);
+  windY += gust * noise[1](nxPos, nyPos, nzPos);
+  up += 0.5 * gust * noise[2](nxPos, nyPos, nzPos);
+  fields.u[cell] = windX;
+  fields.v[cell] = windY;
+  fields.w[cell] = up;
+  // the gradient points into the building: a building to the north means its sunlit south wall
+  const sunlitWall = Math.max(0, normalY) * near;
+  const turbulence = 0.25 * noise[3](nxPos, nyPos, nzPos);
+  fields.temperature[cell] = temperatureAt(weather, x, y, z, sunlitWall, shelter, turbulence);
+}
+
+/** Wakes: how much the buildings upwind of x, y on level k slow the flow (0 to about 1). */
+function shelterAt(district, weather, x, y, k) {
+  const { blurred, grid } = district;
+  const [nx, ny] = grid.dimensions;
+  const [dx, dy] = grid.spacing;
+  const { towardX, towardY } = weather;
+  let shelter = 0;
+  for (let step = 1; step <= 12; step++) {
+    const distance = 6 * step;
+    const si = Math.round((x - distance * towardX) / dx - 0.5);
+    const sj = Math.round((y - distance * towardY) / dy - 0.5);
+    if (si < 0 || sj < 0 || si >= nx || sj >= ny) break;
+    shelter = Math.max(shelter, blurred[si + nx * (sj + ny * k)] * Math.exp(-distance / 60));
+  }
+  return shelter;
+}
+
+/**
+ * Potential temperature at x, y, z: the profile, the heat island, a sunlit wall, a sheltered
+ * canyon, the turbulence and a slow drift of warm and cool patches.
+ */
+function temperatureAt(weather, x, y, z, sunlitWall, shelter, turbulence) {
+  const { islandX, islandY, noise, seconds } = weather;
+  const island =
+    Math.exp(-((x - islandX) ** 2 + (y - islandY) ** 2) / (2 * 170 * 170)) * Math.exp(-z / 30);
+  return (
+    300.6 +
+    0.004 * z +
+    1.8 * Math.exp(-z / 6) +
+    3.2 * island +
+    1.1 * sunlitWall +
+    0.7 * shelter * Math.exp(-z / 20) +
+    turbulence +
+    0.1 * noise[4](x / 8, y / 8, seconds / 60)
+  );
 }
 
 /** Mean wind speed of the neutral log law at height z. */

@@ -59,12 +59,7 @@ export function readEulagDump(file, options = {}, workspace = eulagWorkspace()) 
 
 /** Streams the file and collects each point's provisional axis indices and value. */
 function parsePoints(file, missingValue, workspace) {
-  let fd;
-  try {
-    fd = fs.openSync(file, 'r');
-  } catch (error) {
-    throw new InputError(`${file}: cannot open (${error.code}); check the path of --var`);
-  }
+  const fd = openDump(file);
   try {
     const bytes = fs.fstatSync(fd).size;
     if (bytes === 0)
@@ -72,188 +67,17 @@ function parsePoints(file, missingValue, workspace) {
     const axes = [new AxisValues(), new AxisValues(), new AxisValues()];
     const { store, buffer } = workspace;
     store.count = 0;
-    let estimated = false;
-    let carried = 0;
-    let line = 1;
-    let offset = 0;
-    const numbers = new Float64Array(4);
-    let cacheX = NaN,
-      cacheIndexX = 0,
-      cacheY = NaN,
-      cacheIndexY = 0,
-      cacheZ = NaN,
-      cacheIndexZ = 0;
-    for (;;) {
-      const read = fs.readSync(fd, buffer, carried, CHUNK_BYTES - carried, offset);
-      offset += read;
-      const end = carried + read;
-      const last = read === 0;
-      if (end === 0) break;
-      // a last line without a newline: terminate it so that no stale byte is read as a digit
-      if (last) buffer[end] = LF;
-      const first = offset === read;
-      // a NetCDF, HDF5 or other binary file named as a dump: said so from its first bytes
-      if (first && looksBinary(buffer.subarray(0, Math.min(end, 4096)))) throw binaryFile(file);
-      // a UTF-8 byte order mark (editors on Windows write one) is skipped
-      let p = first && UTF8_BOM.every((byte, n) => buffer[n] === byte) ? 3 : 0;
-      // parse complete lines; at the end of the file, the last line may have no newline
-      for (;;) {
-        let lineEnd = buffer.indexOf(LF, p);
-        if (lineEnd < 0 || lineEnd >= end) {
-          if (!last) break;
-          lineEnd = end;
-          if (p >= end) break;
-        }
-        let count = 0;
-        let q = p;
-        for (;;) {
-          let c = buffer[q];
-          while (q < lineEnd && (c === SPACE || c === TAB || c === COMMA || c === CR))
-            c = buffer[++q];
-          if (q >= lineEnd) break;
-          if (count === 0 && (c === HASH || c === BANG)) {
-            q = lineEnd;
-            break;
-          }
-          if (count === 4) {
-            count = -1;
-            break;
-          }
-          // one number: [+-] digits [. digits] [(e|E|d|D) [+-] digits], or NaN
-          let sign = 1;
-          if (c === MINUS) {
-            sign = -1;
-            c = buffer[++q];
-          } else if (c === PLUS) c = buffer[++q];
-          let mantissa = 0;
-          let exponent = 0;
-          let digits = 0;
-          while (c >= ZERO && c <= NINE) {
-            if (digits < 17) mantissa = mantissa * 10 + (c - ZERO);
-            else exponent++;
-            digits++;
-            c = buffer[++q];
-          }
-          if (c === DOT) {
-            c = buffer[++q];
-            while (c >= ZERO && c <= NINE) {
-              if (digits < 17) {
-                mantissa = mantissa * 10 + (c - ZERO);
-                exponent--;
-              }
-              digits++;
-              c = buffer[++q];
-            }
-          }
-          let value;
-          if (digits === 0) {
-            if ((c | 32) === 110 && (buffer[q + 1] | 32) === 97 && (buffer[q + 2] | 32) === 110) {
-              value = NaN;
-              q += 3;
-              c = buffer[q];
-            } else if (matchesWord(buffer, q, 'inf')) {
-              // Fortran writes Inf or Infinity; the value becomes missing later (counted)
-              q += matchesWord(buffer, q, 'infinity') ? 8 : 3;
-              value = sign * Infinity;
-              c = buffer[q];
-            } else {
-              count = -1;
-              break;
-            }
-          } else {
-            const e = c | 32;
-            if (e === 101 || e === 100) {
-              c = buffer[++q];
-              let exponentSign = 1;
-              if (c === MINUS) {
-                exponentSign = -1;
-                c = buffer[++q];
-              } else if (c === PLUS) c = buffer[++q];
-              let written = 0;
-              let exponentDigits = 0;
-              while (c >= ZERO && c <= NINE) {
-                written = written * 10 + (c - ZERO);
-                exponentDigits++;
-                c = buffer[++q];
-              }
-              if (exponentDigits === 0) {
-                count = -1;
-                break;
-              }
-              exponent += exponentSign * written;
-            }
-            value =
-              exponent === 0
-                ? mantissa
-                : exponent > 0
-                  ? mantissa * (exponent < 309 ? POWERS_OF_TEN[exponent] : Infinity)
-                  : exponent > -309
-                    ? mantissa / POWERS_OF_TEN[-exponent]
-                    : mantissa / 1e300 / 10 ** (-exponent - 300);
-            value *= sign;
-          }
-          if (q < lineEnd && !(c === SPACE || c === TAB || c === COMMA || c === CR)) {
-            count = -1;
-            break;
-          }
-          numbers[count++] = value;
-        }
-        if (count === 4) {
-          const x = numbers[0],
-            y = numbers[1],
-            z = numbers[2];
-          let value = numbers[3];
-          if (value <= MISSING_THRESHOLD || value === missingValue) value = NaN;
-          if (x !== cacheX) {
-            cacheX = x;
-            // coordinates cycle in file order: the next distinct value is the usual guess
-            const axis = axes[0];
-            const next = cacheIndexX + 1;
-            if (next < axis.count && axis.values[next] === x) cacheIndexX = next;
-            else if (axis.values[0] === x && axis.count > 0) cacheIndexX = 0;
-            else cacheIndexX = axis.indexOf(x, line, file, 'x');
-          }
-          if (y !== cacheY) {
-            cacheY = y;
-            // coordinates cycle in file order: the next distinct value is the usual guess
-            const axis = axes[1];
-            const next = cacheIndexY + 1;
-            if (next < axis.count && axis.values[next] === y) cacheIndexY = next;
-            else if (axis.values[0] === y && axis.count > 0) cacheIndexY = 0;
-            else cacheIndexY = axis.indexOf(y, line, file, 'y');
-          }
-          if (z !== cacheZ) {
-            cacheZ = z;
-            // coordinates cycle in file order: the next distinct value is the usual guess
-            const axis = axes[2];
-            const next = cacheIndexZ + 1;
-            if (next < axis.count && axis.values[next] === z) cacheIndexZ = next;
-            else if (axis.values[0] === z && axis.count > 0) cacheIndexZ = 0;
-            else cacheIndexZ = axis.indexOf(z, line, file, 'z');
-          }
-          store.push(cacheIndexX, cacheIndexY, cacheIndexZ, value);
-        } else if (count !== 0) {
-          throw malformedLine(file, line, buffer.subarray(p, Math.min(lineEnd, p + 81)));
-        }
-        line++;
-        p = lineEnd + 1;
-        if (lineEnd >= end) break;
-      }
-      if (last) break;
-      if (!estimated && line > 1) {
-        // reserve for the whole file from the line length seen so far, to avoid regrowing
-        store.reserve(Math.ceil((bytes / p) * (line - 1) * 1.02) + 1024);
-        estimated = true;
-      }
-      carried = end - p;
-      if (carried >= CHUNK_BYTES) {
-        if (looksBinary(buffer.subarray(p, p + 4096))) throw binaryFile(file);
-        throw new InputError(
-          `${file}:${line}: line longer than ${CHUNK_BYTES} bytes; is this a text dump?`,
-        );
-      }
-      buffer.copyWithin(0, p, end);
-    }
+    // what the parse carries from line to line and chunk to chunk
+    const reading = {
+      file,
+      missingValue,
+      buffer,
+      store,
+      axes,
+      numbers: new Float64Array(4),
+      line: 1,
+    };
+    readChunks(fd, bytes, reading);
     if (store.count === 0) {
       throw new InputError(`${file}: no data lines; expected lines "x y z value"`);
     }
@@ -261,6 +85,198 @@ function parsePoints(file, missingValue, workspace) {
   } finally {
     fs.closeSync(fd);
   }
+}
+
+/** The dump's file descriptor; a file that cannot be opened is said so, with its error code. */
+function openDump(file) {
+  try {
+    return fs.openSync(file, 'r');
+  } catch (error) {
+    throw new InputError(`${file}: cannot open (${error.code}); check the path of --var`);
+  }
+}
+
+/**
+ * Reads the file a chunk at a time into the reused buffer, parsing its complete lines; the
+ * partial line at a chunk's end is carried to the start of the next.
+ */
+function readChunks(fd, bytes, reading) {
+  const { file, buffer, store } = reading;
+  let estimated = false;
+  let carried = 0;
+  let offset = 0;
+  for (;;) {
+    const read = fs.readSync(fd, buffer, carried, CHUNK_BYTES - carried, offset);
+    offset += read;
+    const end = carried + read;
+    const last = read === 0;
+    if (end === 0) break;
+    // a last line without a newline: terminate it so that no stale byte is read as a digit
+    if (last) buffer[end] = LF;
+    const first = offset === read;
+    // a NetCDF, HDF5 or other binary file named as a dump: said so from its first bytes
+    if (first && looksBinary(buffer.subarray(0, Math.min(end, 4096)))) throw binaryFile(file);
+    // a UTF-8 byte order mark (editors on Windows write one) is skipped
+    const start = first && UTF8_BOM.every((byte, n) => buffer[n] === byte) ? 3 : 0;
+    const p = parseLines(reading, start, end, last);
+    if (last) break;
+    if (!estimated && reading.line > 1) {
+      // reserve for the whole file from the line length seen so far, to avoid regrowing
+      store.reserve(Math.ceil((bytes / p) * (reading.line - 1) * 1.02) + 1024);
+      estimated = true;
+    }
+    carried = end - p;
+    if (carried >= CHUNK_BYTES) {
+      if (looksBinary(buffer.subarray(p, p + 4096))) throw binaryFile(file);
+      throw new InputError(
+        `${file}:${reading.line}: line longer than ${CHUNK_BYTES} bytes; is this a text dump?`,
+      );
+    }
+    buffer.copyWithin(0, p, end);
+  }
+}
+
+/**
+ * Parses the complete lines of buffer[p, end) (at the end of the file, the last line may have
+ * no newline) and returns where the first incomplete one starts.
+ */
+function parseLines(reading, p, end, last) {
+  const { file, buffer, numbers } = reading;
+  for (;;) {
+    let lineEnd = buffer.indexOf(LF, p);
+    if (lineEnd < 0 || lineEnd >= end) {
+      if (!last) return p;
+      lineEnd = end;
+      if (p >= end) return p;
+    }
+    const count = parseFields(buffer, p, lineEnd, numbers);
+    if (count === 4) addPoint(reading);
+    else if (count !== 0) {
+      throw malformedLine(file, reading.line, buffer.subarray(p, Math.min(lineEnd, p + 81)));
+    }
+    reading.line++;
+    p = lineEnd + 1;
+    if (lineEnd >= end) return p;
+  }
+}
+
+/**
+ * The numbers of the line buffer[p, lineEnd) into `numbers`: how many (0 for a blank line or a
+ * comment), or -1 when the line is not numbers or holds more than 4.
+ */
+function parseFields(buffer, p, lineEnd, numbers) {
+  let count = 0;
+  let q = p;
+  for (;;) {
+    let c = buffer[q];
+    while (q < lineEnd && isSeparator(c)) c = buffer[++q];
+    if (q >= lineEnd) return count;
+    if (count === 0 && (c === HASH || c === BANG)) return 0;
+    if (count === 4) return -1;
+    q = parseNumber(buffer, q, numbers, count);
+    if (q < 0) return -1;
+    if (q < lineEnd && !isSeparator(buffer[q])) return -1;
+    count++;
+  }
+}
+
+/** Whether a byte separates numbers: a space, a tab, a comma or a CR (of a CRLF). */
+function isSeparator(c) {
+  return c === SPACE || c === TAB || c === COMMA || c === CR;
+}
+
+/** Whether a byte is a sign ('+' or '-') to step over. */
+function isSign(c) {
+  return c === MINUS || c === PLUS;
+}
+
+/** The sign that a number's (or an exponent's) first byte gives: -1 for '-', else 1. */
+function signOf(c) {
+  return c === MINUS ? -1 : 1;
+}
+
+/**
+ * One number at buffer[q] into numbers[at]: [+-] digits [. digits] [(e|E|d|D) [+-] digits], or
+ * NaN, Inf, Infinity. Returns the position after it, or -1 when there is no number there.
+ */
+function parseNumber(buffer, q, numbers, at) {
+  const sign = signOf(buffer[q]);
+  if (isSign(buffer[q])) q++;
+  let c = buffer[q];
+  let mantissa = 0;
+  let exponent = 0;
+  let digits = 0;
+  while (c >= ZERO && c <= NINE) {
+    if (digits < 17) mantissa = mantissa * 10 + (c - ZERO);
+    else exponent++;
+    digits++;
+    c = buffer[++q];
+  }
+  if (c === DOT) {
+    c = buffer[++q];
+    while (c >= ZERO && c <= NINE) {
+      if (digits < 17) {
+        mantissa = mantissa * 10 + (c - ZERO);
+        exponent--;
+      }
+      digits++;
+      c = buffer[++q];
+    }
+  }
+  if (digits === 0) return parseWord(buffer, q, sign, numbers, at);
+  const e = c | 32;
+  if (e === 101 || e === 100) {
+    q++;
+    const exponentSign = signOf(buffer[q]);
+    if (isSign(buffer[q])) q++;
+    const first = q;
+    let written = 0;
+    for (c = buffer[q]; c >= ZERO && c <= NINE; c = buffer[++q])
+      written = written * 10 + (c - ZERO);
+    // an exponent needs digits
+    if (q === first) return -1;
+    exponent += exponentSign * written;
+  }
+  numbers[at] = scaled(mantissa, exponent) * sign;
+  return q;
+}
+
+/** NaN, Inf or Infinity (any case) at buffer[q] into numbers[at]: the position after, or -1. */
+function parseWord(buffer, q, sign, numbers, at) {
+  if (matchesWord(buffer, q, 'nan')) {
+    numbers[at] = NaN;
+    return q + 3;
+  }
+  if (matchesWord(buffer, q, 'inf')) {
+    // Fortran writes Inf or Infinity; the value becomes missing later (counted)
+    numbers[at] = sign * Infinity;
+    return q + (matchesWord(buffer, q, 'infinity') ? 8 : 3);
+  }
+  return -1;
+}
+
+/** mantissa × 10^exponent, from a table of exact powers (beyond them, infinity or a small step). */
+function scaled(mantissa, exponent) {
+  return exponent === 0
+    ? mantissa
+    : exponent > 0
+      ? mantissa * (exponent < 309 ? POWERS_OF_TEN[exponent] : Infinity)
+      : exponent > -309
+        ? mantissa / POWERS_OF_TEN[-exponent]
+        : mantissa / 1e300 / 10 ** (-exponent - 300);
+}
+
+/** The point just parsed (reading.numbers) into the store, as provisional axis indices. */
+function addPoint(reading) {
+  const { numbers, axes, file, line } = reading;
+  let value = numbers[3];
+  if (value <= MISSING_THRESHOLD || value === reading.missingValue) value = NaN;
+  reading.store.push(
+    axes[0].cachedIndexOf(numbers[0], line, file, 'x'),
+    axes[1].cachedIndexOf(numbers[1], line, file, 'y'),
+    axes[2].cachedIndexOf(numbers[2], line, file, 'z'),
+    value,
+  );
 }
 
 /** Places the points on the regular grid their coordinates span, checking it is complete. */
@@ -491,6 +507,23 @@ class AxisValues {
     this.values = new Float64Array(256);
     this.firstLines = new Uint32Array(256);
     this.count = 0;
+    // the value last asked for and its index (NaN: none yet)
+    this.lastValue = NaN;
+    this.lastIndex = 0;
+  }
+
+  /**
+   * indexOf, trying the last value's index and the next first: coordinates cycle in file
+   * order, so the next distinct value is the usual guess.
+   */
+  cachedIndexOf(value, line, file, name) {
+    if (value === this.lastValue) return this.lastIndex;
+    this.lastValue = value;
+    const next = this.lastIndex + 1;
+    if (next < this.count && this.values[next] === value) this.lastIndex = next;
+    else if (this.values[0] === value && this.count > 0) this.lastIndex = 0;
+    else this.lastIndex = this.indexOf(value, line, file, name);
+    return this.lastIndex;
   }
 
   indexOf(value, line, file, name) {

@@ -339,7 +339,43 @@ function classicFile(fd, file, header, layout) {
  * that is not) make runs of contiguous bytes; the axes before them are stepped through.
  */
 function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
-  const size = variable.type.size;
+  checkHyperslab(file, variable, shape, fixed, ranges);
+  const slab = hyperslabRuns(variable, shape, fixed, ranges, recordSize);
+  const { run } = slab;
+  const total = slab.count * run;
+  if (total > constants.MAX_LENGTH)
+    throw new InputError(
+      `${printablePath(file)}: ${printable(variable.name)}: ${total} bytes asked for at once, more than one buffer holds ` +
+        `(${constants.MAX_LENGTH}); Canyon reads a time step at a time: split the variable into ` +
+        'time steps (ncks -d) or smaller files',
+    );
+  const out = Buffer.allocUnsafeSlow(total);
+  if (total === 0) return out;
+  const positions = runPositions(variable, slab);
+  const first = positions[0];
+  const span = positions.at(-1) + run - first;
+  const short = () => {
+    throw new InputError(
+      `${printablePath(file)}: ${printable(variable.name)}: the file ends before its data (it was cut short while being ` +
+        'read?); copy or write it again',
+    );
+  };
+  if (slab.count > 1 && span <= ONE_READ_SPAN) {
+    const block = Buffer.allocUnsafe(span);
+    if (readFully(fd, block, 0, span, first) < span) short();
+    positions.forEach((position, n) =>
+      block.copy(out, n * run, position - first, position - first + run),
+    );
+  } else {
+    positions.forEach((position, n) => {
+      if (readFully(fd, out, n * run, run, position) < run) short();
+    });
+  }
+  return out;
+}
+
+/** Refuses indices (`fixed`) and ranges outside the variable's shape, or on an axis it lacks. */
+function checkHyperslab(file, variable, shape, fixed, ranges) {
   const rank = shape.length;
   for (const [axis, index] of Object.entries(fixed)) {
     if (!(Number(axis) < rank) || !(index >= 0 && index < shape[axis]))
@@ -357,6 +393,15 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
         `${printablePath(file)}: ${printable(variable.name)}: range ${start}…${end} on axis ${axis} is outside`,
       );
   }
+}
+
+/**
+ * How a hyperslab is read: runs of `run` contiguous bytes, `count` of them, one for each index
+ * of the `outer` axes before the run's (from `starts`, `counts` long, `strides` apart in bytes).
+ */
+function hyperslabRuns(variable, shape, fixed, ranges, recordSize) {
+  const size = variable.type.size;
+  const rank = shape.length;
   // byte strides: within a record (or the variable), and from record to record on axis 0
   const strides = new Array(rank);
   let step = size;
@@ -379,20 +424,17 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
     outer = axis;
     if (counts[axis] !== shape[axis]) break;
   }
-  let runs = 1;
-  for (let axis = 0; axis < outer; axis++) runs *= counts[axis];
-  const total = runs * run;
-  if (total > constants.MAX_LENGTH)
-    throw new InputError(
-      `${printablePath(file)}: ${printable(variable.name)}: ${total} bytes asked for at once, more than one buffer holds ` +
-        `(${constants.MAX_LENGTH}); Canyon reads a time step at a time: split the variable into ` +
-        'time steps (ncks -d) or smaller files',
-    );
-  const out = Buffer.allocUnsafeSlow(total);
-  if (total === 0) return out;
+  let count = 1;
+  for (let axis = 0; axis < outer; axis++) count *= counts[axis];
+  return { strides, starts, counts, run, outer, count };
+}
+
+/** The file position of each run of a hyperslab (hyperslabRuns), in C order. */
+function runPositions(variable, { strides, starts, counts, outer, count }) {
+  const rank = starts.length;
   const positions = [];
   const index = starts.slice(0, outer);
-  for (let n = 0; n < runs; n++) {
+  for (let n = 0; n < count; n++) {
     let position = variable.begin;
     for (let axis = 0; axis < rank; axis++)
       position += (axis < outer ? index[axis] : starts[axis]) * strides[axis];
@@ -402,26 +444,7 @@ function readHyperslab(fd, file, variable, shape, fixed, ranges, recordSize) {
       index[axis] = starts[axis];
     }
   }
-  const first = positions[0];
-  const span = positions.at(-1) + run - first;
-  const short = () => {
-    throw new InputError(
-      `${printablePath(file)}: ${printable(variable.name)}: the file ends before its data (it was cut short while being ` +
-        'read?); copy or write it again',
-    );
-  };
-  if (runs > 1 && span <= ONE_READ_SPAN) {
-    const block = Buffer.allocUnsafe(span);
-    if (readFully(fd, block, 0, span, first) < span) short();
-    positions.forEach((position, n) =>
-      block.copy(out, n * run, position - first, position - first + run),
-    );
-  } else {
-    positions.forEach((position, n) => {
-      if (readFully(fd, out, n * run, run, position) < run) short();
-    });
-  }
-  return out;
+  return positions;
 }
 
 /** Reads up to `length` bytes at `position` (several calls where the system returns fewer). */
