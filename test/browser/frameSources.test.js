@@ -1,7 +1,9 @@
 // A frame source is one module and one line of the registry (src/frames/index.js): a procedural
 // source, written here in test code only and added to FRAME_SOURCES before the viewer starts,
 // makes a dataset's frames without any file, and the viewer draws it, probes it and counts its
-// histogram as it does for PNG atlases; nothing is fetched for its frames.
+// histogram as it does for PNG atlases; nothing is fetched for its frames. Its GPU half is one
+// module, its sampler and one line of the volume sources' registry (src/render/sources/): a
+// source added there in test code computes the same field in GLSL, reading no texture.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -12,6 +14,7 @@ import { differingPixels, viewerDrawn, viewerPicture } from '../helpers/viewerPa
 import { readPng, writePng } from '../../tools/lib/pngFile.js';
 import { atlasPixel } from '../../src/shared/atlasLayout.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
+import { assertWithinBudget } from '../helpers/golden.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 
 // runs in the page before its scripts: the procedural source, first in the registry
@@ -42,6 +45,34 @@ function addProceduralSource() {
       decode: async (url) => ({
         volume: { codes: field(), sizes, spacings: [1, 1, 1], name: `the procedural frame ${url}` },
       }),
+    });
+  });
+}
+
+// runs in the page before its scripts: a volume source whose sampler is the procedural field
+// itself, first in the registry (its chunk added to the shaders' chunks)
+function addProceduralGpuSource() {
+  globalThis.proceduralGpuReady = Promise.all([
+    import('/src/render/sources/index.js'),
+    import('/src/render/shaders.js'),
+  ]).then(([{ VOLUME_SOURCES }, { CHUNKS }]) => {
+    CHUNKS['sources/procedural'] = `
+      // the ramp of the page half's codes, 1 + 30 i + 10 k at voxel centres, linear between them
+      vec2 sourceSample(vec3 position, vec3 voxels) {
+        vec3 voxel = clamp(position * voxels - 0.5, vec3(0.0), voxels - 1.0);
+        return vec2((1.0 + 30.0 * voxel.x + 10.0 * voxel.z) / 255.0, 1.0);
+      }
+      void sourceRay(vec3 stepTC) {}
+      float sourceStride(float advance) { return 1.0; }`;
+    globalThis.proceduralDraws = 0;
+    VOLUME_SOURCES.unshift({
+      name: 'procedural',
+      chunk: 'sources/procedural',
+      prepare: ({ frame }) => {
+        if (!frame.url.includes('/procedural/')) return null;
+        globalThis.proceduralDraws++;
+        return { defines: {}, mask: true, blocks: null, detail: null, bind() {} };
+      },
     });
   });
 }
@@ -81,7 +112,7 @@ test(
     writeCodesAsPng(path.join(folder, 'png', frame), atlas);
     const vite = await startVite();
     const browser = await launchBrowser();
-    const look = async (name) => {
+    const look = async (name, { gpu = false } = {}) => {
       const page = await browser.newPage();
       const errors = [];
       page.on('pageerror', (error) => errors.push(error.message));
@@ -91,6 +122,7 @@ test(
         (request) => request.url().includes('/procedural/0') && fetched.push(request.url()),
       );
       await page.evaluateOnNewDocument(addProceduralSource);
+      if (gpu) await page.evaluateOnNewDocument(addProceduralGpuSource);
       await page.setViewport({ width: 1000, height: 700 });
       await page.goto(
         `${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/&hide=wind`,
@@ -110,6 +142,7 @@ test(
           hits.push(await probe.probeAt(canvas.width * x, canvas.height * y));
         const histogram = await frames.histogram(0);
         return {
+          gpuDraws: globalThis.proceduralDraws ?? null,
           hits: hits.map((hit) => hit && { kind: hit.kind, value: hit.value, voxel: hit.voxel }),
           histogram: Array.from(histogram),
         };
@@ -120,7 +153,8 @@ test(
     try {
       const procedural = await look('generated');
       const png = await look('png');
-      assert.deepEqual([...procedural.errors, ...png.errors], []);
+      const gpu = await look('generated', { gpu: true });
+      assert.deepEqual([...procedural.errors, ...png.errors, ...gpu.errors], []);
       assert.deepEqual(procedural.fetched, [], 'nothing fetched for a procedural frame');
       assert.equal(
         differingPixels(procedural.picture, png.picture),
@@ -129,6 +163,11 @@ test(
       );
       assert.ok(coverage(png.picture.data, [0, 0, 0], 30) > 0.01, 'the volume is drawn');
       assert.deepEqual(procedural.seen, png.seen);
+      // the GPU half's own sampler: the same field, interpolated in floats instead of by the
+      // texture unit, so within the goldens' budget rather than pixel for pixel
+      assert.ok(gpu.seen.gpuDraws > 0, 'the volume source added in test code draws');
+      assertWithinBudget('frame-source-gpu', gpu.picture, png.picture, await browser.version());
+      assert.deepEqual({ ...gpu.seen, gpuDraws: null }, { ...png.seen, gpuDraws: null });
       assert.ok(
         png.seen.hits.some((hit) => hit?.kind === 'volume'),
         'a probe hits the volume',
