@@ -1,16 +1,6 @@
 // Camera moves of the navigation buttons, on plain { eye, target, up } cameras in the y-up world
 // (pure: the page applies them to x3dom's viewpoint). Geographic north is -z there.
-
-const sub = (a, b) => a.map((v, i) => v - b[i]);
-const add = (a, b) => a.map((v, i) => v + b[i]);
-const scale = (a, s) => a.map((v) => v * s);
-const length = (a) => Math.hypot(...a);
-const normalise = (a) => scale(a, 1 / length(a));
-const cross = (a, b) => [
-  a[1] * b[2] - a[2] * b[1],
-  a[2] * b[0] - a[0] * b[2],
-  a[0] * b[1] - a[1] * b[0],
-];
+import { add, cross, length, normalise, scale, subtract as sub } from '../shared/vector3.js';
 
 /** Moves the eye toward the target (factor < 1) or away from it (factor > 1). */
 export function zoom(camera, factor) {

@@ -3,6 +3,7 @@
 // both ways. A line stops at a missing (building) voxel, at the edge of the grid, where the wind
 // stagnates (too slow, or turning back within a step), at its maximum length, or when
 // `stop(point)` says so (evenly spaced placement).
+import { addScaled as add } from '../vector3.js';
 
 export const STOP = Object.freeze({
   EDGE: 'edge',
@@ -11,8 +12,6 @@ export const STOP = Object.freeze({
   LENGTH: 'length',
   NEAR: 'near another line',
 });
-
-const add = (a, b, s) => [a[0] + b[0] * s, a[1] + b[1] * s, a[2] + b[2] * s];
 
 /** The unit direction (voxel space) and speed (m/s) of the wind at a point, or a stop reason. */
 function direction(field, point, sign, stagnation) {

@@ -3,6 +3,7 @@
 // lines for WebGL, which draws 1-pixel lines only). Positions come from a function mapping voxel
 // coordinates to the frame of the geometry.
 import { viridis } from '../colorMap.js';
+import { cross, dot, normalise, scale, subtract } from '../vector3.js';
 
 /** RGB (0..1) of a speed on the colour map over [low, high]. */
 export function speedColour(speed, [low, high]) {
@@ -156,14 +157,5 @@ function tubes(lines, toFrame, range, radius, sides) {
   return { positions, normals, colours, indices };
 }
 
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const scale = (a, s) => a.map((v) => v * s);
-const subtract = (a, b) => a.map((v, i) => v - b[i]);
-const normalise = (a) => scale(a, 1 / Math.hypot(...a));
-const cross = (a, b) => [
-  a[1] * b[2] - a[2] * b[1],
-  a[2] * b[0] - a[0] * b[2],
-  a[0] * b[1] - a[1] * b[0],
-];
 const perpendicular = (t) =>
   normalise(Math.abs(t[2]) < 0.9 ? cross(t, [0, 0, 1]) : cross(t, [1, 0, 0]));

@@ -2,6 +2,7 @@
 // polygons triangulated in their own plane (earcut, holes kept; large ones through largePolygon). Every triangle is wound so that
 // its normal points out of the building. Pure functions over plain arrays.
 import { simplifyLargeRings, triangulateFlat } from './largePolygon.js';
+import { cross, dot, length, subtract } from '../../../src/shared/vector3.js';
 
 export const SEMANTICS = ['roof', 'wall', 'ground'];
 // how far a vertex of a large footprint may lie from its neighbours' line and still be dropped
@@ -50,15 +51,6 @@ export function newellNormal(ring) {
   }
   return [x, y, z];
 }
-
-const cross = (a, b) => [
-  a[1] * b[2] - a[2] * b[1],
-  a[2] * b[0] - a[0] * b[2],
-  a[0] * b[1] - a[1] * b[0],
-];
-const subtract = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const length = (a) => Math.hypot(a[0], a[1], a[2]);
 
 /** Drops a repeated closing vertex and consecutive duplicates. */
 export function openRing(ring) {
