@@ -10,6 +10,7 @@ import pixelmatch from 'pixelmatch';
 import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
+import { regionMean, regionShare } from '../helpers/regions.js';
 import { makeSample } from '../../tools/sample.js';
 
 const output = path.join(REPOSITORY, 'test/output/app');
@@ -76,6 +77,43 @@ function difference(a, b) {
   );
 }
 
+/**
+ * Named regions of the 3D view, [x0, y0, x1, y1] in pixels of the 812 × 791 view they were read
+ * from (test/output/app/opened.png, window-narrowed.png, opacity-0.png, top.png), scaled to the
+ * view's size; none under the legend.
+ */
+const REGIONS = {
+  // the air over open ground at the district's left corner, in front of it and at its right,
+  // in the home view
+  leftAir: [60, 440, 130, 480],
+  frontAir: [430, 600, 500, 640],
+  rightAir: [660, 330, 710, 360],
+  // sky in the home view at the top left and the bottom right, the district's corners from the top
+  topLeft: [70, 60, 200, 120],
+  bottomRight: [670, 600, 740, 680],
+  // beside the district, from the top
+  leftMargin: [0, 0, 40, 680],
+  rightMargin: [780, 0, 812, 680],
+};
+
+/** The region `name` of a render, in its pixels. */
+function region(png, name) {
+  const [x0, y0, x1, y1] = REGIONS[name];
+  const [sx, sy] = [png.width / 812, png.height / 791];
+  return [x0 * sx, y0 * sy, x1 * sx, y1 * sy].map(Math.round);
+}
+
+/** The share of region `name` of a render that is the view's background (its corner's colour). */
+function backgroundShare(png, name) {
+  const corner = png.data.subarray(0, 3);
+  const background = (rgb) =>
+    rgb.reduce((sum, value, c) => sum + Math.abs(value - corner[c]), 0) <= 6;
+  return regionShare(png, region(png, name), background);
+}
+
+/** The mean brightness (R + G + B, 0..765) of region `name` of a render. */
+const brightness = (png, name) => regionMean(png, region(png, name)).reduce((a, b) => a + b);
+
 /** Drags a jQuery UI handle by (dx, dy) pixels with the mouse. */
 async function drag(page, selector, dx, dy) {
   const handle = await page.$(selector);
@@ -121,7 +159,17 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
       const after = await page.evaluate(() => document.getElementById('legend-ticks').textContent);
       assert.notEqual(after, before, 'the legend follows the window');
       const narrowed = await view(page, 'window-narrowed');
-      assert.ok(difference(first, narrowed) > 0.05, 'the volume is coloured differently');
+      // the air's codes now lie at the window's low end: its colours those of the function's
+      // darker, bluer start; the air still shows over the ground, the sky stays clear
+      for (const name of ['leftAir', 'frontAir']) {
+        const [before, after] = [brightness(first, name), brightness(narrowed, name)];
+        assert.ok(
+          after < 0.9 * before,
+          `${name} darkens: ${before.toFixed(1)} → ${after.toFixed(1)}`,
+        );
+        assert.ok(backgroundShare(narrowed, name) < 0.05, `${name}: the volume still shows`);
+      }
+      assert.ok(backgroundShare(narrowed, 'topLeft') > 0.99, 'the sky stays clear');
       assert.match(await page.evaluate(() => location.search), /window=/);
     });
 
@@ -146,7 +194,11 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
         difference(clear, buildingsOnly) < 0.001,
         'the same as with the volume switched off',
       );
-      assert.ok(difference(first, clear) > 0.05, 'and not the same as with the volume');
+      // and not the same as with the volume: where its air lay over open ground, the background
+      for (const name of ['leftAir', 'rightAir']) {
+        assert.ok(backgroundShare(first, name) < 0.05, `${name}: the volume's air, opened`);
+        assert.ok(backgroundShare(clear, name) > 0.95, `${name}: the background, at opacity 0`);
+      }
       await page.click('#layer-temperature');
       await page.click('#layer-wind');
       await drag(page, '#opacity-slider .ui-slider-handle', track.width * 0.3, 0);
@@ -230,7 +282,19 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
       const top = await camera();
       assert.ok(top.up[2] < -0.99 && top.eye[1] > top.target[1], 'straight down, north up');
       const topView = await view(page, 'top');
-      assert.ok(difference(first, topView) > 0.05);
+      // from the top the district's square fills the view, the sky of the home view's corners
+      // now its air, blue over the dark ground, and the view's sides beside it
+      for (const name of ['topLeft', 'bottomRight']) {
+        assert.ok(backgroundShare(first, name) > 0.95, `${name}: sky in the home view`);
+        assert.ok(backgroundShare(topView, name) < 0.05, `${name}: the district, from the top`);
+        const [red, green, blue] = regionMean(topView, region(topView, name));
+        assert.ok(
+          blue > Math.max(red, green) + 10,
+          `${name}: the air's blue (${[red, green, blue].map(Math.round)})`,
+        );
+      }
+      for (const name of ['leftMargin', 'rightMargin'])
+        assert.ok(backgroundShare(topView, name) > 0.95, `${name}: beside the district`);
       await page.click('[data-nav="reset"]');
       const reset = await camera();
       assert.ok(Math.hypot(...reset.eye.map((v, i) => v - home.eye[i])) < 1, 'back home');

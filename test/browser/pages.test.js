@@ -14,6 +14,7 @@ import { makeSample } from '../../tools/sample.js';
 import { madridDataset, MADRID } from '../../tools/lib/madridDataset.js';
 import { assertGolden } from '../helpers/golden.js';
 import { temporaryFolder } from '../helpers/temporary.js';
+import { regionShare } from '../helpers/regions.js';
 
 const output = path.join(REPOSITORY, 'test/output');
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
@@ -138,7 +139,20 @@ test('shipped pages and X3DOM markup render their volumes', { skip: browserSkip 
         const png = await shot(page, 'x3dom-ct-atlas', { x: 0, y: 0, width: 400, height: 400 });
         await page.close();
         assert.deepEqual(errors, []);
-        assert.ok(coverage(png.data, [0, 0, 0], 30) > 0.05, 'the CT volume shows');
+        // the teapot's body in the middle is grey (the CT atlas's codes), and the margin
+        // around the volume's box the black of the background
+        const grey = ([r, g, b]) =>
+          Math.min(r, g, b) > 30 && Math.max(r, g, b) - Math.min(r, g, b) < 12;
+        const body = regionShare(png, [150, 140, 250, 230], grey);
+        assert.ok(body > 0.9, `${(body * 100).toFixed(1)} % of the teapot's body is grey`);
+        const lit = ([r, g, b]) => Math.max(r, g, b) > 30;
+        for (const margin of [
+          [0, 0, 400, 60],
+          [0, 300, 400, 400],
+          [0, 0, 60, 400],
+          [340, 0, 400, 400],
+        ])
+          assert.equal(regionShare(png, margin, lit), 0, `nothing drawn at ${margin}`);
         assertGolden('x3dom-ct-atlas', png, version);
       },
     );

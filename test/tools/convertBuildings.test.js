@@ -38,6 +38,10 @@ function convertFails(message, ...args) {
   return result;
 }
 
+/** The converter refusing `file` as buildings (--out a fresh folder named `name`, then `flags`). */
+const buildingsRefused = (message, name, file, ...flags) =>
+  convertFails(message, '--out', fresh(name), '--buildings', file, ...flags);
+
 const manhattan = sharedData('shapefile/nyc_lower_manhattan/buildings.shp');
 test(
   'Lower Manhattan: feet become metres, WGS 84 becomes UTM 18N, the tallest is about 525 m',
@@ -79,75 +83,53 @@ test(
   'the shapefile edge-case corpora get clear messages',
   { skip: corpus('polygons.shp').skip },
   async (t) => {
-    await t.test('no height field: the fields are listed', () => {
-      convertFails(
+    for (const [what, message, name, file, ...flags] of [
+      [
+        'no height field: the fields are listed',
         /no height field found; use --height-field NAME \(fields: FID\)/,
-        '--out',
-        fresh('polygons'),
-        '--buildings',
-        corpus('polygons.shp').file,
-      );
-    });
-    await t.test('an unknown --height-field lists the fields', () => {
-      convertFails(
+        'polygons',
+        'polygons.shp',
+      ],
+      [
+        'an unknown --height-field lists the fields',
         /no field "tall" for --height-field; fields: FID/,
-        '--out',
-        fresh('polygons'),
-        '--buildings',
-        corpus('polygons.shp').file,
+        'polygons',
+        'polygons.shp',
         '--height-field',
         'tall',
-      );
-    });
-    await t.test('a text field is not a height', () => {
-      convertFails(
+      ],
+      [
+        'a text field is not a height',
         /field "name" holds text, not numbers/,
-        '--out',
-        fresh('latin1'),
-        '--buildings',
-        corpus('latin1-property.shp').file,
+        'latin1',
+        'latin1-property.shp',
         '--height-field',
         'name',
-      );
-    });
-    await t.test('points are skipped and counted', () => {
-      convertFails(
+      ],
+      [
+        'points are skipped and counted',
         /no buildings to convert \(skipped: \d+ Point shapes \(not polygons\)\)/,
-        '--out',
-        fresh('points'),
-        '--buildings',
-        corpus('points.shp').file,
+        'points',
+        'points.shp',
         '--height-field',
         'FID',
-      );
-    });
-    await t.test('an empty shapefile has no fields and no buildings', () => {
-      convertFails(
+      ],
+      [
+        'an empty shapefile has no fields and no buildings',
         /empty\.dbf: no field "FID" for --height-field; fields: none/,
-        '--out',
-        fresh('empty'),
-        '--buildings',
-        corpus('empty.shp').file,
+        'empty',
+        'empty.shp',
         '--height-field',
         'FID',
-      );
-    });
-    await t.test('a missing .dbf is named', () => {
-      convertFails(
-        /no \.dbf beside it/,
-        '--out',
-        fresh('nodbf'),
-        '--buildings',
-        corpus('pointm.shp').file,
-      );
-    });
+      ],
+      ['a missing .dbf is named', /no \.dbf beside it/, 'nodbf', 'pointm.shp'],
+    ])
+      await t.test(what, () => buildingsRefused(message, name, corpus(file).file, ...flags));
     const latin1 = sharedData('shapefile/corpus_pyshp/latin1.shp');
     await t.test('a missing .shx is named, with the fix', { skip: latin1.skip }, () => {
-      convertFails(
+      buildingsRefused(
         /no \.shx beside it; the shapefile is incomplete: restore the \.shx/,
-        '--out',
-        fresh('noshx'),
-        '--buildings',
+        'noshx',
         latin1.file,
       );
     });
@@ -283,8 +265,12 @@ test(
 
 test('CityGML 3.0 with con: surfaces and gml:pos converts', () => {
   const file = path.join(folder, 'city3.gml');
+  // a ring's points as "x y z" positions, comma-separated
   const ring = (points) =>
-    `<gml:LinearRing>${points.map((p) => `<gml:pos>${p.join(' ')}</gml:pos>`).join('')}</gml:LinearRing>`;
+    `<gml:LinearRing>${points
+      .split(', ')
+      .map((p) => `<gml:pos>${p}</gml:pos>`)
+      .join('')}</gml:LinearRing>`;
   const surface = (kind, points) =>
     `<bldg:boundary><con:${kind}><core:lod2MultiSurface><gml:MultiSurface><gml:surfaceMember><gml:Polygon><gml:exterior>${ring(points)}</gml:exterior></gml:Polygon></gml:surfaceMember></gml:MultiSurface></core:lod2MultiSurface></con:${kind}></bldg:boundary>`;
   fs.writeFileSync(
@@ -292,27 +278,9 @@ test('CityGML 3.0 with con: surfaces and gml:pos converts', () => {
     `<?xml version="1.0" encoding="UTF-8"?>
 <core:CityModel xmlns:core="http://www.opengis.net/citygml/3.0" xmlns:bldg="http://www.opengis.net/citygml/building/3.0" xmlns:con="http://www.opengis.net/citygml/construction/3.0" xmlns:gml="http://www.opengis.net/gml/3.2">
 <core:cityObjectMember><bldg:Building gml:id="b3">
-${surface('RoofSurface', [
-  [0, 0, 6],
-  [5, 0, 6],
-  [5, 5, 6],
-  [0, 5, 6],
-  [0, 0, 6],
-])}
-${surface('WallSurface', [
-  [0, 0, 0],
-  [5, 0, 0],
-  [5, 0, 6],
-  [0, 0, 6],
-  [0, 0, 0],
-])}
-${surface('GroundSurface', [
-  [0, 0, 0],
-  [0, 5, 0],
-  [5, 5, 0],
-  [5, 0, 0],
-  [0, 0, 0],
-])}
+${surface('RoofSurface', '0 0 6, 5 0 6, 5 5 6, 0 5 6, 0 0 6')}
+${surface('WallSurface', '0 0 0, 5 0 0, 5 0 6, 0 0 6, 0 0 0')}
+${surface('GroundSurface', '0 0 0, 0 5 0, 5 5 0, 5 0 0, 0 0 0')}
 </bldg:Building></core:cityObjectMember></core:CityModel>`,
   );
   const out = fresh('city3');
@@ -387,60 +355,37 @@ test('generated buildings are solid, every face outward: footprints with courtya
 });
 
 test('hostile or empty XML fails safely, naming the file and line', async (t) => {
-  const write = (name, text) => {
-    const file = path.join(folder, name);
-    fs.writeFileSync(file, text);
-    return file;
-  };
-  await t.test('an XML bomb', () => {
-    const file = write(
-      'bomb.gml',
+  for (const [what, name, text, message] of [
+    [
+      'an XML bomb',
+      'bomb',
       `<?xml version="1.0"?>\n<!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;"><!ENTITY lol3 "&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;">]>\n<CityModel>&lol3;</CityModel>`,
-    );
-    convertFails(
       /bomb\.gml:\d+: the DTD declares entities; Canyon never expands them/,
-      '--out',
-      fresh('bomb'),
-      '--buildings',
-      file,
-    );
-  });
-  await t.test('an external entity', () => {
-    const file = write(
-      'xxe.gml',
+    ],
+    [
+      'an external entity',
+      'xxe',
       `<?xml version="1.0"?>\n<!DOCTYPE foo [<!ENTITY xxe SYSTEM "file:///etc/passwd">]>\n<CityModel><gml:name>&xxe;</gml:name></CityModel>`,
-    );
-    convertFails(
       /xxe\.gml:\d+: the DTD declares entities/,
-      '--out',
-      fresh('xxe'),
-      '--buildings',
-      file,
-    );
-  });
-  await t.test('an undeclared entity', () => {
-    const file = write('undeclared.gml', `<?xml version="1.0"?>\n<CityModel>&xxe;</CityModel>`);
-    convertFails(
+    ],
+    [
+      'an undeclared entity',
+      'undeclared',
+      `<?xml version="1.0"?>\n<CityModel>&xxe;</CityModel>`,
       /undeclared\.gml:2: not well-formed XML/,
-      '--out',
-      fresh('undeclared'),
-      '--buildings',
-      file,
-    );
-  });
-  await t.test('a CityGML file with no buildings', () => {
-    const file = write(
-      'nothing.gml',
+    ],
+    [
+      'a CityGML file with no buildings',
+      'nothing',
       `<?xml version="1.0"?>\n<CityModel xmlns="http://www.opengis.net/citygml/2.0"><cityObjectMember><Road/></cityObjectMember></CityModel>`,
-    );
-    convertFails(
       /nothing\.gml: no bldg:Building elements in this CityGML 2\.0 file/,
-      '--out',
-      fresh('nothing'),
-      '--buildings',
-      file,
-    );
-  });
+    ],
+  ])
+    await t.test(what, () => {
+      const file = path.join(folder, `${name}.gml`);
+      fs.writeFileSync(file, text);
+      buildingsRefused(message, name, file);
+    });
 });
 
 const zurich = sharedData('cityjson/zurich_subset_lod2.json');
@@ -537,16 +482,13 @@ test('an unknown CityJSON version is refused', () => {
     file,
     JSON.stringify({ type: 'CityJSON', version: '0.9', CityObjects: {}, vertices: [] }),
   );
-  convertFails(
+  buildingsRefused(
     /CityJSON version "0\.9" is not one Canyon reads \(1\.0, 1\.1, 2\.0\); upgrade it with cjio/,
-    '--out',
-    fresh('old'),
-    '--buildings',
+    'old',
     file,
   );
 });
 
-/** A small georeferenced volume: 20 × 20 × 5 cells of 4 m at (440000, 4474000), a 3-voxel tower at (2..4, 2..4). */
 /** A 20 × 20 × 5 volume with a 3 × 3 × 3 tower of missing voxels; `floating` adds one aloft. */
 function smallVolume({ floating = false } = {}) {
   const run = path.join(folder, `volume-${counter++}`);
@@ -565,19 +507,20 @@ function smallVolume({ floating = false } = {}) {
   return path.join(run, 'T_*.txt');
 }
 
+/** smallVolume's arguments as a georeferenced grid: 4 m cells from (440000, 4474000) in UTM 30N. */
+const georeferencedVolume = (options) => [
+  '--var',
+  `temperature=${smallVolume(options)}`,
+  '--crs',
+  'EPSG:25830',
+  '--origin',
+  '440000,4474000,0',
+  '--quiet',
+];
+
 test('buildings join an existing dataset in its frame; those outside the grid are counted', () => {
   const out = fresh('joined');
-  convertOk(
-    '--out',
-    out,
-    '--var',
-    `temperature=${smallVolume()}`,
-    '--crs',
-    'EPSG:25830',
-    '--origin',
-    '440000,4474000,0',
-    '--quiet',
-  );
+  convertOk('--out', out, ...georeferencedVolume());
   const before = readDatasetJson(out);
   const base = path.join(folder, 'joined-footprints');
   const square = (x, y, s) => [
@@ -609,17 +552,7 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
   // the footprint's cells are exactly the volume's missing tower: the building hides them all
   assert.equal(after.buildingsCoverMissing, true);
   // re-converting the volume on the same grid keeps the buildings
-  convertOk(
-    '--out',
-    out,
-    '--var',
-    `temperature=${smallVolume()}`,
-    '--crs',
-    'EPSG:25830',
-    '--origin',
-    '440000,4474000,0',
-    '--quiet',
-  );
+  convertOk('--out', out, ...georeferencedVolume());
   assert.equal(readDatasetJson(out).buildings, 'buildings.x3d');
   assert.deepEqual(readDatasetJson(out).buildingsExtent, [8, 8, 0, 20, 20, 12]);
   assert.equal(readDatasetJson(out).buildingsCoverMissing, undefined, 'not carried over');
@@ -629,15 +562,9 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
   convertOk(
     '--out',
     aloft,
-    '--var',
-    `temperature=${smallVolume({ floating: true })}`,
-    '--crs',
-    'EPSG:25830',
-    '--origin',
-    '440000,4474000,0',
+    ...georeferencedVolume({ floating: true }),
     '--buildings',
     `${base}.shp`,
-    '--quiet',
   );
   assert.equal(readDatasetJson(aloft).buildings, 'buildings.x3d');
   assert.equal(readDatasetJson(aloft).buildingsCoverMissing, undefined);
@@ -645,17 +572,7 @@ test('buildings join an existing dataset in its frame; those outside the grid ar
 
 test('buildings without a CRS cannot join a georeferenced dataset unless --crs says theirs', () => {
   const out = fresh('nocrs');
-  convertOk(
-    '--out',
-    out,
-    '--var',
-    `temperature=${smallVolume()}`,
-    '--crs',
-    'EPSG:25830',
-    '--origin',
-    '440000,4474000,0',
-    '--quiet',
-  );
+  convertOk('--out', out, ...georeferencedVolume());
   const before = fs.readFileSync(path.join(out, 'dataset.json'), 'utf8');
   const base = path.join(folder, 'nocrs-footprints');
   writePolygonShapefile(

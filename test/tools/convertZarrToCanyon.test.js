@@ -8,7 +8,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { temporaryFolder } from '../helpers/temporary.js';
 import { convertOk } from '../helpers/runTool.js';
-import { writeNetcdf3 } from '../../tools/lib/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../helpers/netcdfRun.js';
 import { readStoreArray } from '../../tools/lib/zarr/storeReader.js';
 import { validateDataset } from '../../src/shared/dataset/contract.js';
 import { missingPython, runPython } from './zarr/python.js';
@@ -42,53 +42,24 @@ function fields() {
 }
 
 function writeInputs(folder, values) {
-  const axis = (n, step, first) => Array.from({ length: n }, (_, i) => first + i * step);
-  const netcdf = path.join(folder, 'run.nc');
-  fs.writeFileSync(
-    netcdf,
-    writeNetcdf3({
-      version: 2,
-      record: 'time',
-      dimensions: { time: FRAMES, z: nz, y: ny, x: nx },
-      variables: [
-        {
-          name: 'time',
-          dimensions: ['time'],
-          type: 'double',
-          data: [0, 60],
-          attributes: { units: 'seconds' },
-        },
-        {
-          name: 'z',
-          dimensions: ['z'],
-          type: 'double',
-          data: axis(nz, 3, 1.5),
-          attributes: { units: 'm' },
-        },
-        {
-          name: 'y',
-          dimensions: ['y'],
-          type: 'double',
-          data: axis(ny, 4, 2002),
-          attributes: { units: 'm' },
-        },
-        {
-          name: 'x',
-          dimensions: ['x'],
-          type: 'double',
-          data: axis(nx, 4, 1002),
-          attributes: { units: 'm' },
-        },
-        ...NAMES.map((name, n) => ({
-          name,
-          dimensions: ['time', 'z', 'y', 'x'],
-          type: 'float',
-          data: values[n],
-          attributes: { units: name === 'temperature' ? 'K' : 'm/s' },
-        })),
-      ],
-    }),
-  );
+  const lattice = (n, step, first) => Array.from({ length: n }, (_, i) => first + i * step);
+  const netcdf = writeNetcdfFile(path.join(folder, 'run.nc'), {
+    version: 2,
+    record: 'time',
+    axes: {
+      time: axis([0, 60], { units: 'seconds' }),
+      z: axis(lattice(nz, 3, 1.5), { units: 'm' }),
+      y: axis(lattice(ny, 4, 2002), { units: 'm' }),
+      x: axis(lattice(nx, 4, 1002), { units: 'm' }),
+    },
+    variables: NAMES.map((name, n) => ({
+      name,
+      dimensions: ['time', 'z', 'y', 'x'],
+      type: 'float',
+      data: values[n],
+      attributes: { units: name === 'temperature' ? 'K' : 'm/s' },
+    })),
+  });
   const raws = Object.fromEntries(
     NAMES.map((name, n) => {
       const file = path.join(folder, `${name}.f32`);

@@ -3,9 +3,8 @@
 // above the ground, as the output's own fill gives them (--buildings mask).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../../helpers/netcdfRun.js';
 import { convertOk } from '../../helpers/runTool.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { sharedData } from '../../helpers/sharedData.js';
@@ -68,19 +67,11 @@ test('buildings_3d overhangs: a bridge cell above open air is drawn with its und
   const at = (i, j, k) => i + nx * (j + ny * k);
   for (let k = 1; k <= 4; k++) flags[at(0, 0, k)] = 1;
   flags[at(1, 0, 4)] = 1;
-  const file = path.join(folder, 'bridge_static');
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: { x: nx, y: ny, z: z.length },
-      variables: [
-        { name: 'x', dimensions: ['x'], type: 'float', data: [1, 3, 5] },
-        { name: 'y', dimensions: ['y'], type: 'float', data: [1, 3] },
-        { name: 'z', dimensions: ['z'], type: 'float', data: z },
-        { name: 'buildings_3d', dimensions: ['z', 'y', 'x'], type: 'byte', data: flags },
-      ],
-    }),
-  );
+  const float = (values) => axis(values, {}, 'float');
+  const file = writeNetcdfFile(path.join(folder, 'bridge_static'), {
+    axes: { x: float([1, 3, 5]), y: float([1, 3]), z: float(z) },
+    variables: [{ name: 'buildings_3d', dimensions: ['z', 'y', 'x'], type: 'byte', data: flags }],
+  });
   const out = path.join(folder, 'bridge');
   convertOk(out, '--buildings', file);
   const buildings = readBuildingsX3d(path.join(out, 'buildings.x3d'));

@@ -5,18 +5,15 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { convertOk, runTool } from '../../helpers/runTool.js';
+import { runTool } from '../../helpers/runTool.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { readBuildingsX3d } from '../../helpers/x3dBuildings.js';
-import { writeEulagDump } from '../../../tools/lib/eulagWriter.js';
-import { readFrameCodes } from '../../../tools/lib/datasetReader.js';
 import { isStl, readStlTriangles } from '../../../tools/buildings/stlSource.js';
 import { asciiStl, binaryStl, boxTriangles } from '../../helpers/stlWriter.js';
-import { insideBoxes } from '../../helpers/boxCells.js';
+import { convertMasked, writeImmersedRun, wronglyMasked } from '../../helpers/immersedRun.js';
 
 const folder = temporaryFolder();
 const grid = { dimensions: [16, 12, 8], spacing: [2, 2, 2] };
-const [nx, ny, nz] = grid.dimensions;
 // two boxes in metres: [x0, y0, z0, x1, y1, z1]
 const BOXES = [
   [4, 4, 0, 12, 10, 10],
@@ -25,9 +22,6 @@ const BOXES = [
 
 const writeAsciiStl = (file, triangles) => fs.writeFileSync(file, asciiStl(triangles));
 const writeBinaryStl = (file, triangles) => fs.writeFileSync(file, binaryStl(triangles));
-
-// (the cells whose centres lie inside the boxes)
-const inside = insideBoxes(BOXES, grid.spacing);
 
 test('STL, ASCII and binary, gives the same triangles', () => {
   const triangles = BOXES.flatMap(boxTriangles);
@@ -44,14 +38,7 @@ test('STL, ASCII and binary, gives the same triangles', () => {
 
 test('--mask-buildings: an immersed-boundary run with STL buildings', () => {
   // a uDALES-like run: numbers inside the buildings (the immersed boundary's own), never missing
-  const run = path.join(folder, 'run');
-  fs.mkdirSync(run);
-  const values = new Float32Array(nx * ny * nz);
-  for (let k = 0; k < nz; k++)
-    for (let j = 0; j < ny; j++)
-      for (let i = 0; i < nx; i++)
-        values[i + nx * (j + ny * k)] = inside(i, j, k) ? 250 : 300 + 0.1 * i + 0.05 * k;
-  writeEulagDump(path.join(run, 'T_0.txt'), values, grid);
+  const run = writeImmersedRun(folder, grid, BOXES, (i, j, k) => 300 + 0.1 * i + 0.05 * k);
   for (const [kind, write] of [
     ['ascii', writeAsciiStl],
     ['binary', writeBinaryStl],
@@ -59,25 +46,19 @@ test('--mask-buildings: an immersed-boundary run with STL buildings', () => {
     const stl = path.join(folder, `${kind}.stl`);
     write(stl, BOXES.flatMap(boxTriangles));
     const out = path.join(folder, `masked-${kind}`);
-    const dataset = convertOk(
-      out,
-      '--var',
-      `temperature=${run}/T_*.txt`,
-      '--buildings',
-      stl,
-      '--mask-buildings',
-    );
+    const { dataset, codes } = convertMasked(out, run.glob, stl);
     // the 250 K inside the buildings is gone from the range
     assert.ok(
       dataset.variables.temperature.range[0] >= 300,
       `${dataset.variables.temperature.range}`,
     );
     assert.equal(dataset.buildingsCoverMissing, true);
-    const codes = readFrameCodes(out, dataset, 'temperature', 0);
-    for (let k = 0; k < nz; k++)
-      for (let j = 0; j < ny; j++)
-        for (let i = 0; i < nx; i++)
-          assert.equal(codes[i + nx * (j + ny * k)] === 0, inside(i, j, k), `cell ${i},${j},${k}`);
+    const wrong = wronglyMasked(codes, grid.dimensions, run.inside);
+    assert.deepEqual(
+      wrong.slice(0, 10),
+      [],
+      `${wrong.length} cells masked wrongly (the first ten)`,
+    );
     const buildings = readBuildingsX3d(path.join(out, 'buildings.x3d'));
     assert.deepEqual(
       [...buildings.heights.values()].sort((a, b) => a - b),

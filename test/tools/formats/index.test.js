@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { detectFormat, FORMATS, frameLabel } from '../../../tools/formats/index.js';
-import { writeNetcdf3 } from '../../helpers/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { runTool } from '../../helpers/runTool.js';
 import { sharedData } from '../../helpers/sharedData.js';
@@ -68,29 +68,18 @@ test('detection by magic bytes: CDF 1, 2, 5, HDF5, PNG, text; names only explain
 });
 
 function tinyNetcdf(file) {
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: { y: 2, x: 3 },
-      variables: [
-        { name: 'y', dimensions: ['y'], type: 'double', attributes: { units: 'm' }, data: [5, 15] },
-        {
-          name: 'x',
-          dimensions: ['x'],
-          type: 'double',
-          attributes: { units: 'm' },
-          data: [5, 15, 25],
-        },
-        {
-          name: 'T',
-          dimensions: ['y', 'x'],
-          type: 'float',
-          attributes: { units: 'K' },
-          data: [1, 2, 3, 4, 5, 6],
-        },
-      ],
-    }),
-  );
+  writeNetcdfFile(file, {
+    axes: { y: axis([5, 15], { units: 'm' }), x: axis([5, 15, 25], { units: 'm' }) },
+    variables: [
+      {
+        name: 'T',
+        dimensions: ['y', 'x'],
+        type: 'float',
+        attributes: { units: 'K' },
+        data: [1, 2, 3, 4, 5, 6],
+      },
+    ],
+  });
 }
 
 test('a NetCDF file named with colons and no extension: FILE:VARIABLE by the longest existing prefix', () => {

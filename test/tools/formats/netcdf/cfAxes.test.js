@@ -3,21 +3,28 @@
 // what cannot be resolved is refused with both grids in full.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import { describeCfVariable, readCfFrame } from '../../../../tools/formats/netcdf/cfVariable.js';
 import { coordinateLattice } from '../../../../tools/lib/regularAxis.js';
 import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
 import { fromGridFrame } from '../../../../src/shared/gridRotation.js';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { axis, convert, fileVariables, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
-import { runTool } from '../../../helpers/runTool.js';
-import { readDatasetJson } from '../../../../tools/lib/datasetReader.js';
+import { convertOk } from '../../../helpers/runTool.js';
 
 const folder = temporaryFolder();
 const FILL = -999999;
 const double = (values) => ({ type: 'double', values: [values].flat() });
+
+/** The axes ({ name: values }) in these units: the time in `time`, every other in `length`. */
+const inUnits = (axes, time, length) =>
+  Object.fromEntries(
+    Object.entries(axes).map(([name, values]) => [
+      name,
+      axis(values, { units: name === 'time' ? time : length }),
+    ]),
+  );
 
 /** A linear field: the mean of two faces is exactly its value at the centre between them. */
 const field = (t, x, y, z) => 0.5 * x - 0.25 * y + 0.125 * z + t;
@@ -33,10 +40,6 @@ function sample(times, zs, ys, xs, skip = () => false) {
   return data;
 }
 
-function coordinate(name, values, attributes = {}) {
-  return { name, dimensions: [name], type: 'double', attributes, data: values };
-}
-
 /** PALM's layout: x, y, zu_3d centres (zu_3d with its ghost level 0), xu, yv, zw_3d faces. */
 function palmFixture({ xu = [0, 2, 4, 6], rotation = 0 } = {}) {
   const axes = {
@@ -48,7 +51,6 @@ function palmFixture({ xu = [0, 2, 4, 6], rotation = 0 } = {}) {
     x: [1, 3, 5, 7],
     xu,
   };
-  const metres = { units: 'meters' };
   const variable = (name, dims, data) => ({
     name,
     dimensions: ['time', ...dims],
@@ -58,30 +60,23 @@ function palmFixture({ xu = [0, 2, 4, 6], rotation = 0 } = {}) {
   });
   // one u face is missing: at xu = 2, y = 3, zu = 3 in both frames
   const missingFace = (t, x, y, z) => x === 2 && y === 3 && z === 3;
-  const file = path.join(folder, `palm-${xu.join('_')}-${rotation}.nc`);
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
-      attributes: {
-        origin_x: double(1000),
-        origin_y: double(2000),
-        origin_z: double(4),
-        origin_time: '2019-03-06 10:00:00 +00',
-        rotation_angle: double(rotation),
-      },
-      variables: [
-        coordinate('time', axes.time, { units: 'seconds' }),
-        ...['zu_3d', 'zw_3d', 'y', 'yv', 'x', 'xu'].map((n) => coordinate(n, axes[n], metres)),
-        variable('theta', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
-        variable('q', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
-        variable('u', ['zu_3d', 'y', 'xu'], sample(axes.time, axes.zu_3d, axes.y, xu, missingFace)),
-        variable('v', ['zu_3d', 'yv', 'x'], sample(axes.time, axes.zu_3d, axes.yv, axes.x)),
-        variable('w', ['zw_3d', 'y', 'x'], sample(axes.time, axes.zw_3d, axes.y, axes.x)),
-      ],
-    }),
-  );
-  return file;
+  return writeNetcdfFile(path.join(folder, `palm-${xu.join('_')}-${rotation}.nc`), {
+    axes: inUnits(axes, 'seconds', 'meters'),
+    attributes: {
+      origin_x: double(1000),
+      origin_y: double(2000),
+      origin_z: double(4),
+      origin_time: '2019-03-06 10:00:00 +00',
+      rotation_angle: double(rotation),
+    },
+    variables: [
+      variable('theta', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
+      variable('q', ['zu_3d', 'y', 'x'], sample(axes.time, axes.zu_3d, axes.y, axes.x)),
+      variable('u', ['zu_3d', 'y', 'xu'], sample(axes.time, axes.zu_3d, axes.y, xu, missingFace)),
+      variable('v', ['zu_3d', 'yv', 'x'], sample(axes.time, axes.zu_3d, axes.yv, axes.x)),
+      variable('w', ['zw_3d', 'y', 'x'], sample(axes.time, axes.zw_3d, axes.y, axes.x)),
+    ],
+  });
 }
 
 test('coordinateLattice: a regular axis, a PALM ghost level at the lowest face, an irregular axis', () => {
@@ -153,11 +148,8 @@ test('PALM-like: u on xu, v on yv, w on zw_3d are averaged onto the centres of t
 
 test('PALM-like: theta and u, v, w convert together with --wind, on a 2 m grid at the PALM origin', () => {
   const file = palmFixture();
-  const out = path.join(folder, 'palm-out');
-  const vars = ['theta', 'u', 'v', 'w'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
-  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars, '--wind', 'u,v,w']);
-  assert.equal(result.code, 0, result.stderr);
-  const dataset = readDatasetJson(out);
+  const vars = fileVariables(file, ['theta', 'u', 'v', 'w']);
+  const dataset = convertOk(path.join(folder, 'palm-out'), ...vars, '--wind', 'u,v,w');
   assert.deepEqual(dataset.grid.spacing, [2, 2, 2]);
   assert.deepEqual(dataset.grid.origin, [1000, 2000, 4]);
   assert.equal(dataset.startTime, '2019-03-06T10:00:00.000Z');
@@ -166,9 +158,7 @@ test('PALM-like: theta and u, v, w convert together with --wind, on a 2 m grid a
 
 test('a face grid that lies a quarter cell off is refused, naming both grids with their origins', () => {
   const file = palmFixture({ xu: [0.5, 2.5, 4.5, 6.5] });
-  const out = path.join(folder, 'palm-bad');
-  const vars = ['theta', 'u'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
-  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars]);
+  const result = convert(path.join(folder, 'palm-bad'), ...fileVariables(file, ['theta', 'u']));
   assert.equal(result.code, 1);
   assert.match(
     result.stderr,
@@ -193,21 +183,15 @@ function dalesFixture() {
     type: 'float',
     data,
   });
-  const file = path.join(folder, 'dales.nc');
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
-      variables: [
-        coordinate('time', axes.time, { units: 's' }),
-        ...['zt', 'zm', 'yt', 'ym', 'xt', 'xm'].map((n) => coordinate(n, axes[n], { units: 'm' })),
-        variable('thl', ['zt', 'yt', 'xt'], sample(axes.time, axes.zt, axes.yt, axes.xt)),
-        variable('u', ['zt', 'yt', 'xm'], sample(axes.time, axes.zt, axes.yt, axes.xm)),
-        variable('v', ['zt', 'ym', 'xt'], sample(axes.time, axes.zt, axes.ym, axes.xt)),
-        variable('w', ['zm', 'yt', 'xt'], sample(axes.time, axes.zm, axes.yt, axes.xt)),
-      ],
-    }),
-  );
+  const file = writeNetcdfFile(path.join(folder, 'dales.nc'), {
+    axes: inUnits(axes, 's', 'm'),
+    variables: [
+      variable('thl', ['zt', 'yt', 'xt'], sample(axes.time, axes.zt, axes.yt, axes.xt)),
+      variable('u', ['zt', 'yt', 'xm'], sample(axes.time, axes.zt, axes.yt, axes.xm)),
+      variable('v', ['zt', 'ym', 'xt'], sample(axes.time, axes.zt, axes.ym, axes.xt)),
+      variable('w', ['zm', 'yt', 'xt'], sample(axes.time, axes.zm, axes.yt, axes.xt)),
+    ],
+  });
   return { file, axes };
 }
 
@@ -241,11 +225,9 @@ test('DALES names: xm/ym/zm faces destaggered onto xt/yt/zt, spacing 2, 2, 1, ti
     );
   }
   nc.close();
-  const out = path.join(folder, 'dales-out');
-  const vars = ['thl', 'u', 'v', 'w'].flatMap((n) => ['--var', `${n}=${file}:${n}`]);
-  const result = runTool('tools/convert.js', ['--quiet', '--out', out, ...vars, '--wind', 'u,v,w']);
-  assert.equal(result.code, 0, result.stderr);
-  assert.deepEqual(readDatasetJson(out).grid.spacing, [2, 2, 1]);
+  const vars = fileVariables(file, ['thl', 'u', 'v', 'w']);
+  const dataset = convertOk(path.join(folder, 'dales-out'), ...vars, '--wind', 'u,v,w');
+  assert.deepEqual(dataset.grid.spacing, [2, 2, 1]);
 });
 
 test('a PALM rotation_angle turns the grid on the map: buildings from a map file land in its frame', async () => {
@@ -277,18 +259,13 @@ test('a PALM rotation_angle turns the grid on the map: buildings from a map file
     [{ rings: [square], properties: { height: 6 } }],
     [{ name: 'height', type: 'N', length: 8, decimals: 1 }],
   );
-  const out = path.join(folder, 'turned-out');
-  const result = runTool('tools/convert.js', [
-    '--quiet',
-    '--out',
-    out,
+  const dataset = convertOk(
+    path.join(folder, 'turned-out'),
     '--var',
     `theta=${palmFixture({ rotation: 30 })}:theta`,
     '--buildings',
     `${base}.shp`,
-  ]);
-  assert.equal(result.code, 0, result.stderr);
-  const dataset = readDatasetJson(out);
+  );
   assert.equal(dataset.grid.rotation, 30);
   // in the grid's frame the building is square again, around (4, 5)
   const [x0, y0, , x1, y1, z1] = dataset.buildingsExtent;
@@ -310,30 +287,23 @@ test('a stretched PALM axis: the ghost level told by zw_3d, levels at the centre
     y: [1, 3],
     x: [1, 3],
   };
-  const file = path.join(folder, 'stretched.nc');
-  const metres = { units: 'meters' };
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: Object.fromEntries(Object.entries(axes).map(([n, v]) => [n, v.length])),
-      variables: [
-        coordinate('time', axes.time, { units: 'seconds' }),
-        ...['zu_3d', 'zw_3d', 'y', 'x'].map((n) => coordinate(n, axes[n], metres)),
-        ...['theta', 'q'].map((name) => ({
-          name,
-          dimensions: ['time', 'zu_3d', 'y', 'x'],
-          type: 'float',
-          data: sample(axes.time, axes.zu_3d, axes.y, axes.x),
-        })),
-        {
-          name: 'w',
-          dimensions: ['time', 'zw_3d', 'y', 'x'],
-          type: 'float',
-          data: sample(axes.time, axes.zw_3d, axes.y, axes.x),
-        },
-      ],
-    }),
-  );
+  const file = writeNetcdfFile(path.join(folder, 'stretched.nc'), {
+    axes: inUnits(axes, 'seconds', 'meters'),
+    variables: [
+      ...['theta', 'q'].map((name) => ({
+        name,
+        dimensions: ['time', 'zu_3d', 'y', 'x'],
+        type: 'float',
+        data: sample(axes.time, axes.zu_3d, axes.y, axes.x),
+      })),
+      {
+        name: 'w',
+        dimensions: ['time', 'zw_3d', 'y', 'x'],
+        type: 'float',
+        data: sample(axes.time, axes.zw_3d, axes.y, axes.x),
+      },
+    ],
+  });
   const nc = await openNetcdf(file);
   const theta = describeCfVariable(nc, 'theta');
   assert.deepEqual(theta.grid.dimensions, [2, 2, 4]);

@@ -1,6 +1,5 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import * as netcdf from '../../../../tools/formats/netcdf/index.js';
@@ -15,7 +14,7 @@ import {
   writePalmNetcdf4,
 } from '../../../../tools/bench/palmLikeFiles.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 
 const folder = temporaryFolder();
 const GRID = { nx: 7, ny: 6, nz: 9, frames: 2 };
@@ -98,37 +97,14 @@ for (const [format, file] of Object.entries(FILES)) {
 test('a flipped vertical axis (pressure levels, top first) reads the same in bands', async () => {
   const [nz, ny, nx] = [4, 3, 2];
   const data = Array.from({ length: nz * ny * nx }, (_, n) => 280 + n / 4);
-  const file = path.join(folder, 'flipped.nc');
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: { lev: nz, lat: ny, lon: nx },
-      variables: [
-        {
-          name: 'lev',
-          dimensions: ['lev'],
-          type: 'float',
-          attributes: { units: 'hPa', positive: 'down' },
-          data: [500, 700, 850, 1000],
-        },
-        {
-          name: 'lat',
-          dimensions: ['lat'],
-          type: 'float',
-          attributes: { units: 'degrees_north' },
-          data: [40.2, 40.1, 40.0],
-        },
-        {
-          name: 'lon',
-          dimensions: ['lon'],
-          type: 'float',
-          attributes: { units: 'degrees_east' },
-          data: [-3.7, -3.6],
-        },
-        { name: 'theta', dimensions: ['lev', 'lat', 'lon'], type: 'float', data },
-      ],
-    }),
-  );
+  const file = writeNetcdfFile(path.join(folder, 'flipped.nc'), {
+    axes: {
+      lev: axis([500, 700, 850, 1000], { units: 'hPa', positive: 'down' }, 'float'),
+      lat: axis([40.2, 40.1, 40.0], { units: 'degrees_north' }, 'float'),
+      lon: axis([-3.7, -3.6], { units: 'degrees_east' }, 'float'),
+    },
+    variables: [{ name: 'theta', dimensions: ['lev', 'lat', 'lon'], type: 'float', data }],
+  });
   const nc = await openNetcdf(file);
   try {
     const description = describeCfVariable(nc, 'theta');

@@ -1,10 +1,9 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import { describeCfVariable, readCfFrame } from '../../../../tools/formats/netcdf/cfVariable.js';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
 
@@ -26,58 +25,31 @@ function cfFixture() {
         }
   data[7] = -32767; // the fill value
   data[8] = 30000; // outside valid_range
-  const file = path.join(folder, 'cf.nc');
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: { time: nt, lev: nz, lat: ny, lon: nx },
-      variables: [
-        {
-          name: 'time',
-          dimensions: ['time'],
-          type: 'double',
-          attributes: { units: 'minutes since 2020-07-01 12:00:00' },
-          data: [10, 10.5],
+  const file = writeNetcdfFile(path.join(folder, 'cf.nc'), {
+    axes: {
+      time: axis([10, 10.5], { units: 'minutes since 2020-07-01 12:00:00' }),
+      lev: axis([700, 850, 1000], { units: 'hPa', positive: 'down' }, 'float'),
+      lat: axis([40.3, 40.2, 40.1, 40.0], { units: 'degrees_north' }, 'float'),
+      lon: axis([-3.8, -3.7, -3.6, -3.5, -3.4], { units: 'degrees_east' }, 'float'),
+    },
+    variables: [
+      {
+        name: 'theta',
+        dimensions: ['time', 'lev', 'lat', 'lon'],
+        type: 'short',
+        attributes: {
+          units: 'K',
+          long_name: 'potential temperature',
+          scale_factor: { type: 'float', values: [scale] },
+          add_offset: { type: 'float', values: [offset] },
+          _FillValue: { type: 'short', values: [-32767] },
+          valid_range: { type: 'short', values: [-20000, 20000] },
         },
-        {
-          name: 'lev',
-          dimensions: ['lev'],
-          type: 'float',
-          attributes: { units: 'hPa', positive: 'down' },
-          data: [700, 850, 1000],
-        },
-        {
-          name: 'lat',
-          dimensions: ['lat'],
-          type: 'float',
-          attributes: { units: 'degrees_north' },
-          data: [40.3, 40.2, 40.1, 40.0],
-        },
-        {
-          name: 'lon',
-          dimensions: ['lon'],
-          type: 'float',
-          attributes: { units: 'degrees_east' },
-          data: [-3.8, -3.7, -3.6, -3.5, -3.4],
-        },
-        {
-          name: 'theta',
-          dimensions: ['time', 'lev', 'lat', 'lon'],
-          type: 'short',
-          attributes: {
-            units: 'K',
-            long_name: 'potential temperature',
-            scale_factor: { type: 'float', values: [scale] },
-            add_offset: { type: 'float', values: [offset] },
-            _FillValue: { type: 'short', values: [-32767] },
-            valid_range: { type: 'short', values: [-20000, 20000] },
-          },
-          data,
-        },
-        { name: 'ground', dimensions: ['lon'], type: 'float', data: [1, 2, 3, 4, 5] },
-      ],
-    }),
-  );
+        data,
+      },
+      { name: 'ground', dimensions: ['lon'], type: 'float', data: [1, 2, 3, 4, 5] },
+    ],
+  });
   return { file, physical, shape: [nt, nz, ny, nx] };
 }
 

@@ -5,6 +5,7 @@ import path from 'node:path';
 import { NetCDFReader } from 'netcdfjs';
 import { openNetcdf } from '../../../../tools/formats/netcdf/netcdfFile.js';
 import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
 import { runTool } from '../../../helpers/runTool.js';
@@ -44,11 +45,7 @@ function netcdfjsValue(value, type) {
   return value;
 }
 
-function write(name, spec) {
-  const file = path.join(folder, name);
-  fs.writeFileSync(file, writeNetcdf3(spec));
-  return file;
-}
+const write = (name, spec) => writeNetcdfFile(path.join(folder, name), spec);
 
 for (const real of REAL_FILES) {
   test(

@@ -4,7 +4,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { axis, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { runTool } from '../../../helpers/runTool.js';
 import { readDatasetJson, readFrameCodes } from '../../../../tools/lib/datasetReader.js';
@@ -16,25 +16,23 @@ const convert = (...args) => runTool('tools/convert.js', ['--quiet', '--threads'
 function cycle(file, times, { units = 'seconds', x = [1, 3, 5] } = {}) {
   const zu = [0, 1, 3, 5];
   const metres = { units: 'meters' };
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: { time: times.length, zu_3d: zu.length, y: 2, x: x.length },
-      attributes: { origin_time: '2019-03-06 10:00:00 +00' },
-      variables: [
-        { name: 'time', dimensions: ['time'], type: 'double', attributes: { units }, data: times },
-        { name: 'zu_3d', dimensions: ['zu_3d'], type: 'double', attributes: metres, data: zu },
-        { name: 'y', dimensions: ['y'], type: 'double', attributes: metres, data: [1, 3] },
-        { name: 'x', dimensions: ['x'], type: 'double', attributes: metres, data: x },
-        {
-          name: 'theta',
-          dimensions: ['time', 'zu_3d', 'y', 'x'],
-          type: 'float',
-          data: times.flatMap((t) => new Array(zu.length * 2 * x.length).fill(t / 60)),
-        },
-      ],
-    }),
-  );
+  writeNetcdfFile(file, {
+    axes: {
+      time: axis(times, { units }),
+      zu_3d: axis(zu, metres),
+      y: axis([1, 3], metres),
+      x: axis(x, metres),
+    },
+    attributes: { origin_time: '2019-03-06 10:00:00 +00' },
+    variables: [
+      {
+        name: 'theta',
+        dimensions: ['time', 'zu_3d', 'y', 'x'],
+        type: 'float',
+        data: times.flatMap((t) => new Array(zu.length * 2 * x.length).fill(t / 60)),
+      },
+    ],
+  });
 }
 
 test('restart cycles named against their time order become frames in time order', () => {

@@ -16,7 +16,7 @@ import { wrfProjection } from '../../../../tools/formats/netcdf/wrfProjection.js
 import { isGeographic, projector } from '../../../../tools/buildings/geometry/crs.js';
 import { levelFaces } from '../../../../src/shared/levels.js';
 import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
-import { writeNetcdf3 } from '../../../helpers/netcdf3Writer.js';
+import { writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { runTool } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { sharedData } from '../../../helpers/sharedData.js';
@@ -282,46 +282,43 @@ function syntheticWrf(name, attributes, definition, { time, faces, terrain } = {
       },
     );
   }
-  fs.writeFileSync(
-    file,
-    writeNetcdf3({
-      dimensions: {
-        Time: 1,
-        bottom_top: nz,
-        bottom_top_stag: nz + 1,
-        south_north: ny,
-        west_east: nx,
-        DateStrLen: 19,
+  writeNetcdfFile(file, {
+    dimensions: {
+      Time: 1,
+      bottom_top: nz,
+      bottom_top_stag: nz + 1,
+      south_north: ny,
+      west_east: nx,
+      DateStrLen: 19,
+    },
+    record: 'Time',
+    attributes: globals,
+    variables: [
+      { name: 'ZNU', dimensions: ['Time', 'bottom_top'], type: 'float', data: [0.99, 0.95, 0.8] },
+      {
+        name: 'XLAT',
+        dimensions: ['Time', 'south_north', 'west_east'],
+        type: 'float',
+        data: lat,
       },
-      record: 'Time',
-      attributes: globals,
-      variables: [
-        { name: 'ZNU', dimensions: ['Time', 'bottom_top'], type: 'float', data: [0.99, 0.95, 0.8] },
-        {
-          name: 'XLAT',
-          dimensions: ['Time', 'south_north', 'west_east'],
-          type: 'float',
-          data: lat,
-        },
-        {
-          name: 'XLONG',
-          dimensions: ['Time', 'south_north', 'west_east'],
-          type: 'float',
-          data: lon,
-        },
-        {
-          name: 'T',
-          dimensions: ['Time', 'bottom_top', 'south_north', 'west_east'],
-          type: 'float',
-          attributes: { units: 'K', description: 'perturbation potential temperature (theta-t0)' },
-          data: Array.from({ length: nx * ny * nz }, (_, n) =>
-            faces ? Math.floor(n / (nx * ny)) : n / 10,
-          ),
-        },
-        ...extra,
-      ],
-    }),
-  );
+      {
+        name: 'XLONG',
+        dimensions: ['Time', 'south_north', 'west_east'],
+        type: 'float',
+        data: lon,
+      },
+      {
+        name: 'T',
+        dimensions: ['Time', 'bottom_top', 'south_north', 'west_east'],
+        type: 'float',
+        attributes: { units: 'K', description: 'perturbation potential temperature (theta-t0)' },
+        data: Array.from({ length: nx * ny * nz }, (_, n) =>
+          faces ? Math.floor(n / (nx * ny)) : n / 10,
+        ),
+      },
+      ...extra,
+    ],
+  });
   return { file, origin: [250000, -40000] };
 }
 
