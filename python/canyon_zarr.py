@@ -1,6 +1,6 @@
 """to_canyon(ds, path): an xarray Dataset as a Canyon dataset folder with its Zarr v3 store, the
 same codes, bricks, levels and metadata as `npm run convert -- --format zarr` writes
-(tools/lib/zarr/, src/shared/dataset/README.md "store"), for data already in Python.
+(tools/store/, src/shared/dataset/README.md "store"), for data already in Python.
 
     import xarray as xr
     from canyon_zarr import to_canyon

@@ -11,8 +11,8 @@ import { runTool } from './helpers/runTool.js';
 import { temporaryFolder } from './helpers/temporary.js';
 import { ENVIMET_HEADER, writeEnvimetRun } from './helpers/envimetRun.js';
 import { writeUdalesRun } from './helpers/udalesRun.js';
-import { writeEulagDump } from '../tools/lib/eulagWriter.js';
-import { readDatasetJson } from '../tools/lib/datasetReader.js';
+import { writeEulagDump } from '../tools/fixtures/eulagWriter.js';
+import { readDatasetJson } from '../tools/io/datasetReader.js';
 
 const folder = temporaryFolder();
 

@@ -3,14 +3,14 @@
 import { parseArgs } from 'node:util';
 import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { pathToFileURL } from 'node:url';
-import { convertDataset } from './lib/convertDataset.js';
-import { inspectFiles } from './lib/inspectFiles.js';
-import { InputError } from './lib/InputError.js';
-import { OutputFolder } from './lib/OutputFolder.js';
-import { WorkerPool } from './lib/workerPool.js';
-import { printable, printablePath } from './lib/printable.js';
-import { progressBar } from './lib/progressBar.js';
-import { FORMATS } from './lib/zarr/convertStore.js';
+import { convertDataset } from './convert/convertDataset.js';
+import { inspectFiles } from './convert/inspectFiles.js';
+import { InputError } from './support/InputError.js';
+import { OutputFolder } from './io/OutputFolder.js';
+import { WorkerPool } from './support/workerPool.js';
+import { printable, printablePath } from './io/printable.js';
+import { progressBar } from './support/progressBar.js';
+import { FORMATS } from './store/convertStore.js';
 
 export const HELP = `Usage: npm run convert -- --out DIR --var NAME=SOURCE [--var NAME=SOURCE …] [options]
 

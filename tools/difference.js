@@ -2,9 +2,9 @@
 // npm run difference -- --out DIR A B : the scenario difference A − B of two datasets on one grid.
 import { parseArgs } from 'node:util';
 import { pathToFileURL } from 'node:url';
-import { differenceDataset } from './lib/differenceDataset.js';
-import { InputError } from './lib/InputError.js';
-import { OutputFolder } from './lib/OutputFolder.js';
+import { differenceDataset } from './convert/differenceDataset.js';
+import { InputError } from './support/InputError.js';
+import { OutputFolder } from './io/OutputFolder.js';
 
 export const HELP = `Usage: npm run difference -- --out DIR [--name TEXT] A B
 

@@ -7,13 +7,13 @@ import path from 'node:path';
 import { parseArgs } from 'node:util';
 import { pathToFileURL } from 'node:url';
 import { generateDistrict } from './sample/district.js';
-import { writePolygonShapefile } from './lib/shapefileWriter.js';
-import { WorkerPool } from './lib/workerPool.js';
+import { writePolygonShapefile } from './fixtures/shapefileWriter.js';
+import { WorkerPool } from './support/workerPool.js';
 import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
-import { convertDataset } from './lib/convertDataset.js';
-import { progressBar } from './lib/progressBar.js';
+import { convertDataset } from './convert/convertDataset.js';
+import { progressBar } from './support/progressBar.js';
 import { writeFigure2Files } from './sample/figure2.js';
-import { readDatasetJson } from './lib/datasetReader.js';
+import { readDatasetJson } from './io/datasetReader.js';
 
 export const SAMPLE_DATASET = 'public/datasets/sample';
 export const SAMPLE_GRID = { dimensions: [250, 250, 25], spacing: [4, 4, 4] };

@@ -10,7 +10,7 @@ import { startVite } from '../helpers/viteServer.js';
 import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
-import { writePng } from '../../tools/lib/pngFile.js';
+import { writePng } from '../../tools/io/pngFile.js';
 
 // under public/datasets (git-ignored), so that the dev server serves them from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.broken-${process.pid}`);

@@ -10,7 +10,7 @@ import { runTool } from '../helpers/runTool.js';
 import { temporaryFolder } from '../helpers/temporary.js';
 import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { browserSkip, coverage, launchBrowser, serve } from '../helpers/browser.js';
-import { readDatasetJson } from '../../tools/lib/datasetReader.js';
+import { readDatasetJson } from '../../tools/io/datasetReader.js';
 import { buildingsPage } from '../helpers/buildingsPage.js';
 
 const folder = temporaryFolder();

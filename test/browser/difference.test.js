@@ -9,7 +9,7 @@ import { startVite } from '../helpers/viteServer.js';
 import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk, runTool } from '../helpers/runTool.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 
 const folder = path.join(REPOSITORY, `public/datasets/.difference-${process.pid}`);
 const grid = { dimensions: [8, 6, 4], spacing: [4, 4, 4] };

@@ -11,7 +11,7 @@ import path from 'node:path';
 import { browserSkip, coverage, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { differingPixels, viewerDrawn, viewerPicture } from '../helpers/viewerPage.js';
-import { readPng, writePng } from '../../tools/lib/pngFile.js';
+import { readPng, writePng } from '../../tools/io/pngFile.js';
 import { atlasPixel } from '../../src/shared/atlasLayout.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
 import { assertWithinBudget } from '../helpers/golden.js';

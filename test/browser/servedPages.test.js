@@ -13,7 +13,7 @@ import { browserSkip, launchBrowser, serve } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { temporaryFolder } from '../helpers/temporary.js';
 import { smallDatasetVariants } from '../helpers/smallDataset.js';
-import { trustDatasetOrigins } from '../../tools/lib/chromium.js';
+import { trustDatasetOrigins } from '../../tools/support/chromium.js';
 
 const INNER = `<?xml version="1.0" encoding="UTF-8"?>
 <X3D profile="Interchange" version="3.3"><Scene><Shape><Box size="2 2 2"></Box></Shape></Scene></X3D>`;

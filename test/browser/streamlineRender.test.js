@@ -10,7 +10,7 @@ import { PNG } from 'pngjs';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { writePng } from '../../tools/lib/pngFile.js';
+import { writePng } from '../../tools/io/pngFile.js';
 import { packAtlas } from '../../src/shared/atlasLayout.js';
 import { encodeVectorField } from '../../src/shared/valueEncoding.js';
 import { ANALYTIC_LAYOUT } from '../helpers/analyticPage.js';

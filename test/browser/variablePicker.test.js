@@ -11,7 +11,7 @@ import { PNG } from 'pngjs';
 import { openViewer, viewerDrawn } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 
 // under public/datasets (git-ignored), so that the dev server serves it from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.picker-${process.pid}`);

@@ -7,7 +7,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
-import { writePng } from '../../tools/lib/pngFile.js';
+import { writePng } from '../../tools/io/pngFile.js';
 import {
   ALPHA,
   TABLE,

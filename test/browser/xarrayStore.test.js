@@ -9,7 +9,7 @@ import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { openViewer } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
-import { missingPython, runPython } from '../tools/zarr/python.js';
+import { missingPython, runPython } from '../tools/store/python.js';
 
 const folder = path.join(REPOSITORY, `public/datasets/.xarray-${process.pid}`);
 const skip = browserSkip || missingPython(['xarray', 'zarr', 'numpy']);

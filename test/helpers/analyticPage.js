@@ -6,7 +6,7 @@ import path from 'node:path';
 import assert from 'node:assert/strict';
 import { PNG } from 'pngjs';
 import { REPOSITORY } from './sharedData.js';
-import { writePng } from '../../tools/lib/pngFile.js';
+import { writePng } from '../../tools/io/pngFile.js';
 import { atlasLayout, packAtlas } from '../../src/shared/atlasLayout.js';
 
 export const ANALYTIC_OUTPUT = path.join(REPOSITORY, 'test/output/analytic');

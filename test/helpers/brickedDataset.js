@@ -7,7 +7,7 @@
 // buildings (`png-masked`, `store-masked`), where the missing voxels are masked, not hidden.
 import fs from 'node:fs';
 import path from 'node:path';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 import { convertTemperatures, editedCopy, storeOnlyCopy } from './storeDataset.js';
 
 export const BRICKED_GRID = { dimensions: [150, 140, 70], spacing: [2, 2, 2] };

@@ -2,7 +2,7 @@
 // server for the pages it renders. Tests that need the browser skip, saying how to install it,
 // when it is missing.
 import fs from 'node:fs';
-import { CHROME, launchBrowser, serve } from '../../tools/lib/chromium.js';
+import { CHROME, launchBrowser, serve } from '../../tools/support/chromium.js';
 
 export { CHROME, launchBrowser, serve };
 

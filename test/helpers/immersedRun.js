@@ -5,8 +5,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { convertOk } from './runTool.js';
 import { insideBoxes } from './boxCells.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
-import { readFrameCodes } from '../../tools/lib/datasetReader.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
+import { readFrameCodes } from '../../tools/io/datasetReader.js';
 
 /** The number an immersed boundary leaves inside its buildings, in K. */
 export const INSIDE_VALUE = 250;

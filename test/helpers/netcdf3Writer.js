@@ -1,2 +1,2 @@
-// The NetCDF-3 writer of the tools (tools/lib/netcdf3Writer.js), for test fixtures.
-export { writeNetcdf3, netcdf3Layout, encodeValues } from '../../tools/lib/netcdf3Writer.js';
+// The NetCDF-3 writer of the tools (tools/fixtures/netcdf3Writer.js), for test fixtures.
+export { writeNetcdf3, netcdf3Layout, encodeValues } from '../../tools/fixtures/netcdf3Writer.js';

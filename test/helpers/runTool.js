@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import path from 'node:path';
 import { REPOSITORY } from './sharedData.js';
-import { readDatasetJson } from '../../tools/lib/datasetReader.js';
+import { readDatasetJson } from '../../tools/io/datasetReader.js';
 
 export function runTool(script, args, options = {}) {
   const result = spawnSync(process.execPath, [path.join(REPOSITORY, script), ...args], {

@@ -4,7 +4,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { convertOk } from './runTool.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 
 /**
  * Converts the dataset into `folder`/good and returns `variant(name, edit, files)`, which copies

@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { convertOk } from './runTool.js';
-import { writeEulagDump } from '../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 
 export const STORE_GRID = { dimensions: [130, 40, 12], spacing: [2, 2, 2] };
 

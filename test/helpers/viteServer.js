@@ -1,2 +1,2 @@
 // The project's Vite dev server for browser tests, with the test pages served.
-export { startVite } from '../../tools/lib/viteServer.js';
+export { startVite } from '../../tools/support/viteServer.js';

@@ -5,7 +5,7 @@ import path from 'node:path';
 import * as shapefile from 'shapefile';
 import { makeSample, SAMPLE_GRID, sampleNeedsMaking } from '../../tools/sample.js';
 import { generateDistrict, rasterizeDistrict } from '../../tools/sample/district.js';
-import { readDatasetJson, readFrameCodes } from '../../tools/lib/datasetReader.js';
+import { readDatasetJson, readFrameCodes } from '../../tools/io/datasetReader.js';
 import { decodeValue } from '../../src/shared/valueEncoding.js';
 import { temporaryFolder } from '../helpers/temporary.js';
 import { readBuildingsX3d } from '../helpers/x3dBuildings.js';

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { temporaryFolder } from '../helpers/temporary.js';
-import { reduceReference } from './zarr/zarrRun.js';
+import { reduceReference } from './store/zarrRun.js';
 import { openZarrArray } from '../../src/shared/zarr/zarrArray.js';
 import { validateDataset } from '../../src/shared/dataset/contract.js';
 import { storeOnly } from '../../src/shared/dataset/frames.js';

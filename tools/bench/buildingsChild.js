@@ -1,6 +1,6 @@
 // One timed buildings conversion in a process of its own: prints {"seconds", "buildings",
 // "triangles", "maxRssMB"} as JSON.
-import { convertDataset } from '../lib/convertDataset.js';
+import { convertDataset } from '../convert/convertDataset.js';
 
 const [out, file, heightUnit] = process.argv.slice(2);
 let summary = '';

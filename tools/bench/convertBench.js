@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { WorkerPool } from '../lib/workerPool.js';
+import { WorkerPool } from '../support/workerPool.js';
 import { SAMPLE_GRID } from '../sample.js';
 
 const FRAMES = 12;

@@ -1,6 +1,6 @@
 // One timed conversion in a process of its own, so that its peak RSS (all worker threads
 // included) is the process's: prints {"seconds", "maxRssMB"} as JSON.
-import { convertDataset } from '../lib/convertDataset.js';
+import { convertDataset } from '../convert/convertDataset.js';
 
 const [out, source] = process.argv.slice(2);
 const started = performance.now();

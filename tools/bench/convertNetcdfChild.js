@@ -1,6 +1,6 @@
 // One timed conversion of NetCDF variables in a process of its own, so that its peak RSS (all
 // worker threads included) is the process's: prints {"seconds", "frames", "maxRssMB"} as JSON.
-import { convertDataset } from '../lib/convertDataset.js';
+import { convertDataset } from '../convert/convertDataset.js';
 
 const [out, file, names, wind] = process.argv.slice(2);
 const started = performance.now();

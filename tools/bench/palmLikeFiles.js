@@ -4,7 +4,7 @@
 // blocks and PALM's ghost level zu_3d = 0. As NetCDF-3 (CDF-2, 64-bit offsets) with records
 // along time, or as NetCDF-4 (HDF5 with dimension scales, written with h5wasm), chunked by frame.
 import fs from 'node:fs';
-import { netcdf3Layout } from '../lib/netcdf3Writer.js';
+import { netcdf3Layout } from '../fixtures/netcdf3Writer.js';
 
 export const FILL = -999999;
 const SPACING = 2;

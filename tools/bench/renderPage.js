@@ -26,7 +26,7 @@ const variable = query.get('variable') ?? 'temperature';
 
 // the one loader of every page (the contract, and a dataset of another site only when trusted or
 // confirmed): the automation that opened the page may trust its data server's origin
-// (trustDatasetOrigins, tools/lib/chromium.js); a link cannot
+// (trustDatasetOrigins, tools/support/chromium.js); a link cannot
 const banner = document.getElementById('banner');
 const { dataset } = await openPageDataset(base, {
   banner,

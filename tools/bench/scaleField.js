@@ -104,7 +104,7 @@ export function scaleField(dimensions, t) {
 }
 
 /**
- * The pyramid writer's levelZero for frame `t` (tools/lib/zarr/pyramidWriter.js): fills a run of
+ * The pyramid writer's levelZero for frame `t` (tools/store/pyramidWriter.js): fills a run of
  * `brick`³ bricks, width voxels along x, whose first voxel is [x0, y0, z0].
  */
 export function scaleLevelZero(dimensions, t, brick) {

@@ -7,9 +7,9 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
-import { WorkerPool } from '../lib/workerPool.js';
-import { outputFormats } from '../lib/zarr/convertStore.js';
-import { BRICK, GZIP_LEVEL, storeKeys, writeStoreMetadata } from '../lib/zarr/storeLayout.js';
+import { WorkerPool } from '../support/workerPool.js';
+import { outputFormats } from '../store/convertStore.js';
+import { BRICK, GZIP_LEVEL, storeKeys, writeStoreMetadata } from '../store/storeLayout.js';
 import { DATASET_FILE, datasetJsonText, newDataset } from '../../src/shared/dataset/contract.js';
 import { FRAME_SECONDS, SCALE_RANGE, scaleGrid } from './scaleField.js';
 import { SCALE_TASKS } from './scaleTasks.js';

@@ -5,8 +5,8 @@
 // few layers at a time, encodes its atlas PNG with the converter's encoder and deletes the file
 // (the PNG path only exists while the atlas fits, so a raw frame is at most a few hundred MB).
 import fs from 'node:fs';
-import { writeFramePyramid } from '../lib/zarr/pyramidWriter.js';
-import { encodeAtlasPng } from '../lib/atlasEncoder.js';
+import { writeFramePyramid } from '../store/pyramidWriter.js';
+import { encodeAtlasPng } from '../convert/atlasEncoder.js';
 import { SCALE_RANGE, scaleLayers, scaleLevelZero } from './scaleField.js';
 
 /** About how many voxels of a raw frame are computed and written at a time. */

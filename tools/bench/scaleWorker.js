@@ -2,7 +2,7 @@
 // scaleTasks.js and replies as the converter's workers do ({ result } or { error }), collecting
 // the garbage after each frame so the process's peak RSS stays that of a frame's runs.
 import { parentPort } from 'node:worker_threads';
-import { collectGarbage } from '../lib/collectGarbage.js';
+import { collectGarbage } from '../support/collectGarbage.js';
 import { SCALE_TASKS } from './scaleTasks.js';
 
 parentPort.on('message', async (task) => {

@@ -5,9 +5,9 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startVite } from '../lib/viteServer.js';
-import { launchBrowser } from '../lib/chromium.js';
-import { readPng } from '../lib/pngFile.js';
+import { startVite } from '../support/viteServer.js';
+import { launchBrowser } from '../support/chromium.js';
+import { readPng } from '../io/pngFile.js';
 import { makeSample, SAMPLE_DATASET } from '../sample.js';
 import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
 import { computeStreamlines } from '../../src/shared/flow/streamlines.js';

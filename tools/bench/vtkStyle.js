@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { launchBrowser, serve } from '../lib/chromium.js';
+import { launchBrowser, serve } from '../support/chromium.js';
 import { renderOptions } from './renderOptions.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));

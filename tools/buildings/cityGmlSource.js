@@ -5,7 +5,7 @@
 // and Ground semantics, or an LoD0 footprint extruded by measuredHeight.
 import fs from 'node:fs';
 import { SaxesParser } from 'saxes';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { epsgFromName, horizontalCrs } from './geometry/crs.js';
 import { SURFACE_TYPES } from './geometry/buildingGeometry.js';
 

@@ -5,10 +5,10 @@
 // their Building; the LoD closest to 2 chosen per building.
 import fs from 'node:fs';
 import readline from 'node:readline';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { epsgFromName, horizontalCrs } from './geometry/crs.js';
 import { SURFACE_TYPES } from './geometry/buildingGeometry.js';
-import { printable } from '../lib/printable.js';
+import { printable } from '../io/printable.js';
 
 export const name = 'cityjson';
 export const describes = 'a CityJSON file (.json, .jsonl)';

@@ -4,7 +4,7 @@
 // source has another), so that the page places the buildings and the volume with no Transform
 // between them. Buildings are streamed: read, triangulated and written one at a time.
 import path from 'node:path';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import {
   extrudeFootprintSteps,
   runStepsAsync,

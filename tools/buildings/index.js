@@ -15,7 +15,7 @@
 //                             gridOffset(grid) and markHidden(cells, grid) (convertBuildings.js)
 // Adding a source is a module and a line below.
 import fs from 'node:fs';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import * as mask from './maskSource.js';
 import * as palmStatic from './palmStaticSource.js';
 import * as stl from './stlSource.js';

@@ -3,9 +3,9 @@
 // heights are merged into rectangles for the roofs, and walls are only made where the height
 // changes, merged along runs, so the mesh is compact (not one box per voxel). Coordinates are in
 // the grid's own frame (metres from its origin).
-import { readDatasetJson, readFrameCodes } from '../lib/datasetReader.js';
+import { readDatasetJson, readFrameCodes } from '../io/datasetReader.js';
 import { Worker } from 'node:worker_threads';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { levelFaces } from '../../src/shared/levels.js';
 
 export const name = 'mask';

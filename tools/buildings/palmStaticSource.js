@@ -4,7 +4,7 @@
 // rectangles, walls where the height drops). Coordinates are the model's: the driver's cell
 // faces from 0 plus its origin_x, origin_y and origin_z, so they join a PALM output dataset,
 // whose grid origin comes from the same attributes.
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { openNetcdf } from '../formats/netcdf/netcdfFile.js';
 import { gridMappingCrs } from '../formats/netcdf/cfGeoreference.js';
 import { blocksFromHeights } from './maskSource.js';

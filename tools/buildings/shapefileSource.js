@@ -4,7 +4,7 @@
 // times the storey height; feet converted to metres.
 import fs from 'node:fs';
 import * as shapefile from 'shapefile';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { crsFromPrj } from './geometry/crs.js';
 
 export const name = 'shapefile';

@@ -15,7 +15,7 @@
 // before; --mask-buildings marks the cells missing and the viewer can tell whether the
 // buildings hide every missing voxel.
 import fs from 'node:fs';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import { layerCentre } from '../../src/shared/levels.js';
 
 const BINARY_HEADER = 84;

@@ -8,7 +8,7 @@
 // two-sided in Shapes of their own.
 import fs from 'node:fs';
 import { triangleNormal } from './geometry/buildingGeometry.js';
-import { collectGarbage } from '../lib/collectGarbage.js';
+import { collectGarbage } from '../support/collectGarbage.js';
 
 const MAX_VERTICES = 65000;
 // the most triangles added to a mesh at once: three vertices each, unwelded, fit one mesh

@@ -28,7 +28,7 @@
 //   summary(handle)           optional, for --inspect: { format (its version), dimensions }
 // Adding a format is a folder and a line below.
 import fs from 'node:fs';
-import { InputError } from '../lib/InputError.js';
+import { InputError } from '../support/InputError.js';
 import * as netcdf from './netcdf/index.js';
 import * as slices from './slices/index.js';
 import * as eulag from './eulag/index.js';

@@ -4,7 +4,7 @@
 // 4 × 4 × 4 volume box (the box's local x, y, z are east, north and up).
 import fs from 'node:fs';
 import path from 'node:path';
-import { writePng } from '../lib/pngFile.js';
+import { writePng } from '../io/pngFile.js';
 import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
 
 export function writeFigure2Files(datasetFolder, folder) {

@@ -5,7 +5,7 @@ import path from 'node:path';
 import { parentPort } from 'node:worker_threads';
 import { generateDistrict, rasterizeDistrict } from './district.js';
 import { prepareDistrict, sampleFields } from './fields.js';
-import { writeEulagDump } from '../lib/eulagWriter.js';
+import { writeEulagDump } from '../fixtures/eulagWriter.js';
 
 let district = null;
 

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { temporaryFolder } from '../../helpers/temporary.js';
-import { missingPython, runPython } from '../../tools/zarr/python.js';
+import { missingPython, runPython } from '../../tools/store/python.js';
 import { openZarrArray } from '../../../src/shared/zarr/zarrArray.js';
 
 const skip = missingPython(['xarray', 'zarr', 'numpy']);
@@ -70,7 +70,7 @@ deg.to_zarr(sys.argv[1] + "/deg.zarr", mode="w")
 
 test('a store as a dataset: its grid in metres, or refused in degrees', { skip }, async () => {
   const { storeAsDataset } = await import('../../../src/shared/zarr/storeDataset.js');
-  const { serve } = await import('../../../tools/lib/chromium.js');
+  const { serve } = await import('../../../tools/support/chromium.js');
   const folder = temporaryFolder();
   const result = runPython(['-W', 'ignore', '-c', GRIDS, folder]);
   assert.equal(result.status, 0, result.stderr);

@@ -9,7 +9,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { storeDatasets } from '../../helpers/storeDataset.js';
-import { serve } from '../../../tools/lib/chromium.js';
+import { serve } from '../../../tools/support/chromium.js';
 import { variableFrames } from '../../../src/shared/dataset/frames.js';
 import {
   zarrFrameChunk,

@@ -9,7 +9,7 @@ import { convertOk } from '../../helpers/runTool.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { sharedData } from '../../helpers/sharedData.js';
 import { readBuildingsX3d, shapeTriangles } from '../../helpers/x3dBuildings.js';
-import { readDatasetJson } from '../../../tools/lib/datasetReader.js';
+import { readDatasetJson } from '../../../tools/io/datasetReader.js';
 
 const driver = sharedData('palm/urban_environment_static');
 const output = sharedData('palm/canyon_urban_nc4_3d.000.nc');

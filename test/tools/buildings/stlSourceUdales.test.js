@@ -12,7 +12,7 @@ import { temporaryFolder } from '../../helpers/temporary.js';
 import { readBuildingsX3d, shapeTriangles } from '../../helpers/x3dBuildings.js';
 import { insideBoxes } from '../../helpers/boxCells.js';
 import { UDALES_CITY, writeUdalesCity } from '../../helpers/udalesRun.js';
-import { readFrameCodes } from '../../../tools/lib/datasetReader.js';
+import { readFrameCodes } from '../../../tools/io/datasetReader.js';
 import { isStl, readStlTriangles } from '../../../tools/buildings/stlSource.js';
 
 const folder = temporaryFolder();

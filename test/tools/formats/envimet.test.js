@@ -14,10 +14,10 @@ import {
 } from '../../helpers/envimetRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { convertOk, runTool } from '../../helpers/runTool.js';
-import { writeEulagDump } from '../../../tools/lib/eulagWriter.js';
+import { writeEulagDump } from '../../../tools/fixtures/eulagWriter.js';
 import { frameLabel } from '../../../tools/formats/index.js';
 import * as envimet from '../../../tools/formats/envimet/index.js';
-import { readDatasetJson, readFrameCodes } from '../../../tools/lib/datasetReader.js';
+import { readDatasetJson, readFrameCodes } from '../../../tools/io/datasetReader.js';
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
 import { heightToLayer } from '../../../src/shared/levels.js';
 

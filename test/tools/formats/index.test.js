@@ -9,7 +9,7 @@ import { axis, writeNetcdfFile } from '../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../helpers/temporary.js';
 import { runTool } from '../../helpers/runTool.js';
 import { sharedData } from '../../helpers/sharedData.js';
-import { readDatasetJson } from '../../../tools/lib/datasetReader.js';
+import { readDatasetJson } from '../../../tools/io/datasetReader.js';
 
 const folder = temporaryFolder();
 const convert = (...args) => runTool('tools/convert.js', ['--quiet', '--threads', '1', ...args]);

@@ -4,7 +4,7 @@
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import proj4 from 'proj4';
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 
 const require = createRequire(import.meta.url);
 

@@ -6,8 +6,8 @@
 // centres in metres (src/shared/levels.js).
 import fs from 'node:fs';
 import path from 'node:path';
-import { InputError } from '../../lib/InputError.js';
-import { printablePath } from '../../lib/printable.js';
+import { InputError } from '../../support/InputError.js';
+import { printablePath } from '../../io/printable.js';
 
 export const name = 'envimet';
 export const describes = 'ENVI-met output (an EDX header with its EDT body) as FILE.EDX:NAME';

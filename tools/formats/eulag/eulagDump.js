@@ -3,9 +3,9 @@
 // centres in metres or grid indices. The file is streamed in fixed-size chunks and parsed as
 // bytes; memory holds the points (10 bytes each) and the grid, never the text.
 import fs from 'node:fs';
-import { InputError } from '../../lib/InputError.js';
-import { latticeIndex, regularAxis } from '../../lib/regularAxis.js';
-import { looksBinary, printable } from '../../lib/printable.js';
+import { InputError } from '../../support/InputError.js';
+import { latticeIndex, regularAxis } from '../../convert/regularAxis.js';
+import { looksBinary, printable } from '../../io/printable.js';
 
 const CHUNK_BYTES = 4 << 20;
 const MISSING_THRESHOLD = -1e30;

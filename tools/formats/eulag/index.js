@@ -1,7 +1,7 @@
 // EULAG-style text dumps ("x y z value" lines), one file per time step, in natural order. The
 // reader itself is eulagDump.js, beside this file.
 import { eulagWorkspace, readEulagDump } from './eulagDump.js';
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 export const name = 'eulag';
 export const describes = 'EULAG-style text dumps (lines "x y z value")';

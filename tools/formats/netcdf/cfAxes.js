@@ -3,7 +3,7 @@
 // on each axis); its cells in output order (j north, k up), with PALM's ghost level dropped; and
 // how a staggered variable's faces (PALM xu/yv/zw_3d, DALES xm/ym/zm, WRF *_stag) average onto
 // those cells. Everything returned is plain data, so worker threads can read frames from it.
-import { coordinateLattice, regularAxis } from '../../lib/regularAxis.js';
+import { coordinateLattice, regularAxis } from '../../convert/regularAxis.js';
 
 const NAME_PATTERNS = {
   t: /^(time|times|t|xtime|ocean_time|record)$/i,

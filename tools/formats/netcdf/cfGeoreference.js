@@ -2,7 +2,7 @@
 // and z coordinates are distances from them), its rotation_angle, and the CF grid mapping (a crs
 // variable) when it names an EPSG code or has UTM's parameters.
 
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 const EPSG_ATTRIBUTES = ['epsg_code', 'EPSG_code', 'epsg', 'EPSG'];
 const WKT_ATTRIBUTES = ['crs_wkt', 'spatial_ref', 'esri_pe_string'];

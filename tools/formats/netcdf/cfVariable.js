@@ -3,13 +3,13 @@
 // averaged onto the mass grid's cells from the valid ones, the grid's place (cfGeoreference.js)
 // and the time axis in seconds. A description is plain data, so worker threads can read frames
 // from it.
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 import { levelFaces } from '../../../src/shared/levels.js';
 import { axisOfDimension, axisSampling, massDimensions, recordDimensionOf } from './cfAxes.js';
 import { georeference } from './cfGeoreference.js';
 import { timeAxisSeconds } from './cfTime.js';
-import { checkDeclaredGrid } from '../../lib/conversionLimits.js';
-import { printablePath } from '../../lib/printable.js';
+import { checkDeclaredGrid } from '../../convert/conversionLimits.js';
+import { printablePath } from '../../io/printable.js';
 
 /**
  * @param {import('./netcdfFile.js').NetcdfFile} nc

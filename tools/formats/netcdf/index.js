@@ -1,11 +1,11 @@
 // NetCDF-3 (CDF-1, CDF-2, CDF-5) and NetCDF-4 (HDF5) files, the CF, WRF, PALM and DALES ways:
 // FILE:VARIABLE, or a glob of files of one run ('wrfout_d01_*:T'), every time step a frame.
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 import { openNetcdf } from './netcdfFile.js';
 import { describeCfVariable, readCfBands, readCfFrame } from './cfVariable.js';
 import { orderSeries } from './series.js';
 import { derivedVariables, describeWrfVariable, isWrf, readWrfFrame } from './wrf.js';
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 export const name = 'netcdf';
 export const describes = 'NetCDF-3/NetCDF-4 files (CF, WRF, PALM, DALES) as FILE:VARIABLE';

@@ -6,8 +6,8 @@
 import { constants } from 'node:buffer';
 import fs from 'node:fs';
 import os from 'node:os';
-import { InputError } from '../../lib/InputError.js';
-import { printable, printablePath } from '../../lib/printable.js';
+import { InputError } from '../../support/InputError.js';
+import { printable, printablePath } from '../../io/printable.js';
 
 const TAG = { dimension: 10, variable: 11, attribute: 12 };
 const STREAMING = 0xffffffff;

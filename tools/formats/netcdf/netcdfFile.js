@@ -4,9 +4,9 @@
 // costs the memory of that time step. Everything above this file sees dimensions, variables with
 // plain attribute objects, and typed arrays in C order.
 import fs from 'node:fs';
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 import { openNetcdf3 } from './netcdf3File.js';
-import { printable, printablePath } from '../../lib/printable.js';
+import { printable, printablePath } from '../../io/printable.js';
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46];
 /** Attributes that belong to the HDF5 encoding of NetCDF-4, not to the data. */

@@ -1,7 +1,7 @@
 // The files of one --var as one series of frames (WRF writes one time per file, PALM one file
 // per restart cycle: .000, .001 …): in the order of their time axes, on one grid, each time once.
-import { InputError } from '../../lib/InputError.js';
-import { printablePath } from '../../lib/printable.js';
+import { InputError } from '../../support/InputError.js';
+import { printablePath } from '../../io/printable.js';
 
 /**
  * @param {object[]} parts the variable's description in each file (describeCfVariable)

@@ -4,11 +4,11 @@
 // PH + PHB and every column is interpolated onto them (wrfLevels.js); MAP_PROJ becomes the grid's
 // CRS with its origin at the domain's south-west corner (wrfProjection.js); and theta, tk
 // (temperature) and pressure are derived where asked, as wrf-python names them.
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
 import { columnFaces, followTerrain, hasGeopotential, meanLevels } from './wrfLevels.js';
 import { wrfPlace } from './wrfProjection.js';
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 /** WRF's base-state potential temperature, which T is counted from (wrf-python's T_BASE). */
 export const THETA_BASE = 300;

@@ -3,7 +3,7 @@
 // definition, and the grid's origin, the south-west corner of cell (0, 0), in that projection.
 // The definitions are wrf-python's (its projection.py), so a grid reads the same there.
 import proj4 from 'proj4';
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 /** WRF's Earth: a sphere (module_model_constants EARTH_RADIUS_M). */
 export const WRF_EARTH_RADIUS = 6370000;

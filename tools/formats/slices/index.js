@@ -1,9 +1,9 @@
 // Z-slice PNG stacks, one folder per time step (folders and slices in natural order), as the seed
 // paper's Madrid data. The reader itself is sliceStack.js, beside this file.
 import path from 'node:path';
-import { InputError } from '../../lib/InputError.js';
+import { InputError } from '../../support/InputError.js';
 import { readSliceStack } from './sliceStack.js';
-import { printablePath } from '../../lib/printable.js';
+import { printablePath } from '../../io/printable.js';
 
 export const name = 'slices';
 export const describes = 'Z-slice PNG stacks';

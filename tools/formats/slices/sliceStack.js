@@ -1,8 +1,8 @@
 // Reads one time step stored as a stack of Z-slice PNGs (one image per level, the first at the
 // ground), as the seed paper's Madrid data: grey g in 0..255 stands for low + g * (high - low) / 255
 // and alpha 0 marks a missing voxel. Image row r is voxel row j = r.
-import { readPng } from '../../lib/pngFile.js';
-import { InputError } from '../../lib/InputError.js';
+import { readPng } from '../../io/pngFile.js';
+import { InputError } from '../../support/InputError.js';
 
 /**
  * @param {string[]} files the slices, bottom first

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { axis, convert, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
-import { readDatasetJson } from '../../../../tools/lib/datasetReader.js';
+import { readDatasetJson } from '../../../../tools/io/datasetReader.js';
 
 const folder = temporaryFolder();
 

@@ -7,7 +7,7 @@ import path from 'node:path';
 import { axis, writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 import { runTool } from '../../../helpers/runTool.js';
-import { readDatasetJson, readFrameCodes } from '../../../../tools/lib/datasetReader.js';
+import { readDatasetJson, readFrameCodes } from '../../../../tools/io/datasetReader.js';
 
 const folder = temporaryFolder();
 const convert = (...args) => runTool('tools/convert.js', ['--quiet', '--threads', '1', ...args]);

@@ -15,7 +15,7 @@ import { followTerrain } from '../../../../tools/formats/netcdf/wrfLevels.js';
 import { wrfProjection } from '../../../../tools/formats/netcdf/wrfProjection.js';
 import { isGeographic, projector } from '../../../../tools/buildings/geometry/crs.js';
 import { levelFaces } from '../../../../src/shared/levels.js';
-import { writePolygonShapefile } from '../../../../tools/lib/shapefileWriter.js';
+import { writePolygonShapefile } from '../../../../tools/fixtures/shapefileWriter.js';
 import { writeNetcdfFile } from '../../../helpers/netcdfRun.js';
 import { runTool } from '../../../helpers/runTool.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { readSliceStack } from '../../../../tools/formats/slices/sliceStack.js';
-import { writePng } from '../../../../tools/lib/pngFile.js';
+import { writePng } from '../../../../tools/io/pngFile.js';
 import { temporaryFolder } from '../../../helpers/temporary.js';
 
 const folder = temporaryFolder();
