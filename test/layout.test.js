@@ -5,6 +5,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
+import { Linter } from 'eslint';
 import { REPOSITORY } from './helpers/sharedData.js';
 
 /** Every .js file under `folder` (relative to the repository) with the paths it imports. */
@@ -49,4 +50,28 @@ test('a store frame is told by its URL in one module', () => {
     .map(({ file }) => file)
     .sort();
   assert.deepEqual(users, ['src/frames/storeFrames.js', 'src/shared/zarr/zarrFrames.js']);
+});
+
+// README "Layout": no production function is over 80 lines (blank lines and comments left out,
+// a function's closures counted in it, as ESLint's max-lines-per-function counts)
+const LONGEST_FUNCTION = 80;
+
+test(`no production function is over ${LONGEST_FUNCTION} lines`, () => {
+  const linter = new Linter();
+  const config = {
+    languageOptions: { ecmaVersion: 'latest', sourceType: 'module' },
+    rules: {
+      'max-lines-per-function': [
+        'error',
+        { max: LONGEST_FUNCTION, skipBlankLines: true, skipComments: true },
+      ],
+    },
+  };
+  const long = [];
+  for (const folder of ['src', 'nodes', 'tools'])
+    for (const { file, text } of imports(folder))
+      for (const message of linter.verify(text, config, file))
+        if (message.ruleId === 'max-lines-per-function')
+          long.push(`${file}:${message.line} ${message.message}`);
+  assert.deepEqual(long, []);
 });

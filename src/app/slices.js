@@ -75,6 +75,98 @@ function describe(dataset) {
   );
 }
 
+/** The values of a horizontal level of a variable's frame (a vector's component or speed). */
+function levelValues(dataset, variable, component, pixels, k) {
+  const [nx, ny] = dataset.grid.dimensions;
+  const channel = variable.kind === 'vector' ? variable.components.indexOf(component) : 0;
+  const range = variable.range;
+  const values = new Float32Array(nx * ny);
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const [column, row] = atlasPixel(dataset.atlas, i, j, k);
+      const p = 4 * (row * pixels.width + column);
+      if (component === 'speed') {
+        const codes = [pixels.data[p], pixels.data[p + 1], pixels.data[p + 2]];
+        values[i + nx * j] = codes.every((c) => c === MISSING_CODE)
+          ? NaN
+          : Math.hypot(...codes.map((c) => decodeValue(c, range)));
+      } else values[i + nx * j] = decodeValue(pixels.data[p + channel], range);
+    }
+  }
+  return values;
+}
+
+/** The level's picture, north up (voxel row j = 0, the south edge, at the bottom). */
+function paintLevel(slice, values, [nx, ny], shownRange) {
+  const image = new ImageData(nx, ny);
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const value = values[i + nx * j];
+      const p = 4 * ((ny - 1 - j) * nx + i);
+      const rgb = Number.isNaN(value)
+        ? [40, 40, 40]
+        : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
+      image.data.set([...rgb, 255], p);
+    }
+  }
+  slice.getContext('2d').putImageData(image, 0, 0);
+}
+
+function drawLegend(shownRange, units) {
+  const legend = $('legend').getContext('2d');
+  for (let x = 0; x < 300; x++) {
+    legend.fillStyle = `rgb(${viridis(x / 299).join(',')})`;
+    legend.fillRect(x, 0, 1, 16);
+  }
+  const unit = units ? ` ${units}` : '';
+  $('legend-low').textContent = `${+shownRange[0].toPrecision(5)}${unit}`;
+  $('legend-high').textContent = `${+shownRange[1].toPrecision(5)}${unit}`;
+}
+
+/** Draws the level, frame and component the inputs ask for; resolves with what is shown. */
+async function render(dataset, slice) {
+  const [nx, ny] = dataset.grid.dimensions;
+  const variable = dataset.variables[$('variable').value];
+  const k = Number($('level').value);
+  const t = Number($('frame').value);
+  const { origin, spacing, levels } = dataset.grid;
+  const z = origin[2] + (Array.isArray(levels) ? levels[k] : (k + 0.5) * spacing[2]);
+  $('level-value').textContent = `k = ${k}, z = ${z} m`;
+  $('frame-value').textContent = `t = ${dataset.times[t]} s`;
+  const pixels = await atlasPixels(variable.frames[t], dataset.atlas);
+  const component = $('component').value;
+  const range = variable.range;
+  const shownRange =
+    component === 'speed'
+      ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)]
+      : range;
+  const values = levelValues(dataset, variable, component, pixels, k);
+  paintLevel(slice, values, [nx, ny], shownRange);
+  const svg = $('contours');
+  svg.hidden = !$('show-contours').checked;
+  const contours = svg.hidden ? null : drawContours(svg, values, [nx, ny], shownRange);
+  drawLegend(shownRange, variable.units);
+  return { values, variable, component, shownRange, contours };
+}
+
+/** The value under the mouse, in #probe. */
+function wireProbe(slice, dataset, shown) {
+  const [nx, ny] = dataset.grid.dimensions;
+  slice.addEventListener('mousemove', (event) => {
+    const current = shown();
+    if (!current) return;
+    const box = slice.getBoundingClientRect();
+    const i = Math.floor(((event.clientX - box.left) / box.width) * nx);
+    const j = ny - 1 - Math.floor(((event.clientY - box.top) / box.height) * ny);
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return;
+    const value = current.values[i + nx * j];
+    const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
+    const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
+    $('probe').textContent =
+      `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
+  });
+}
+
 async function main() {
   const opened = await openPageDataset(params.get('dataset') ?? 'datasets/sample', {
     banner: $('banner'),
@@ -103,76 +195,9 @@ async function main() {
     $('component').replaceChildren(...components.map((name) => new Option(name, name)));
     $('component').disabled = components.length === 1;
   };
-
-  const render = async () => {
-    const variable = dataset.variables[variableSelect.value];
-    const k = Number($('level').value);
-    const t = Number($('frame').value);
-    const { origin, spacing, levels } = dataset.grid;
-    const z = origin[2] + (Array.isArray(levels) ? levels[k] : (k + 0.5) * spacing[2]);
-    $('level-value').textContent = `k = ${k}, z = ${z} m`;
-    $('frame-value').textContent = `t = ${dataset.times[t]} s`;
-    const pixels = await atlasPixels(variable.frames[t], dataset.atlas);
-    const component = $('component').value;
-    const channel = variable.kind === 'vector' ? variable.components.indexOf(component) : 0;
-    const range = variable.range;
-    const shownRange =
-      component === 'speed'
-        ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)]
-        : range;
-    const values = new Float32Array(nx * ny);
-    for (let j = 0; j < ny; j++) {
-      for (let i = 0; i < nx; i++) {
-        const [column, row] = atlasPixel(dataset.atlas, i, j, k);
-        const p = 4 * (row * pixels.width + column);
-        if (component === 'speed') {
-          const codes = [pixels.data[p], pixels.data[p + 1], pixels.data[p + 2]];
-          values[i + nx * j] = codes.every((c) => c === MISSING_CODE)
-            ? NaN
-            : Math.hypot(...codes.map((c) => decodeValue(c, range)));
-        } else values[i + nx * j] = decodeValue(pixels.data[p + channel], range);
-      }
-    }
-    // north up: voxel row j = 0 is the south edge, so it goes to the bottom of the canvas
-    const image = new ImageData(nx, ny);
-    for (let j = 0; j < ny; j++) {
-      for (let i = 0; i < nx; i++) {
-        const value = values[i + nx * j];
-        const p = 4 * ((ny - 1 - j) * nx + i);
-        const rgb = Number.isNaN(value)
-          ? [40, 40, 40]
-          : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
-        image.data.set([...rgb, 255], p);
-      }
-    }
-    slice.getContext('2d').putImageData(image, 0, 0);
-    const svg = $('contours');
-    svg.hidden = !$('show-contours').checked;
-    const contours = svg.hidden ? null : drawContours(svg, values, [nx, ny], shownRange);
-    current = { values, variable, component, shownRange, contours };
-    const legend = $('legend').getContext('2d');
-    for (let x = 0; x < 300; x++) {
-      legend.fillStyle = `rgb(${viridis(x / 299).join(',')})`;
-      legend.fillRect(x, 0, 1, 16);
-    }
-    const unit = variable.units ? ` ${variable.units}` : '';
-    $('legend-low').textContent = `${+shownRange[0].toPrecision(5)}${unit}`;
-    $('legend-high').textContent = `${+shownRange[1].toPrecision(5)}${unit}`;
-  };
-
-  slice.addEventListener('mousemove', (event) => {
-    if (!current) return;
-    const box = slice.getBoundingClientRect();
-    const i = Math.floor(((event.clientX - box.left) / box.width) * nx);
-    const j = ny - 1 - Math.floor(((event.clientY - box.top) / box.height) * ny);
-    if (i < 0 || j < 0 || i >= nx || j >= ny) return;
-    const value = current.values[i + nx * j];
-    const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
-    const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
-    $('probe').textContent =
-      `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
-  });
-  const rerender = () => render().catch((error) => showError(error.message));
+  wireProbe(slice, dataset, () => current);
+  const draw = async () => (current = await render(dataset, slice));
+  const rerender = () => draw().catch((error) => showError(error.message));
   variableSelect.addEventListener('change', () => {
     updateComponents();
     rerender();
@@ -180,7 +205,7 @@ async function main() {
   for (const id of ['component', 'level', 'frame']) $(id).addEventListener('input', rerender);
   $('show-contours').addEventListener('change', rerender);
   updateComponents();
-  await render();
+  await draw();
   document.body.dataset.ready = 'true';
 }
 

@@ -2,19 +2,7 @@
 // speed and smooth playback (the renderer blends two frames in the shader, so playback moves
 // continuously between the 30 s outputs instead of jumping).
 import $ from './jqueryUi.js';
-
-/** A simulation time (seconds from the start) as text, as a date when the start is known. */
-export function timeLabel(seconds, startTime = null) {
-  if (startTime) {
-    const date = new Date(Date.parse(startTime) + seconds * 1000);
-    if (!Number.isNaN(date.getTime())) return date.toISOString().replace('T', ' ').slice(0, 19);
-  }
-  const whole = Math.round(seconds);
-  const h = Math.floor(whole / 3600);
-  const m = Math.floor((whole % 3600) / 60);
-  const s = whole % 60;
-  return `t = ${h ? `${h} h ` : ''}${m ? `${m} min ` : ''}${s} s`;
-}
+import { timeLabel } from './timeLabel.js';
 
 export class TimeControls {
   /**

@@ -4,6 +4,7 @@
 // window-level range, a jQuery UI range slider under them. Each point is labelled in physical
 // units, and the histogram of the current frame lies behind the sixteen.
 import $ from './jqueryUi.js';
+import './transferEditor.css';
 import { drawHistogram } from './histogram.js';
 import { formatValue } from './legend.js';
 import { decodeValue } from '../shared/valueEncoding.js';

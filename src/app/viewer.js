@@ -3,30 +3,16 @@
 // (18-point transfer function with window level, global opacity, light factor, time with
 // playback, navigation buttons) plus layers, a variable picker, colour legends in physical units,
 // the histogram behind the editor, presets, and an address that reopens the same view. This file
-// only wires the panels (src/app/panels/, one file each) to the dataset and the address.
-import { queryToState, stateToQuery, DEFAULT_STATE } from './urlState.js';
+// opens the dataset and its scene, then mounts the panels (src/app/panels/index.js lists them and
+// says what their context holds) one after the other on one context.
+import { queryToState, stateToQuery } from './urlState.js';
 import { gridHeight } from '../shared/levels.js';
 import { openPageDataset } from './datasetLoader.js';
 import { banner, status } from './panels/banner.js';
 import { openScene } from './panels/scenePanel.js';
-import { transferPanel } from './panels/transferPanel.js';
-import { appearancePanel } from './panels/appearancePanel.js';
-import { timePanel } from './panels/timePanel.js';
-import { windPanel } from './panels/windPanel.js';
-import { layersPanel, variablePicker } from './panels/layersPanel.js';
-import { secondPanel, secondPicker } from './panels/secondPanel.js';
-import { stylePanel } from './panels/stylePanel.js';
-import { detailPanel } from './panels/detailPanel.js';
+import { PANELS } from './panels/index.js';
 import { blendsSecond } from '../shared/viewStyles.js';
 import { variableFrames } from '../shared/dataset/frames.js';
-import { cameraPanel } from './panels/cameraPanel.js';
-import { probePanel } from './panels/probePanel.js';
-import { plotsPanel } from './panels/plotsPanel.js';
-import { exportPanel } from './panels/exportPanel.js';
-import { recordPanel } from './panels/recordPanel.js';
-import { sectionPanel } from './panels/sectionPanel.js';
-import { sectionMapPanel } from './panels/sectionMapPanel.js';
-import { saveFunction, savedFunction } from './savedFunctions.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -63,9 +49,8 @@ function chooseSecond(scalars, variable, wanted) {
   return null;
 }
 
-async function main() {
-  const { state, problems } = queryToState(location.search);
-  for (const problem of problems) banner(problem, 'warning');
+/** The address's dataset opened, its variables chosen and its scene made. */
+async function openView(state) {
   const { base, dataset } = await openPageDataset(state.dataset, {
     banner: byId('banner'),
     ranges: state.ranges,
@@ -75,10 +60,9 @@ async function main() {
   const chosen = chooseSecond(scalars, variable, state.second);
   // the second variable is drawn where the view style blends one in
   const second = blendsSecond(state.style) ? chosen : null;
-  const entry = dataset.variables[variable];
   byId('dataset-name').textContent = dataset.name ?? base.href;
   document.title = `Canyon: ${dataset.name ?? 'dataset'}`;
-  const { x3dElement, width, height, style, volume } = await openScene(dataset, base, {
+  const scene = await openScene(dataset, base, {
     variable,
     second,
     style: state.style,
@@ -86,220 +70,81 @@ async function main() {
     camera: state.camera,
     hidden: state.hidden,
   });
+  return { base, dataset, scalars, variable, chosen, second, scene };
+}
 
-  // what the address holds, kept as the panels change it
-  const current = { ...state, variable, second: chosen };
+/** The context the panels mount on (src/app/panels/index.js says what each member is). */
+function panelContext(state, { chosen, ...view }) {
+  const { base, dataset, variable } = view;
   let shareTimer = null;
-  const share = () => {
-    clearTimeout(shareTimer);
-    shareTimer = setTimeout(() => {
-      const query = stateToQuery(current);
-      history.replaceState(null, '', query ? `?${query}` : location.pathname);
-    }, 150);
-  };
-  const url = (frame) => new URL(frame, base).href;
-  // the variable's frames: PNG atlases, or frames of the dataset's Zarr store
-  const frameUrls = variableFrames(dataset, variable).map(url);
-
-  const reopen = (changes) => {
-    const query = stateToQuery({ ...current, ...changes });
-    location.search = query ? `?${query}` : '';
-  };
-  variablePicker({
-    scalars,
-    variable,
-    variables: dataset.variables,
-    // another variable has its own range: reopen on it with its default function and window
-    onChoose: (name) =>
-      reopen({
-        variable: name,
-        points: null,
-        window: DEFAULT_STATE.window,
-        ...(name === second ? { second: null } : {}),
-      }),
-  });
-  const drawing = stylePanel({
-    style: state.style,
-    iso: state.iso,
-    variable: entry,
-    second: chosen,
-    onChoose: ({ style, iso }) => reopen({ style, iso }),
-  });
-  if (drawing.warning) banner(drawing.warning, 'warning');
-  secondPicker({
-    scalars,
-    variable,
-    second: chosen,
-    variables: dataset.variables,
-    onChoose: (name) =>
-      reopen({ second: name, secondPoints: null, secondWindow: DEFAULT_STATE.window }),
-  });
-  // a variable opened without a function in the address takes the one it was last shown with
-  const saved = state.points ? null : savedFunction(base.href, variable);
-  const editor = transferPanel({
-    style,
-    name: variable,
-    variable: entry,
-    state: saved ? { ...state, points: saved.points, window: saved.window ?? state.window } : state,
-    onChange: (points, window) => {
-      Object.assign(current, { points, window });
-      saveFunction(base.href, variable, points, window);
-      share();
-    },
-  });
-  const editorB = second
-    ? secondPanel({
-        dataset,
-        base: base.href,
-        first: variable,
-        name: second,
-        frameUrls: variableFrames(dataset, second).map(url),
-        state,
-        onChange: (points, window) => {
-          Object.assign(current, { secondPoints: points, secondWindow: window });
-          share();
-        },
-      })
-    : null;
-  appearancePanel({
-    styles: [style, ...(second ? [byId('style-b')._x3domNode] : [])],
+  const listeners = new Map();
+  const context = {
+    ...view,
+    entry: dataset.variables[variable],
+    // the variable's frames: PNG atlases, or frames of the dataset's Zarr store
+    frameUrls: variableFrames(dataset, variable).map((frame) => new URL(frame, base).href),
+    sidebar: byId('panel'),
     state,
-    onChange: (name, value, changed) => {
-      current[name] = value;
-      if (changed) share();
+    current: { ...state, variable, second: chosen },
+    panels: {},
+    share() {
+      clearTimeout(shareTimer);
+      shareTimer = setTimeout(() => {
+        const query = stateToQuery(context.current);
+        history.replaceState(null, '', query ? `?${query}` : location.pathname);
+      }, 150);
     },
-  });
-  const wind = byId('wind');
-  // (made once the time exists; the time's changes reach it from then on)
-  let plots = null;
-  let section = null;
-  let sectionFrame = -1;
-  const { time, frames } = timePanel({
-    frameUrls,
-    atlas: dataset.atlas,
-    times: dataset.times ?? frameUrls.map((_, n) => n),
-    startTime: dataset.startTime ?? null,
-    position: state.time,
-    volume,
-    wind: wind?._x3domNode ?? null,
-    editor,
-    onChange: (position, playing) => {
-      current.time = position;
-      plots?.frameChanged();
-      if (section && Math.floor(position) !== sectionFrame) {
-        sectionFrame = Math.floor(position);
-        section.update();
-      }
-      if (!playing) share();
+    reopen(changes) {
+      const query = stateToQuery({ ...context.current, ...changes });
+      location.search = query ? `?${query}` : '';
     },
-  });
-  const windVariable = Object.values(dataset.variables).find((v) => v.kind === 'vector');
-  windPanel({
-    wind,
-    variable: windVariable,
-    frameUrls: windVariable?.frames?.map(url) ?? [],
-    frame: Math.floor(time.position),
-    seeding: state.seeding,
-    onChange: (seeding) => {
-      current.seeding = seeding;
-      share();
+    on(event, listener) {
+      if (!listeners.has(event)) listeners.set(event, []);
+      listeners.get(event).push(listener);
     },
-  });
-  layersPanel({
-    layers: {
-      temperature: byId('volume'),
-      buildings: byId('buildings'),
-      'buildings-b': byId('buildings-b'),
-      wind,
+    emit(event, payload) {
+      return Promise.all((listeners.get(event) ?? []).map((listener) => listener(payload)));
     },
-    hidden: state.hidden,
-    coverMissing: Boolean(dataset.buildingsCoverMissing),
-    onChange: (hidden) => {
-      current.hidden = hidden;
-      share();
-    },
-  });
-  const navigation = cameraPanel({
-    x3dElement,
-    dataset,
-    aspect: width / height,
-    onChange: (camera) => {
-      current.camera = camera;
-      share();
-    },
-  });
-  current.camera = state.camera;
-  plots = plotsPanel({ dataset, variable, frameUrls, time });
-  const probe = probePanel({
-    x3dElement,
-    dataset,
-    variable,
-    frameUrls,
-    time,
-    editor,
-    opacity: () => current.opacity,
-    onProbe: (result) => {
-      // the section map rings the probed cell (made below, before any click can come)
-      sectionMap.probe(result);
-      return plots.show(result);
-    },
-  });
+  };
+  return context;
+}
 
-  const sectionMap = sectionMapPanel({ dataset, variable });
-  section = sectionPanel({
-    x3dElement,
+/**
+ * window.canyonViewer, the page's handle for its tests (and a console), made here only: the
+ * dataset, the scene's first style and volume nodes, the state the address keeps, and the
+ * mounted panels' handles under the names the tests know: editor (transfer), editorB (second:
+ * null without a second variable), time, navigation (camera), frames, probe, plots, figure
+ * (export), movie (record), section, sectionMap and detail.
+ */
+function viewerHandle({ dataset, scene, panels, current }) {
+  return {
     dataset,
-    variable,
-    frameUrls,
-    time,
-    height: state.section,
-    vertical: state.vsection,
-    onChange: ({ height, vertical }) => {
-      current.section = height;
-      current.vsection = vertical;
-      share();
-    },
-    onDraw: (sections) => sectionMap.draw(sections),
-  });
-  sectionFrame = Math.floor(time.position);
-  section.update();
-  const figure = exportPanel({
-    x3dElement,
-    volume,
-    title: () =>
-      `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}${second ? ` with ${second}` : ''}`,
-    subtitle: () => byId('time-label').textContent,
-  });
-  const movie = recordPanel({
-    x3dElement,
-    volume,
-    wind,
-    frames: frameUrls.length,
-    show: (position) => time.seek(position),
-    navigation,
-    name: () => `${dataset.name ?? 'Canyon'}-${variable}${second ? `-${second}` : ''}`,
-  });
-  const detail = detailPanel({ volume });
-  const count = frameUrls.length;
-  status(`${gridSummary(dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
-  window.canyonViewer = {
-    dataset,
-    editor,
-    editorB,
-    time,
-    navigation,
-    style,
-    volume,
-    frames,
-    probe,
-    plots,
-    figure,
-    movie,
-    section,
-    sectionMap,
-    detail,
+    editor: panels.transfer,
+    editorB: panels.second,
+    time: panels.time,
+    navigation: panels.camera,
+    style: scene.style,
+    volume: scene.volume,
+    frames: panels.frames,
+    probe: panels.probe,
+    plots: panels.plots,
+    figure: panels.export,
+    movie: panels.record,
+    section: panels.section,
+    sectionMap: panels.sectionMap,
+    detail: panels.detail,
     state: current,
   };
+}
+
+async function main() {
+  const { state, problems } = queryToState(location.search);
+  for (const problem of problems) banner(problem, 'warning');
+  const context = panelContext(state, await openView(state));
+  for (const panel of PANELS) context.panels[panel.name] = (await panel.mount(context)) ?? null;
+  const count = context.frameUrls.length;
+  status(`${gridSummary(context.dataset.grid)}, ${count} frame${count === 1 ? '' : 's'}`);
+  window.canyonViewer = viewerHandle(context);
 }
 
 main().catch((error) => {

@@ -2,11 +2,18 @@
 // grid, each next half as fine) while finer ones load, then "full detail" (or the finest the GPU
 // budget allows). A streamed store (bricks) says the levels drawn, whether every brick in view
 // has the level the view needs, and the bricks and GPU memory it holds. Datasets of PNG atlases
-// are always at full detail and show nothing here.
+// are always at full detail and show nothing here (#detail, in the footer of index.html).
 const byId = (id) => document.getElementById(id);
 
+export const detailPanel = {
+  name: 'detail',
+  keys: [],
+  /** @returns {{ timer: number, update(): void }} */
+  mount: ({ scene }) => followDetail(scene.volume),
+};
+
 /** Keeps #detail up to date with the volume node's last drawn level. */
-export function detailPanel({ volume }) {
+function followDetail(volume) {
   const label = byId('detail');
   const update = () => {
     const detail = volume.drawStats?.detail;

@@ -1,16 +1,45 @@
 // Figures for papers: "Save image" renders the 3D view at 1, 2 or 4 times the window's pixels and
 // saves it as PNG with the title, the time and the colour legend (with its ticks in the
 // variable's units) drawn in. The view is rendered again at that size (not scaled up): the
-// volume, buildings and lines are as sharp as the GPU draws them.
+// volume, buildings and lines are as sharp as the GPU draws them. Its fieldset (#figure, made
+// here) holds the movie's row too (recordPanel.js).
 const byId = (id) => document.getElementById(id);
 const BAND = 44;
+const MARKUP = `<fieldset id="figure">
+  <legend>Figure</legend>
+  <div class="row">
+    <label>size
+      <select id="image-scale">
+        <option value="1">1 × the view</option>
+        <option value="2" selected>2 × the view</option>
+        <option value="4">4 × the view</option>
+      </select></label>
+    <button id="save-image">Save image</button>
+  </div>
+</fieldset>`;
+
+export const exportPanel = {
+  name: 'export',
+  keys: [],
+  /** @returns {{ render(scale: number): Promise<HTMLCanvasElement> }} */
+  mount({ dataset, variable, entry, second, scene, sidebar }) {
+    sidebar.insertAdjacentHTML('beforeend', MARKUP);
+    return figures({
+      x3dElement: scene.x3dElement,
+      volume: scene.volume,
+      title: () =>
+        `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}${second ? ` with ${second}` : ''}`,
+      subtitle: () => byId('time-label').textContent,
+    });
+  },
+};
 
 /**
  * @param {object} options x3dElement, volume (its node, to know when a frame is drawn), title()
  *   and subtitle() (texts drawn in), legend (the legend's canvas and ticks element)
  * @returns {{ render(scale: number): Promise<HTMLCanvasElement> }}
  */
-export function exportPanel({ x3dElement, volume, title, subtitle }) {
+function figures({ x3dElement, volume, title, subtitle }) {
   const panel = {
     /** The view at `scale` × its pixels, with its title, time and legend, as a canvas. */
     async render(scale) {

@@ -1,12 +1,44 @@
-// The layers panel: the volume (with the variable it shows), the buildings and the wind, each
-// shown or hidden; the variable picker over the dataset's scalars.
+// The layers (#layers in index.html, whose fieldset the variable, style, second variable and
+// section controls share): the volume, the buildings (and a scenario difference's B buildings)
+// and the wind, each shown or hidden. The address: `hide` (the layers hidden).
 const byId = (id) => document.getElementById(id);
+
+export const layersPanel = {
+  name: 'layers',
+  keys: [
+    {
+      name: 'hide',
+      defaults: { hidden: [] },
+      parse(query, state) {
+        state.hidden = query.get('hide') ? query.get('hide').split(',').filter(Boolean) : [];
+      },
+      format: ({ hidden }) => (hidden?.length ? [['hide', hidden.join(',')]] : []),
+    },
+  ],
+  mount({ dataset, scene, state, current, share }) {
+    wireLayers({
+      layers: {
+        temperature: byId('volume'),
+        buildings: byId('buildings'),
+        'buildings-b': byId('buildings-b'),
+        wind: scene.wind,
+      },
+      hidden: state.hidden,
+      coverMissing: Boolean(dataset.buildingsCoverMissing),
+      onChange: (hidden) => {
+        current.hidden = hidden;
+        share();
+      },
+    });
+    return null;
+  },
+};
 
 /**
  * @param {object} options layers ({ temperature, buildings, wind }: elements or null), hidden
  *   (names hidden by the address), coverMissing (dataset.buildingsCoverMissing), onChange(hidden)
  */
-export function layersPanel({ layers, hidden, coverMissing, onChange }) {
+function wireLayers({ layers, hidden, coverMissing, onChange }) {
   byId('layer-buildings').disabled = !layers.buildings;
   // a scenario difference's B buildings: offered only when the dataset has them
   byId('layer-buildings-b').closest('label').hidden = !layers['buildings-b'];
@@ -32,23 +64,4 @@ export function layersPanel({ layers, hidden, coverMissing, onChange }) {
     });
   }
   maskOcclusion();
-}
-
-/**
- * The variable picker: the dataset's scalars, the one shown selected; choosing another calls
- * onChoose(name) (the viewer reopens on it, each variable with its own transfer function).
- */
-export function variablePicker({ scalars, variable, variables, onChoose }) {
-  const select = byId('variable');
-  select.replaceChildren(
-    ...scalars.map((name) => {
-      const { units, longName } = variables[name];
-      const label = `${name}${units ? ` (${units})` : ''}`;
-      const option = new Option(label, name, false, name === variable);
-      if (longName) option.title = longName;
-      return option;
-    }),
-  );
-  select.disabled = scalars.length < 2;
-  select.addEventListener('change', () => onChoose(select.value));
 }

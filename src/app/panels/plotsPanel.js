@@ -1,10 +1,10 @@
-// Time series and vertical profile at the probe (uPlot): the value of the probed voxel in every
-// frame, the current time marked, and the values of its column in the frame shown against the
-// height above the ground, with gaps where voxels are missing (buildings). Probes can be pinned
-// (numbered, up to eight) to compare them on the same axes, each marked in the 3D view with its
-// number (pinMarkers.js); the numbers go out as CSV.
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+// Time series and vertical profile at the probe (uPlot), below the probe's result in its
+// fieldset (the Pin and CSV buttons and the plots, put there here): the value of the probed
+// voxel in every frame, the current time marked, and the values of its column in the frame shown
+// against the height above the ground, with gaps where voxels are missing (buildings). The plots
+// follow the 'probe' and 'frame' events. Probes can be pinned (numbered, up to eight) to compare
+// them on the same axes, each marked in the 3D view with its number (pinMarkers.js); the numbers
+// go out as CSV.
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { layerCentre } from '../../shared/levels.js';
 import { frameVolume } from '../frameVolume.js';
@@ -27,12 +27,39 @@ const COLOURS = [
   '#17bebb',
   '#f78764',
 ];
+const MARKUP = `<div class="row">
+  <button id="probe-pin" title="keep this probe on the plots">Pin</button>
+  <button id="probe-csv" title="the plots' numbers as CSV">CSV</button>
+</div>
+<div id="plots" hidden>
+  <div id="plot-time"></div>
+  <div id="plot-profile"></div>
+</div>`;
+
+export const plotsPanel = {
+  name: 'plots',
+  keys: [],
+  /** @returns {Promise<{ show(probe): Promise<void>, pin(): void, probes: object[], csv(): string }>} */
+  async mount({ dataset, variable, frameUrls, panels, on }) {
+    const [{ default: uPlot }] = await Promise.all([
+      import('uplot'),
+      import('uplot/dist/uPlot.min.css'),
+      import('./plotsPanel.css'),
+    ]);
+    byId('probe').insertAdjacentHTML('beforeend', MARKUP);
+    const panel = plots({ uPlot, dataset, variable, frameUrls, time: panels.time });
+    on('probe', (result) => panel.show(result));
+    on('frame', () => panel.frameChanged());
+    wireButtons(panel, variable);
+    return panel;
+  },
+};
 
 /**
- * @param {object} options dataset, variable (its name), frameUrls, time (the TimeControls)
- * @returns {{ show(probe): Promise<void>, pin(): void, probes: object[], csv(): string }}
+ * @param {object} options uPlot, dataset, variable (its name), frameUrls, time (the TimeControls)
+ * @returns {{ show(probe): Promise<void>, pin(): void, probes: object[], csv(): string, frameChanged(): void }}
  */
-export function plotsPanel({ dataset, variable, frameUrls, time }) {
+function plots({ uPlot, dataset, variable, frameUrls, time }) {
   const entry = dataset.variables[variable];
   const nz = dataset.grid.dimensions[2];
   const heights = Array.from({ length: nz }, (_, k) => layerCentre(dataset.grid, k));
@@ -43,6 +70,13 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
     return voxels.map(([i, j]) =>
       heights.map((_, k) => decodeValue(frame.code(i, j, k), entry.range)),
     );
+  };
+  const all = () => [...panel.probes, ...(panel.current ? [panel.current] : [])];
+  const frameIndex = () => Math.min(frameUrls.length - 1, Math.floor(time.position));
+  let charts = [];
+  const draw = () => {
+    for (const chart of charts) chart.destroy();
+    charts = drawPlots(uPlot, all(), { dataset, variable, entry, heights, frame: frameIndex() });
   };
   const panel = {
     probes: [],
@@ -74,73 +108,8 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
       draw();
     },
     /** The numbers of the plots: per frame its time and each probe's value; then each profile. */
-    csv() {
-      const shown = all();
-      const name = (probe, n) => `probe ${n + 1} (${probe.voxel.join(' ')})`;
-      const rows = [['time (s)', ...shown.map(name)].join(',')];
-      dataset.times.forEach((seconds, t) =>
-        rows.push([seconds, ...shown.map((probe) => csvNumber(probe.series[t]))].join(',')),
-      );
-      const frame = frameIndex();
-      rows.push('', [`height (m), frame ${frame}`, ...shown.map(name)].join(','));
-      heights.forEach((height, k) =>
-        rows.push([height, ...shown.map((probe) => csvNumber(probe.columns[frame][k]))].join(',')),
-      );
-      return `${rows.join('\n')}\n`;
-    },
+    csv: () => csvText(all(), dataset.times, heights, frameIndex()),
   };
-  const all = () => [...panel.probes, ...(panel.current ? [panel.current] : [])];
-  const frameIndex = () => Math.min(frameUrls.length - 1, Math.floor(time.position));
-  let charts = [];
-  const draw = () => {
-    for (const chart of charts) chart.destroy();
-    const shown = all();
-    byId('plots').hidden = shown.length === 0;
-    if (shown.length === 0) return;
-    const units = entry.units ? ` (${entry.units})` : '';
-    const series = shown.map((probe, n) => ({
-      label: `${n + 1}: ${probe.voxel.join(', ')}`,
-      stroke: COLOURS[n % COLOURS.length],
-      spanGaps: false,
-    }));
-    const width = byId('plots').clientWidth || 360;
-    const frame = frameIndex();
-    charts = [
-      new uPlot(
-        {
-          width,
-          height: 160,
-          title: `${variable}${units} over time`,
-          scales: { x: { time: false }, y: { range: padded } },
-          axes: AXES,
-          series: [{ label: 't (s)' }, ...series],
-          hooks: { draw: [(chart) => markTime(chart, dataset.times[frame])] },
-        },
-        [dataset.times, ...shown.map((probe) => probe.series)],
-        byId('plot-time'),
-      ),
-      new uPlot(
-        {
-          width,
-          height: 160,
-          title: `${variable}${units} against height (m), frame ${frame}`,
-          scales: { x: { time: false }, y: { range: padded } },
-          axes: AXES,
-          series: [{ label: 'z (m)' }, ...series],
-        },
-        [heights, ...shown.map((probe) => probe.columns[frame].map(gap))],
-        byId('plot-profile'),
-      ),
-    ];
-  };
-  byId('probe-pin').addEventListener('click', () => panel.pin());
-  byId('probe-csv').addEventListener('click', () => {
-    const link = document.createElement('a');
-    link.href = URL.createObjectURL(new Blob([panel.csv()], { type: 'text/csv' }));
-    link.download = `${variable}-probes.csv`;
-    link.click();
-    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
-  });
   // the frame shown moved: its mark and profile follow
   let drawnFrame = frameIndex();
   panel.frameChanged = () => {
@@ -149,6 +118,71 @@ export function plotsPanel({ dataset, variable, frameUrls, time }) {
     draw();
   };
   return panel;
+}
+
+/** The two plots of the probes shown (none: the plots hidden), as uPlot charts. */
+function drawPlots(uPlot, shown, { dataset, variable, entry, heights, frame }) {
+  byId('plots').hidden = shown.length === 0;
+  if (shown.length === 0) return [];
+  const units = entry.units ? ` (${entry.units})` : '';
+  const series = shown.map((probe, n) => ({
+    label: `${n + 1}: ${probe.voxel.join(', ')}`,
+    stroke: COLOURS[n % COLOURS.length],
+    spanGaps: false,
+  }));
+  const width = byId('plots').clientWidth || 360;
+  return [
+    new uPlot(
+      {
+        width,
+        height: 160,
+        title: `${variable}${units} over time`,
+        scales: { x: { time: false }, y: { range: padded } },
+        axes: AXES,
+        series: [{ label: 't (s)' }, ...series],
+        hooks: { draw: [(chart) => markTime(chart, dataset.times[frame])] },
+      },
+      [dataset.times, ...shown.map((probe) => probe.series)],
+      byId('plot-time'),
+    ),
+    new uPlot(
+      {
+        width,
+        height: 160,
+        title: `${variable}${units} against height (m), frame ${frame}`,
+        scales: { x: { time: false }, y: { range: padded } },
+        axes: AXES,
+        series: [{ label: 'z (m)' }, ...series],
+      },
+      [heights, ...shown.map((probe) => probe.columns[frame].map(gap))],
+      byId('plot-profile'),
+    ),
+  ];
+}
+
+/** The CSV of the probes shown: per frame its time and each probe's value; then each profile. */
+function csvText(shown, times, heights, frame) {
+  const name = (probe, n) => `probe ${n + 1} (${probe.voxel.join(' ')})`;
+  const rows = [['time (s)', ...shown.map(name)].join(',')];
+  times.forEach((seconds, t) =>
+    rows.push([seconds, ...shown.map((probe) => csvNumber(probe.series[t]))].join(',')),
+  );
+  rows.push('', [`height (m), frame ${frame}`, ...shown.map(name)].join(','));
+  heights.forEach((height, k) =>
+    rows.push([height, ...shown.map((probe) => csvNumber(probe.columns[frame][k]))].join(',')),
+  );
+  return `${rows.join('\n')}\n`;
+}
+
+function wireButtons(panel, variable) {
+  byId('probe-pin').addEventListener('click', () => panel.pin());
+  byId('probe-csv').addEventListener('click', () => {
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(new Blob([panel.csv()], { type: 'text/csv' }));
+    link.download = `${variable}-probes.csv`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  });
 }
 
 /** The values' own range, a little wider (a steady value is not drawn against zero). */

@@ -1,34 +1,49 @@
-// The probe: a click on the 3D view (not a drag) asks what is there. The ray under the pointer is
-// marched through the frame shown, from its decoded codes and the transfer function's opacity
-// (src/shared/probeRay.js), so the value is the voxel's own; a building nearer than that is
-// reported instead, with its id and height from buildings.x3d's metadata. The panel shows the
-// value with units, the voxel, its position in the grid (metres) and on the map, its height above
-// the ground and the frame's time.
+// The probe (its fieldset, made here): a click on the 3D view (not a drag) asks what is there.
+// The ray under the pointer is marched through the frame shown, from its decoded codes and the
+// transfer function's opacity (src/shared/probeRay.js), so the value is the voxel's own; a
+// building nearer than that is reported instead, with its id and height from buildings.x3d's
+// metadata. The panel shows the value with units, the voxel, its position in the grid (metres)
+// and on the map, its height above the ground and the frame's time. Each result is the 'probe'
+// event (the plots and the section map follow it).
 import { probeRay, PROBE_THRESHOLD } from '../../shared/probeRay.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { fromGridFrame, worldToGrid } from '../../shared/gridRotation.js';
 import { frameVolume } from '../frameVolume.js';
-import { timeLabel } from '../timeControls.js';
+import { timeLabel } from '../timeLabel.js';
 
 const byId = (id) => document.getElementById(id);
 const CLICK_PIXELS = 4;
+const MARKUP = `<fieldset id="probe">
+  <legend>Probe</legend>
+  <div id="probe-result">Click the view (without dragging) to see what is there.</div>
+</fieldset>`;
+
+export const probePanel = {
+  name: 'probe',
+  keys: [],
+  /** @returns {{ probeAt(x: number, y: number): Promise<object|null>, last: object|null }} */
+  mount({ dataset, variable, frameUrls, scene, sidebar, current, panels, emit }) {
+    sidebar.insertAdjacentHTML('beforeend', MARKUP);
+    return wireProbe({
+      x3dElement: scene.x3dElement,
+      dataset,
+      variable,
+      frameUrls,
+      time: panels.time,
+      editor: panels.transfer,
+      opacity: () => current.opacity,
+      onProbe: (result) => emit('probe', result),
+    });
+  },
+};
 
 /**
  * @param {object} options x3dElement, dataset, variable (its name), frameUrls, time (the
  *   TimeControls), editor (the transfer function), opacity() (the global opacity factor),
- *   onProbe(result) (after each probe)
+ *   onProbe(result) (after each probe; the probe resolves once it has)
  * @returns {{ probeAt(x: number, y: number): Promise<object|null>, last: object|null }}
  */
-export function probePanel({
-  x3dElement,
-  dataset,
-  variable,
-  frameUrls,
-  time,
-  editor,
-  opacity,
-  onProbe = () => {},
-}) {
+function wireProbe({ x3dElement, dataset, variable, frameUrls, time, editor, opacity, onProbe }) {
   const entry = dataset.variables[variable];
   const rotation = dataset.grid.rotation ?? 0;
   const panel = {

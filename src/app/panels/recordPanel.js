@@ -9,6 +9,41 @@ import { orbit } from '../cameraMoves.js';
 
 const byId = (id) => document.getElementById(id);
 const FRAME_RATE = 10;
+// its row, in the figure's fieldset (exportPanel.js)
+const MARKUP = `<div class="row">
+  <label>steps per frame
+    <select id="record-steps">
+      <option value="1">1</option>
+      <option value="4" selected>4 (smooth)</option>
+      <option value="8">8</option>
+    </select></label>
+  <label>camera
+    <select id="record-camera">
+      <option value="still" selected>still</option>
+      <option value="orbit">orbit once</option>
+    </select></label>
+  <button id="record">Record movie</button>
+  <progress id="record-progress" hidden></progress>
+  <span id="record-status"></span>
+</div>`;
+
+export const recordPanel = {
+  name: 'record',
+  keys: [],
+  /** @returns {{ record(steps: number, onProgress?: (done: number, total: number) => void, path?: 'still' | 'orbit'): Promise<Blob>, cancel(): void }} */
+  mount({ dataset, variable, second, frameUrls, scene, panels }) {
+    byId('figure').insertAdjacentHTML('beforeend', MARKUP);
+    return movies({
+      x3dElement: scene.x3dElement,
+      volume: scene.volume,
+      wind: scene.wind,
+      frames: frameUrls.length,
+      show: (position) => panels.time.seek(position),
+      navigation: panels.camera,
+      name: () => `${dataset.name ?? 'Canyon'}-${variable}${second ? `-${second}` : ''}`,
+    });
+  },
+};
 
 /**
  * @param {object} options x3dElement, volume (its node), wind (its element, or null), frames
@@ -16,7 +51,7 @@ const FRAME_RATE = 10;
  *   (the camera), name
  * @returns {{ record(steps: number, onProgress?: (done: number, total: number) => void, path?: 'still' | 'orbit'): Promise<Blob>, cancel(): void }}
  */
-export function recordPanel({ x3dElement, volume, wind, frames, show, navigation, name }) {
+function movies({ x3dElement, volume, wind, frames, show, navigation, name }) {
   let cancelled = false;
   const panel = {
     /**

@@ -1,5 +1,6 @@
 // The 3D view: the dataset's scene as x3dom markup in the view, ready once x3dom has made its
-// nodes, and a word in the banner when its buildings cannot be had.
+// nodes, and a word in the banner when its buildings cannot be had. Not one of the panels of
+// index.js: the viewer opens the scene before they mount, and hands it to them (context.scene).
 import { datasetSceneMarkup } from '../../shared/sceneMarkup.js';
 import { banner } from './banner.js';
 
@@ -7,7 +8,7 @@ const byId = (id) => document.getElementById(id);
 
 /**
  * Builds the scene of `variable` in #view and resolves with its nodes once x3dom has them.
- * @returns {Promise<{ x3dElement: HTMLElement, style: object, volume: object, width: number, height: number }>}
+ * @returns {Promise<{ x3dElement: HTMLElement, style: object, volume: object, width: number, height: number, wind: HTMLElement | null }>}
  */
 export async function openScene(dataset, base, { variable, second, style, iso, camera, hidden }) {
   if (dataset.buildings) checkBuildings(new URL(dataset.buildings, base));
@@ -37,7 +38,7 @@ export async function openScene(dataset, base, { variable, second, style, iso, c
   });
   view.appendChild(x3dElement);
   if (document.readyState === 'complete') globalThis.x3dom.reload();
-  return { x3dElement, width, height, ...(await whenReady(x3dElement)) };
+  return { x3dElement, width, height, ...(await whenReady(x3dElement)), wind: byId('wind') };
 }
 
 /** Says in the banner when the buildings cannot be had (x3dom's Inline would stay silent). */

@@ -1,20 +1,69 @@
 // The second variable: a scalar drawn over the first in the same volume (NO₂ over the
 // temperature, the wind speed over it), by the scene's BlendedVolumeStyle, sample by sample so
-// that both stay depth-correct among the buildings. It has its own picker ("with"), transfer
-// function editor, window, legend and remembered function, and follows the time as the first
-// does (its frames at the same index and blend).
-import { transferPanel } from './transferPanel.js';
-import { overlayPoints } from '../../shared/transferPoints.js';
+// that both stay depth-correct among the buildings. It has its own picker ("with", #variable-b
+// in the layers' fieldset of index.html), transfer function editor (its fieldset, made here),
+// window, legend (#legend-b-box, in the view's #legend-box) and remembered function, and
+// follows the time as the first does (its frames at the same index and blend). The address:
+// `with`, `tf2` and `window2`.
+import { transferEditor } from './transferPanel.js';
+import { DEFAULT_WINDOW, overlayPoints } from '../../shared/transferPoints.js';
+import { variableFrames } from '../../shared/dataset/frames.js';
 import { saveFunction, savedFunction } from '../savedFunctions.js';
+import { encodePoints, nameKey, pointsParam, windowParam, windowText } from '../addressKeys.js';
 
 const byId = (id) => document.getElementById(id);
-const IDS = { editor: 'tf-b', legend: 'legend-b', ticks: 'legend-b-ticks', presets: false };
+const IDS = { editor: 'tf-b', legend: 'legend-b', ticks: 'legend-b-ticks' };
+const MARKUP = `<fieldset id="tf-b-box" hidden>
+  <legend>Transfer function of <span id="tf-b-name"></span></legend>
+  <div id="tf-b"></div>
+</fieldset>`;
+
+export const secondPanel = {
+  name: 'second',
+  keys: [
+    nameKey('with', 'second'),
+    {
+      name: 'tf2',
+      defaults: { secondPoints: null },
+      parse(query, state, problems) {
+        state.secondPoints = pointsParam(query, 'tf2', problems);
+      },
+      format: ({ second, secondPoints }) =>
+        second && secondPoints ? [['tf2', encodePoints(secondPoints)]] : [],
+    },
+    {
+      name: 'window2',
+      defaults: { secondWindow: DEFAULT_WINDOW },
+      parse(query, state, problems) {
+        state.secondWindow = windowParam(query, 'window2', problems) ?? state.secondWindow;
+      },
+      format: ({ second, secondWindow }) =>
+        second && secondWindow?.join() !== DEFAULT_WINDOW.join()
+          ? [['window2', windowText(secondWindow)]]
+          : [],
+    },
+  ],
+  /** @returns {Promise<import('../transferEditor.js').TransferEditor | null>} the second's editor, if one is drawn */
+  async mount(context) {
+    const { dataset, scalars, variable, current, sidebar, reopen } = context;
+    picker({
+      scalars,
+      variable,
+      second: current.second,
+      variables: dataset.variables,
+      onChoose: (name) =>
+        reopen({ second: name, secondPoints: null, secondWindow: DEFAULT_WINDOW }),
+    });
+    sidebar.insertAdjacentHTML('beforeend', MARKUP);
+    return context.second ? secondEditor(context) : null;
+  },
+};
 
 /**
  * The picker of the second variable: none, or any scalar but the first; choosing calls
  * onChoose(name | null) (the viewer reopens with it).
  */
-export function secondPicker({ scalars, variable, second, variables, onChoose }) {
+function picker({ scalars, variable, second, variables, onChoose }) {
   const select = byId('variable-b');
   const others = scalars.filter((name) => name !== variable);
   select.replaceChildren(
@@ -35,32 +84,26 @@ export function secondPicker({ scalars, variable, second, variables, onChoose })
   select.addEventListener('change', () => onChoose(select.value || null));
 }
 
-/**
- * The second variable's editor and legend, wired to the scene's `blend` and `style-b` nodes.
- * @param {object} options dataset, base (the dataset's URL, for the remembered function), first
- *   and name (the two variables), frameUrls (the second's frames), state (the address's
- *   secondPoints and secondWindow), onChange(points, window)
- * @returns {import('../transferEditor.js').TransferEditor}
- */
-export function secondPanel({ dataset, base, first, name, frameUrls, state, onChange }) {
-  const entry = dataset.variables[name];
-  const label = (variable) => {
-    const units = dataset.variables[variable].units;
-    return `${variable}${units ? ` (${units})` : ''}`;
+/** The second variable's editor and legend, wired to the scene's `blend` and `style-b` nodes. */
+function secondEditor({ dataset, base, variable, second, state, current, share }) {
+  const label = (name) => {
+    const units = dataset.variables[name].units;
+    return `${name}${units ? ` (${units})` : ''}`;
   };
   byId('tf-b-box').hidden = false;
   byId('legend-b-box').hidden = false;
-  byId('tf-b-name').textContent = name;
+  byId('tf-b-name').textContent = second;
   // two legends: each says whose it is
   byId('legend-name').hidden = false;
-  byId('legend-name').textContent = label(first);
-  byId('legend-b-name').textContent = label(name);
-  byId('blend')._x3domNode.setFrames(frameUrls);
-  const saved = state.secondPoints ? null : savedFunction(base, name);
-  return transferPanel({
+  byId('legend-name').textContent = label(variable);
+  byId('legend-b-name').textContent = label(second);
+  byId('blend')._x3domNode.setFrames(
+    variableFrames(dataset, second).map((frame) => new URL(frame, base).href),
+  );
+  const saved = state.secondPoints ? null : savedFunction(base.href, second);
+  return transferEditor({
     style: byId('style-b')._x3domNode,
-    name,
-    variable: entry,
+    variable: dataset.variables[second],
     state: {
       points: saved?.points ?? state.secondPoints,
       window: saved?.window ?? state.secondWindow,
@@ -68,8 +111,9 @@ export function secondPanel({ dataset, base, first, name, frameUrls, state, onCh
     ids: IDS,
     defaults: overlayPoints,
     onChange: (points, window) => {
-      saveFunction(base, name, points, window);
-      onChange(points, window);
+      saveFunction(base.href, second, points, window);
+      Object.assign(current, { secondPoints: points, secondWindow: window });
+      share();
     },
   });
 }

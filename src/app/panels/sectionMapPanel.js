@@ -1,8 +1,9 @@
-// The section map beside the 3D view: the horizontal section (or, when only the vertical one is
-// on, the vertical one) as a 2D map, in the same colours as the plane in the scene, with isolines
-// and the buildings' footprints (sliceContours.js), the cell under the last probe ringed, axes in
-// metres and the value under the pointer in the variable's units. It draws what sectionPanel.js
-// hands it after each picture, so it follows the time and the section's moves.
+// The section map beside the 3D view (its fieldset, made here): the horizontal section (or,
+// when only the vertical one is on, the vertical one) as a 2D map, in the same colours as the
+// plane in the scene, with isolines and the buildings' footprints (sliceContours.js), the cell
+// under the last probe ringed, axes in metres and the value under the pointer in the variable's
+// units. It draws the sections of each 'sections' event (sectionPanel.js), so it follows the
+// time and the section's moves, and rings the cell of each 'probe' event.
 import { drawContours } from '../sliceContours.js';
 import { niceTicks } from '../legend.js';
 
@@ -11,12 +12,40 @@ const byId = (id) => document.getElementById(id);
 const maxHeight = () => Math.min(320, 0.4 * window.innerHeight);
 // a vertical section is far wider than high: its heights are stretched to a quarter of the width
 const LEAST_ASPECT = 1 / 4;
+const MARKUP = `<fieldset id="section-map-box" hidden>
+  <legend id="section-map-title">Section</legend>
+  <div id="section-map">
+    <div id="section-map-y" class="section-map-axis"></div>
+    <div id="section-map-plot">
+      <canvas id="section-map-image" aria-label="the section as a map"></canvas>
+      <svg id="section-map-lines" aria-label="isolines and building footprints" xmlns="http://www.w3.org/2000/svg"></svg>
+      <div id="section-map-probe" title="the probe" hidden></div>
+    </div>
+    <div></div>
+    <div id="section-map-x" class="section-map-axis"></div>
+  </div>
+  <output id="section-map-readout"></output>
+</fieldset>`;
+
+export const sectionMapPanel = {
+  name: 'sectionMap',
+  keys: [],
+  /** @returns {Promise<{ draw(sections: object): void, probe(result: object | null): void, current: object | null, frame: number | null }>} */
+  async mount({ dataset, variable, sidebar, on }) {
+    await import('./sectionMapPanel.css');
+    sidebar.insertAdjacentHTML('beforeend', MARKUP);
+    const panel = sectionMap({ dataset, variable });
+    on('probe', (result) => panel.probe(result));
+    on('sections', (sections) => panel.draw(sections));
+    return panel;
+  },
+};
 
 /**
  * @param {object} options dataset, variable (its name)
  * @returns {{ draw(sections: object): void, probe(result: object | null): void, current: object | null, frame: number | null }}
  */
-export function sectionMapPanel({ dataset, variable }) {
+function sectionMap({ dataset, variable }) {
   const units = dataset.variables[variable].units ?? '';
   const parts = {
     box: byId('section-map-box'),

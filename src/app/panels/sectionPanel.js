@@ -5,7 +5,11 @@
 // (cells inside them are dark grey). Pictures are made from the frame's codes: the layer whose
 // span holds the height, and for a vertical section each height's layer (uneven layers at their
 // heights). A press on a plane in the 3D view drags it along its normal (the camera stays put);
-// each picture drawn goes to onDraw as well, for the 2D map beside the view.
+// each picture drawn is the 'sections' event (the 2D map beside the view draws it). Its controls
+// are in the layers' fieldset of index.html (#layer-section, #section-height, #layer-vsection,
+// #vsection-axis, #vsection-at), its colour bar in the view's #legend-box (#section-legend-box).
+// The address: `section` (metres above the ground) and `vsection` (x:METRES or y:METRES).
+import { round } from '../addressKeys.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
 import { heightToLayer, gridHeight } from '../../shared/levels.js';
 import { viridis } from '../../shared/colorMap.js';
@@ -17,13 +21,85 @@ const byId = (id) => document.getElementById(id);
 const MISSING = [40, 40, 40, 255];
 
 /**
+ * The address: `section`, the horizontal section's height above the ground (m), null when none is
+ * shown; `vsection`, the vertical one ({ axis: 'x' | 'y', at: metres from the grid origin }).
+ */
+const SECTION_KEYS = [
+  {
+    name: 'section',
+    defaults: { section: null },
+    parse: parseHeight,
+    format: ({ section }) =>
+      section !== null && section !== undefined ? [['section', String(round(section, 2))]] : [],
+  },
+  {
+    name: 'vsection',
+    defaults: { vsection: null },
+    parse: parseVertical,
+    format: ({ vsection }) =>
+      vsection ? [['vsection', `${vsection.axis}:${round(vsection.at, 2)}`]] : [],
+  },
+];
+
+export const sectionPanel = {
+  name: 'section',
+  keys: SECTION_KEYS,
+  /** @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null }} */
+  mount({ dataset, variable, frameUrls, scene, state, current, share, panels, on, emit }) {
+    const time = panels.time;
+    const section = sections({
+      x3dElement: scene.x3dElement,
+      dataset,
+      variable,
+      frameUrls,
+      time,
+      height: state.section,
+      vertical: state.vsection,
+      onChange: ({ height, vertical }) => {
+        current.section = height;
+        current.vsection = vertical;
+        share();
+      },
+      onDraw: (drawn) => emit('sections', drawn),
+    });
+    // a picture per frame: drawn now, and again when the time reaches another frame
+    let frame = Math.floor(time.position);
+    section.update();
+    on('frame', ({ position }) => {
+      if (Math.floor(position) === frame) return;
+      frame = Math.floor(position);
+      section.update();
+    });
+    return section;
+  },
+};
+
+function parseHeight(query, state, problems) {
+  if (!query.has('section')) return;
+  const height = Number(query.get('section'));
+  if (query.get('section') !== '' && Number.isFinite(height) && height >= 0) state.section = height;
+  else problems.push(`section=${query.get('section')} is not a height in metres ≥ 0; no section`);
+}
+
+function parseVertical(query, state, problems) {
+  if (!query.has('vsection')) return;
+  const [axis, at] = query.get('vsection').split(':');
+  if (['x', 'y'].includes(axis) && at !== '' && Number(at) >= 0)
+    state.vsection = { axis, at: Number(at) };
+  else
+    problems.push(
+      `vsection=${query.get('vsection')} is not "x:METRES" or "y:METRES"; no vertical section`,
+    );
+}
+
+/**
  * @param {object} options x3dElement (the scene, for the drag), dataset, variable (its name),
  *   frameUrls, time (the TimeControls), height (metres, from the address), vertical ({ axis, at }
  *   from the address), onChange({ height, vertical }) for the address and onDraw(sections) after
  *   each picture ({ frame, horizontal, vertical }: each null or a section, see `section` below)
  * @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null }}
  */
-export function sectionPanel({
+function sections({
   x3dElement,
   dataset,
   variable,

@@ -1,73 +1,44 @@
-// The time panel: the frames fetched in the background with their count in the footer (failures
-// in one banner line), the time slider with playback, and the histogram of the frame shown.
-import { TimeControls } from '../timeControls.js';
-import { Frames } from '../frames.js';
-import { banner } from './banner.js';
+// The time (the footer's #play, .time-slider, #time-label, #loop, #speed and #smooth, in
+// index.html): the slider over the frames with playback, the volume shown at its position
+// (blended between two frames when smooth). Each new position is the 'frame' event. The
+// address: `t` (the frame, fractional when blended).
+import { numberParam, round } from '../addressKeys.js';
 
 const byId = (id) => document.getElementById(id);
 
-/**
- * @param {object} options frameUrls, atlas (dataset.json's: the size each frame must have),
- *   times, startTime, position (from the address), volume (the VolumeData node), wind (its
- *   node, or null), editor (for the histogram), onChange(position, playing)
- * @returns {{ time: TimeControls, frames: Frames }}
- */
-export function timePanel({
-  frameUrls,
-  atlas,
-  times,
-  startTime,
-  position,
-  volume,
-  wind,
-  editor,
-  onChange,
-}) {
-  volume.setFrames(frameUrls);
-  let firstFailure = null;
-  const frames = new Frames(
-    frameUrls,
-    (loaded, total, failure) => {
-      if (failure) {
-        firstFailure ??= failure;
-        banner(
-          `${frames.failed.length} of ${total} frames failed: first ${firstFailure}`,
-          'error',
-          'frames',
-        );
-      }
-      byId('frames-progress').textContent =
-        loaded < total ? `frames ${loaded}/${total}` : `${total} frames loaded`;
-    },
-    atlas,
-  );
-  frames.prefetch();
-  let histogramFrame = -1;
-  const show = (at) => {
-    const index = Math.floor(at);
-    volume.setFrame(index, at - index);
-    wind?.setFrame(index, 0);
-    if (index === histogramFrame) return;
-    histogramFrame = index;
-    frames.histogram(index).then(
-      (counts) => editor.setHistogram(counts),
-      (error) => {
-        editor.setHistogram(null);
-        // a frame that loaded but does not fit the atlas is said; one that failed is already
-        if (/pixels, but dataset\.json/.test(error.message))
-          banner(error.message, 'error', 'frame-size');
+export const timePanel = {
+  name: 'time',
+  keys: [
+    {
+      name: 't',
+      defaults: { time: 0 },
+      parse(query, state, problems) {
+        state.time = numberParam(query, 't', (value) => value >= 0, problems) ?? state.time;
       },
-    );
-  };
-  const time = new TimeControls(byId('time'), {
-    times,
-    startTime,
-    position,
-    onChange: (at) => {
-      show(at);
-      onChange(at, time.playing);
+      format: ({ time }) => (time ? [['t', String(round(time, 3))]] : []),
     },
-  });
-  show(time.position);
-  return { time, frames };
-}
+  ],
+  /** @returns {Promise<import('../timeControls.js').TimeControls>} */
+  async mount({ dataset, frameUrls, scene, state, current, share, emit }) {
+    const { TimeControls } = await import('../timeControls.js');
+    const { volume } = scene;
+    volume.setFrames(frameUrls);
+    const show = (at) => {
+      const index = Math.floor(at);
+      volume.setFrame(index, at - index);
+    };
+    const time = new TimeControls(byId('time'), {
+      times: dataset.times ?? frameUrls.map((_, n) => n),
+      startTime: dataset.startTime ?? null,
+      position: state.time,
+      onChange: (at) => {
+        show(at);
+        current.time = at;
+        emit('frame', { position: at, playing: time.playing });
+        if (!time.playing) share();
+      },
+    });
+    show(time.position);
+    return time;
+  },
+};

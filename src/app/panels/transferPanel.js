@@ -1,31 +1,95 @@
-// The transfer-function panel: the 18-point editor with its window over the frame's histogram,
-// the colour legend in the variable's units, and presets loaded and saved.
-import { TransferEditor } from '../transferEditor.js';
+// The transfer-function panel (its fieldset, made here): the 18-point editor with its window over
+// the histogram of the frame shown, the colour legend in the variable's units (#legend, in the
+// view's #legend-box of index.html), and presets loaded and saved. A variable opened without a
+// function in the address takes the one it was last shown with (savedFunctions.js). The
+// address: `tf` (the 18 points as hex RGBA) and `window`.
 import { drawLegend } from '../legend.js';
-import { defaultPoints, parsePreset, presetJson } from '../../shared/transferPoints.js';
+import {
+  DEFAULT_WINDOW,
+  defaultPoints,
+  parsePreset,
+  presetJson,
+} from '../../shared/transferPoints.js';
+import { saveFunction, savedFunction } from '../savedFunctions.js';
+import { encodePoints, pointsParam, windowParam, windowText } from '../addressKeys.js';
 import { banner, status } from './banner.js';
 
 const byId = (id) => document.getElementById(id);
 
+const MARKUP = `<fieldset>
+  <legend>Transfer function</legend>
+  <div id="tf"></div>
+  <div class="row">
+    <label class="button">Load preset…<input type="file" id="preset-file" accept=".json,application/json" hidden /></label>
+    <button id="preset-save">Save preset</button>
+  </div>
+</fieldset>`;
+
 // the first variable's editor and legend; a second variable's have their own (secondPanel.js)
-const FIRST = { editor: 'tf', legend: 'legend', ticks: 'legend-ticks', presets: true };
+const FIRST = { editor: 'tf', legend: 'legend', ticks: 'legend-ticks' };
+
+/** The address: `tf` (the 18 points as hex RGBA, null: the defaults) and `window` (codes). */
+const TRANSFER_KEYS = [
+  {
+    name: 'tf',
+    defaults: { points: null },
+    parse(query, state, problems) {
+      state.points = pointsParam(query, 'tf', problems);
+    },
+    format: ({ points }) => (points ? [['tf', encodePoints(points)]] : []),
+  },
+  {
+    name: 'window',
+    defaults: { window: DEFAULT_WINDOW },
+    parse(query, state, problems) {
+      state.window = windowParam(query, 'window', problems) ?? state.window;
+    },
+    format: ({ window }) =>
+      window && window.join() !== DEFAULT_WINDOW.join() ? [['window', windowText(window)]] : [],
+  },
+];
+
+export const transferPanel = {
+  name: 'transfer',
+  keys: TRANSFER_KEYS,
+  /** @returns {Promise<import('../transferEditor.js').TransferEditor>} */
+  async mount({ base, variable, entry, scene, sidebar, state, current, share, panels, on }) {
+    sidebar.insertAdjacentHTML('beforeend', MARKUP);
+    const saved = state.points ? null : savedFunction(base.href, variable);
+    const editor = await transferEditor({
+      style: scene.style,
+      variable: entry,
+      state: saved
+        ? { ...state, points: saved.points, window: saved.window ?? state.window }
+        : state,
+      onChange: (points, window) => {
+        Object.assign(current, { points, window });
+        saveFunction(base.href, variable, points, window);
+        share();
+      },
+    });
+    wirePresets(editor, variable);
+    showHistograms(editor, panels, on);
+    return editor;
+  },
+};
 
 /**
- * @param {object} options style (the OpacityMapVolumeStyle node), variable (its name and
- *   description), state (points, window), onChange(points, window), ids (of the editor, the
- *   legend and its ticks, and whether the preset buttons are this editor's; default the first's),
- *   defaults (the points before any are given)
- * @returns {TransferEditor}
+ * A transfer function's editor on a style node, with its legend.
+ * @param {object} options style (the OpacityMapVolumeStyle node), variable (its description),
+ *   state (points, window), onChange(points, window), ids (of the editor, the legend and its
+ *   ticks; default the first variable's), defaults (the points before any are given)
+ * @returns {Promise<import('../transferEditor.js').TransferEditor>}
  */
-export function transferPanel({
+export async function transferEditor({
   style,
-  name,
   variable,
   state,
   onChange,
   ids = FIRST,
   defaults = defaultPoints,
 }) {
+  const { TransferEditor } = await import('../transferEditor.js');
   const legend = () =>
     drawLegend(
       byId(ids.legend),
@@ -48,8 +112,28 @@ export function transferPanel({
   });
   style.setTransferFunction(editor.table);
   legend();
-  if (ids.presets) wirePresets(editor, name);
   return editor;
+}
+
+/** The histogram of the frame shown behind the editor, following the time. */
+function showHistograms(editor, { time, frames }, on) {
+  let shown = -1;
+  const show = (position) => {
+    const index = Math.floor(position);
+    if (index === shown) return;
+    shown = index;
+    frames.histogram(index).then(
+      (counts) => editor.setHistogram(counts),
+      (error) => {
+        editor.setHistogram(null);
+        // a frame that loaded but does not fit the atlas is said; one that failed is already
+        if (/pixels, but dataset\.json/.test(error.message))
+          banner(error.message, 'error', 'frame-size');
+      },
+    );
+  };
+  show(time.position);
+  on('frame', ({ position }) => show(position));
 }
 
 function wirePresets(editor, name) {
