@@ -11,7 +11,9 @@
 // scene hides, filled beside the air so nothing bleeds); LEVELS (unevenly spaced slices: a table
 // turns the height in the box into the slice coordinate); JITTER (each ray's first step a partial
 // one of a length varying over the pixels); SKIP_EMPTY (a block of voxels whose codes the
-// transfer function shows none of is stepped over whole); and the source's own.
+// transfer function shows none of is stepped over whole); SOURCE_STRIDES (the source's samples
+// may stand for several steps: without it the stride is the constant 1, the loop's fast path);
+// and the source's own.
 precision highp float;
 precision highp sampler2D;
 precision highp sampler3D;
@@ -163,36 +165,47 @@ void main() {
   start += first * stepTC;
   path -= first;
 #endif
-  // strides of as many whole steps as the source's sample stands for (1 but through a streamed
-  // volume's coarse bricks), the last one partial (the small slack keeps a path of exactly n
-  // steps from becoming n and a sliver)
+  // whole strides of as many steps as the source's sample stands for (1 but through a streamed
+  // volume's coarse bricks; a constant where the source has no strides, so the loop does no
+  // more a step than it must), then one partial step for what is left (the small slack keeps a
+  // path of exactly n steps from becoming n and a sliver)
   float done = 0.0;
+#ifdef SOURCE_STRIDES
   float stride = 1.0;
+#else
+  const float stride = 1.0;
+#endif
 #ifdef SKIP_EMPTY
   float nextCheck = 0.0;
 #endif
   for (int n = 0; n < MAX_STEPS; n++) {
-    float left = path - done;
-    if (left < 1e-3 || styleDone(state)) break;
+    if (done + stride > path + 1e-3 || styleDone(state)) break;
 #ifdef SKIP_EMPTY
-    // (between whole steps: the last, partial one is always taken)
-    if (done >= nextCheck && left >= 1.0 - 1e-3) {
+    if (done >= nextCheck) {
       float blockAhead = blockSteps(start + (done + 0.5) * stepTC, stepTC);
       nextCheck = done + abs(blockAhead);
       if (blockAhead > 0.0) {
-        // an empty block: on to where the ray leaves it
-        done += min(blockAhead, floor(left + 1e-3));
+        done += min(blockAhead, floor(path - done + 1e-3));
         continue;
       }
     }
 #endif
-    float advance = left >= stride - 1e-3 ? stride : left;
-    vec3 at = start + (done + 0.5 * advance) * stepTC;
+    vec3 at = start + (done + 0.5 * stride) * stepTC;
     Sample s = Sample(sampleFrame(at, voxels), at, rayDirection);
-    if (advance == 1.0) styleSample(state, s);
-    else styleSampleLast(state, s, advance);
-    done += advance;
-    stride = sourceStride(advance);
+#ifdef SOURCE_STRIDES
+    if (stride == 1.0) styleSample(state, s);
+    else styleSampleLast(state, s, stride);
+    done += stride;
+    stride = sourceStride(stride);
+#else
+    styleSample(state, s);
+    done += 1.0;
+#endif
+  }
+  float rest = path - done;
+  if (rest > 1e-3 && !styleDone(state)) {
+    vec3 last = start + (done + 0.5 * rest) * stepTC;
+    styleSampleLast(state, Sample(sampleFrame(last, voxels), last, rayDirection), rest);
   }
   fragColor = styleEnd(state);
 }

@@ -16,7 +16,7 @@ export const brickSource = {
     const { stream, views, detail } = drawn;
     const mask = description.missing !== 'occluded';
     return {
-      defines: {},
+      defines: { SOURCE_STRIDES: true },
       mask,
       blocks: null,
       detail,

@@ -13,9 +13,10 @@
 //   prepare(context)
 //               null when the source does not draw this frame (the next in the list is asked),
 //               else { defines, mask, blocks, detail, bind(binder) } or { waiting: true } while
-//               it has nothing to draw yet. context: { gl, textures, description, frame, next
-//               (the frame blended into, or frame), layout, matrices ({ modelToClip,
-//               clipToModel }), viewport ([width, height]), visible (the codes the transfer
+//               it has nothing to draw yet; a source whose samples may stand for several
+//               steps defines SOURCE_STRIDES (else sourceStride is never called). context:
+//               { gl, textures, description, frame, next (the frame blended into, or frame),
+//               layout, matrices ({ modelToClip, clipToModel }), viewport ([width, height]), visible (the codes the transfer
 //               function shows, or [0, 1]), volume (the node), x3dElem, texture3D (false with
 //               ?canyon-atlas-2d) }
 //     mask      whether samples are validity-weighted (MASK_MISSING)
