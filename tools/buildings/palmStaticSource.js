@@ -17,12 +17,20 @@ export const describes = 'a PALM static driver (NetCDF with buildings_2d or buil
 export async function detect(file) {
   try {
     const nc = await openNetcdf(file);
-    const found = nc.variables.has('buildings_2d') || nc.variables.has('buildings_3d');
+    const found = hasBuildings(nc);
     nc.close();
     return found;
   } catch {
     return false;
   }
+}
+
+/**
+ * Whether an opened NetCDF file holds buildings this source reads (buildings_2d or buildings_3d):
+ * what --buildings takes, asked also by --inspect of a file already open.
+ */
+export function hasBuildings(nc) {
+  return nc.variables.has('buildings_2d') || nc.variables.has('buildings_3d');
 }
 
 export async function open(file) {

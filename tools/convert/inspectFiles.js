@@ -1,22 +1,36 @@
 // npm run convert -- --inspect FILE…: what Canyon reads in each file, as it reads it (the format,
 // dimensions, variables with their axes and staggering, the time axis, grid, CRS and fill), and a
-// convert command to start from. It reads headers and coordinates, never a whole variable.
+// convert command to start from: the model's usual fields (inspectSuggestion.js), with a PALM
+// run's static driver as its buildings. A static driver inspected itself is reported as the
+// model input it is (inspectStaticDriver.js). It reads headers and coordinates, never a whole
+// 3-D variable.
 import { InputError } from '../support/InputError.js';
 import { detectFormat, readHead, unknownFormatMessage } from '../formats/index.js';
+import { openNetcdf } from '../formats/netcdf/netcdfFile.js';
+import { isWrf } from '../formats/netcdf/wrf.js';
+import { horizontalGrid, isPalmOutput, isStaticDriver } from './palmStaticDriver.js';
+import { buildingsFor, palmFilesBeside, staticDriverReport } from './inspectStaticDriver.js';
+import { suggestedCommand } from './inspectSuggestion.js';
+import { reportCoordinate, reportNumber } from './reportNumber.js';
 
 /** @returns {Promise<string>} the report, one block per file */
 export async function inspectFiles(files) {
   if (files.length === 0)
     throw new InputError('--inspect: name the files to inspect, e.g. --inspect run_3d.000.nc');
   const blocks = [];
-  for (const file of files) blocks.push(await inspectFile(file));
+  // the folders looked through for PALM drivers, once each
+  const folders = new Map();
+  for (const file of files) blocks.push(await inspectFile(file, folders));
   return `${blocks.join('\n')}`;
 }
 
-async function inspectFile(file) {
+async function inspectFile(file, folders) {
   const head = readHead(file);
   const format = detectFormat(head, file);
   if (!format) return `${unknownFormatMessage(file)}\n`;
+  const facts =
+    format.name === 'netcdf' ? await netcdfFacts(file, folders) : { model: format.name, notes: [] };
+  if (facts.report) return facts.report;
   const handle = await format.open([file], { name: 'inspect', spec: file });
   try {
     const variables = format.variables(handle);
@@ -28,14 +42,35 @@ async function inspectFile(file) {
         `--var NAME=${glob}${format.name === 'slices' ? ' --range NAME=LO:HI' : ''}\n`
       );
     }
-    return inspectNamed(file, format, handle, variables);
+    return inspectNamed(file, format, handle, variables, facts);
   } finally {
     format.close(handle);
   }
 }
 
+/**
+ * What a NetCDF file is beyond its variables: a static driver (then its whole report), else its
+ * model (for the usual fields) and, for PALM output, the driver beside it on its columns.
+ */
+async function netcdfFacts(file, folders) {
+  const nc = await openNetcdf(file);
+  try {
+    if (isStaticDriver(nc))
+      return { report: staticDriverReport(file, nc, await palmFilesBeside(file, folders)) };
+    if (isWrf(nc)) return { model: 'wrf', notes: [] };
+    if (!isPalmOutput(nc)) return { model: null, notes: [] };
+    const { driver, notes } = buildingsFor(
+      horizontalGrid(nc),
+      await palmFilesBeside(file, folders),
+    );
+    return { model: 'palm', buildings: driver, notes };
+  } finally {
+    nc.close();
+  }
+}
+
 /** A file with named variables (NetCDF, ENVI-met): each described as the converter would. */
-function inspectNamed(file, format, handle, variables) {
+function inspectNamed(file, format, handle, variables, facts) {
   const described = variables.map((variable) => {
     try {
       return { variable, metadata: format.metadata(handle, variable.name, {}) };
@@ -45,47 +80,65 @@ function inspectNamed(file, format, handle, variables) {
     }
   });
   const readable = described.filter((entry) => entry.metadata);
-  // the grid to convert on: the one with most cells, and of those the one most variables share
-  const gridKey = (entry) => JSON.stringify(entry.metadata.grid);
+  const main = mainGrid(readable);
+  const onMain = readable.filter((entry) => gridKey(entry) === main);
+  const summary = format.summary?.(handle);
+  const lines = [`${file}: ${format.name}${summary ? ` (${summary.format})` : ''}`];
+  if (summary)
+    lines.push(`  dimensions: ${summary.dimensions.map(([n, size]) => `${n} ${size}`).join(', ')}`);
+  if (onMain[0]) lines.push(...gridLines(onMain[0].metadata));
+  lines.push('  variables:');
+  for (const entry of described) lines.push(`    ${variableLine(entry, main)}`);
+  for (const note of facts.notes) lines.push(`  note: ${note}`);
+  const { command, others } = suggestedCommand(
+    file,
+    onMain.map(({ variable, metadata }) => ({
+      name: variable.name,
+      longName: metadata.longName,
+      units: metadata.units ?? variable.units,
+    })),
+    { model: facts.model, buildings: facts.buildings },
+  );
+  lines.push(`  suggested: ${command}`);
+  if (others.length > 0)
+    lines.push(
+      `  (the usual fields only: ${others.length} other variable(s) on this grid above; add ` +
+        'any with --var NAME=FILE:VARIABLE)',
+    );
+  return `${lines.join('\n')}\n`;
+}
+
+const gridKey = (entry) => JSON.stringify(entry.metadata.grid);
+
+/** The grid to convert on: the one with most cells, and of those the one most variables share. */
+function mainGrid(readable) {
   const counts = new Map();
   for (const entry of readable) {
     const cells = entry.metadata.grid.dimensions.reduce((a, b) => a * b, 1);
     const count = counts.get(gridKey(entry))?.count ?? 0;
     counts.set(gridKey(entry), { cells, count: count + 1 });
   }
-  const main = [...counts].sort(([, a], [, b]) => b.cells - a.cells || b.count - a.count)[0]?.[0];
-  const summary = format.summary?.(handle);
-  const lines = [`${file}: ${format.name}${summary ? ` (${summary.format})` : ''}`];
-  if (summary)
-    lines.push(`  dimensions: ${summary.dimensions.map(([n, size]) => `${n} ${size}`).join(', ')}`);
-  const reference = readable.find((entry) => gridKey(entry) === main)?.metadata;
-  if (reference) lines.push(...gridLines(reference));
-  lines.push('  variables:');
-  for (const entry of described) lines.push(`    ${variableLine(entry, main, gridKey)}`);
-  lines.push(
-    `  suggested: ${suggestedCommand(
-      file,
-      readable.filter((e) => gridKey(e) === main),
-    )}`,
-  );
-  return `${lines.join('\n')}\n`;
+  return [...counts].sort(([, a], [, b]) => b.cells - a.cells || b.count - a.count)[0]?.[0];
 }
 
 function gridLines(metadata) {
   const { dimensions, spacing, origin, crs, levels } = metadata.grid;
   const lines = [
-    `  grid: ${dimensions.join('×')} cells of ${spacing.map((v) => v ?? '?').join('×')}` +
-      `, origin ${origin.map((v) => v ?? '?').join(',')}, crs ${crs ?? 'none'}` +
+    `  grid: ${dimensions.join('×')} cells of ${spacing.map((v) => reportNumber(v)).join('×')}` +
+      `, origin ${origin.map(reportCoordinate).join(',')}, crs ${crs ?? 'none'}` +
       (Array.isArray(levels)
-        ? `, ${levels.length} layers at ${levels[0]} … ${levels.at(-1)} m`
+        ? `, ${levels.length} layers at ${reportNumber(levels[0])} … ${reportNumber(levels.at(-1))} m`
         : levels
           ? `, ${levels.values.length} levels (${levels.units || 'no units'})`
           : ''),
   ];
   const times = metadata.times;
+  // the times on the scale of the longest, so that noise about 0 reads 0
+  const scale = times ? Math.max(...times.map(Math.abs)) : 0;
   lines.push(
     times
-      ? `  time: ${times.length} step(s), ${times[0]} … ${times[times.length - 1]} s` +
+      ? `  time: ${times.length} step(s), ${reportNumber(times[0], { scale })} … ` +
+          `${reportNumber(times.at(-1), { scale })} s` +
           (metadata.startTime ? ` from ${metadata.startTime}` : ', no start date')
       : '  time: none in the file (frames 30 s apart, or --dt SECONDS)',
   );
@@ -93,8 +146,11 @@ function gridLines(metadata) {
   return lines;
 }
 
-function variableLine({ variable, metadata, error }, main, gridKey) {
-  const head = `${variable.name}(${variable.dimensions.join(', ')})${variable.units ? ` ${variable.units}` : ''}`;
+function variableLine({ variable, metadata, error }, main) {
+  const named = metadata?.longName && metadata.longName !== variable.name;
+  const head =
+    `${variable.name}(${variable.dimensions.join(', ')})${variable.units ? ` ${variable.units}` : ''}` +
+    (named ? ` "${metadata.longName}"` : '');
   if (error) return `${head}: not readable: ${error}`;
   // a NetCDF variable's description says more: its staggering and fill values
   const { description, grid } = metadata;
@@ -108,19 +164,7 @@ function variableLine({ variable, metadata, error }, main, gridKey) {
     gridKey({ metadata }) === main
       ? null
       : `on another grid: ${grid.dimensions.join('×')} origin ` +
-        grid.origin.map((v) => v ?? '?').join(','),
+        grid.origin.map(reportCoordinate).join(','),
   ];
   return `${head}: ${parts.filter(Boolean).join('; ')}`;
-}
-
-function suggestedCommand(file, entries) {
-  const names = entries.map((entry) => entry.variable.name);
-  const vars = names.map((name) => `--var ${name}=${file}:${name}`).join(' ');
-  const wind = [
-    ['u', 'v', 'w'],
-    ['U', 'V', 'W'],
-  ]
-    .map((set) => set.filter((name) => names.includes(name)))
-    .find((set) => set.length >= 2);
-  return `npm run convert -- --out OUT ${vars}${wind ? ` --wind ${wind.join(',')}` : ''}`;
 }

@@ -121,7 +121,7 @@ test(
       '--out',
       out,
       '--var',
-      `theta=${wrf.file}:T`,
+      `theta=${wrf.file}:theta`,
       '--var',
       `u=${wrf.file}:U`,
       '--var',
@@ -144,7 +144,8 @@ test(
     await h5wasm.ready;
     const h5 = new h5wasm.File(wrf.file, 'r');
     const raw = (name) => h5.get(name).value;
-    // T is θ − 300 K: θ, interpolated per column onto the mean heights, stays within T + 300
+    // theta is T + 300 K (T is θ − 300 K): interpolated per column onto the mean heights, it
+    // stays within T + 300
     const t = raw('T');
     const [low, high] = dataset.variables.theta.range;
     assert.ok(low >= t.reduce((a, b) => Math.min(a, b)) + 300 - 1e-3, `${low}`);

@@ -122,7 +122,7 @@ test(
     const link = path.join(folder, 'wrfout_d01_2005-08-28_12:00:00');
     fs.symlinkSync(wrf.file, link);
     const out = path.join(folder, 'wrf-native');
-    const result = convert('--out', out, '--var', `theta=${link}:T`);
+    const result = convert('--out', out, '--var', `theta=${link}:theta`);
     assert.equal(result.code, 0, result.stderr);
     const dataset = readDatasetJson(out);
     assert.deepEqual(dataset.grid.dimensions, [48, 48, 14]);

@@ -1,9 +1,10 @@
 // WRF output (and WPS met_em input), told by its global attributes, not by its file name: what
 // its variables mean beyond what the file's attributes say. T is the perturbation potential
-// temperature and becomes θ = T + 300 K (wrf-python's theta); the eta levels get heights from
-// PH + PHB and every column is interpolated onto them (wrfLevels.js); MAP_PROJ becomes the grid's
-// CRS with its origin at the domain's south-west corner (wrfProjection.js); and theta, tk
-// (temperature) and pressure are derived where asked, as wrf-python names them.
+// temperature, θ − 300 K, and stays so under its own name (its long name says it); θ is theta,
+// T + 300 K, as wrf-python names it, so that no variable called T holds 317–480 K. The eta levels
+// get heights from PH + PHB and every column is interpolated onto them (wrfLevels.js); MAP_PROJ
+// becomes the grid's CRS with its origin at the domain's south-west corner (wrfProjection.js);
+// and theta, tk (temperature) and pressure are derived where asked, as wrf-python names them.
 import { InputError } from '../../support/InputError.js';
 import { describeCfVariable, readCfFrame } from './cfVariable.js';
 import { columnFaces, followTerrain, hasGeopotential, meanLevels } from './wrfLevels.js';
@@ -49,10 +50,7 @@ export function isWrf(nc) {
 /** The derived variables a file can give (FILE:VARIABLE may name them), as variables() lists. */
 export function derivedVariables(nc) {
   return Object.entries(DERIVED)
-    .filter(
-      ([name, { inputs }]) =>
-        !nc.variables.has(name) && inputs.every((input) => nc.variables.has(input)),
-    )
+    .filter(([name, { inputs }]) => !nc.variables.has(name) && derivable(nc, inputs))
     .map(([name, { inputs, units }]) => ({
       name,
       dimensions: nc.variables.get(inputs[0]).dimensions,
@@ -69,12 +67,17 @@ const levelsOfFiles = new WeakMap();
  *   `wrf` entry that readWrfFrame reads) and what the log should say, once for the series
  */
 export function describeWrfVariable(files, name, options = {}) {
-  const derived = files[0].variables.has(name) ? null : DERIVED[name];
+  const derived = files[0].variables.has(name) ? null : (ownEntry(DERIVED, name) ?? null);
   const notes = [];
   const parts = files.map((nc) => {
+    if (derived && !derivable(nc, derived.inputs)) throw notDerivable(nc, name, derived);
     const inputs = (derived?.inputs ?? [name]).map((input) => {
       const description = describeCfVariable(nc, input, options);
-      if (input === 'T' && isPerturbationTheta(nc)) potentialTemperature(description);
+      // T counts from 300 K: θ where it is an input of theta or tk, as the file holds it alone
+      if (input === 'T' && isPerturbationTheta(nc)) {
+        if (derived) potentialTemperature(description);
+        else perturbationTheta(description);
+      }
       return description;
     });
     const description = { ...inputs[0], wrf: { derived: null, inputs: null, terrain: false } };
@@ -97,8 +100,8 @@ export function describeWrfVariable(files, name, options = {}) {
   const source = files[0];
   if (name === 'T' && isPerturbationTheta(source)) {
     notes.push(
-      `${printablePath(source.file)}: T is WRF's perturbation potential temperature (θ − ${THETA_BASE} K): ` +
-        `converted to θ = T + ${THETA_BASE} K, as wrf-python's theta`,
+      `${printablePath(source.file)}: T is WRF's perturbation potential temperature (θ − ${THETA_BASE} K), ` +
+        `kept as the file holds it; for θ name theta (${printablePath(source.file)}:theta, T + ${THETA_BASE} K)`,
     );
   }
   if (derived)
@@ -143,6 +146,33 @@ function potentialTemperature(description) {
   description.packing = { ...description.packing, offset: description.packing.offset + THETA_BASE };
   description.units = 'K';
   description.longName = `potential temperature (WRF T + ${THETA_BASE} K)`;
+}
+
+function perturbationTheta(description) {
+  description.units = 'K';
+  description.longName = `perturbation potential temperature (θ − ${THETA_BASE} K), as WRF writes T`;
+}
+
+/** Whether a file has a derived variable's inputs, and a T that is θ − 300 K where it needs T. */
+function derivable(nc, inputs) {
+  if (!inputs.every((input) => nc.variables.has(input))) return false;
+  return !inputs.includes('T') || isPerturbationTheta(nc);
+}
+
+function notDerivable(nc, name, { inputs }) {
+  const missing = inputs.filter((input) => !nc.variables.has(input));
+  const why =
+    missing.length > 0
+      ? `it has no ${missing.join(', ')}`
+      : `its T is not WRF's perturbation potential temperature (θ − ${THETA_BASE} K on eta levels)`;
+  return new InputError(
+    `${printablePath(nc.file)}: cannot derive ${name} from ${inputs.join(', ')}: ${why}; name a variable the file has`,
+  );
+}
+
+/** A table's own entry (a variable may be called "constructor"), else undefined. */
+function ownEntry(table, key) {
+  return Object.hasOwn(table, key) ? table[key] : undefined;
 }
 
 /** The levels of a variable on WRF's eta levels: heights from PH + PHB, or eta for reference. */

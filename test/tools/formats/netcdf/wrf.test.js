@@ -1,6 +1,7 @@
-// WRF's own meaning (tools/formats/netcdf/wrf.js, wrfLevels.js, wrfProjection.js): θ from T,
-// heights from PH + PHB with every column interpolated onto the mean levels, the map projection
-// as the grid's CRS with the origin at the domain's south-west corner, and tk and pressure.
+// WRF's own meaning (tools/formats/netcdf/wrf.js, wrfLevels.js, wrfProjection.js): θ as theta
+// from T (T itself kept as the file holds it),
+// heights from PH + PHB with every column interpolated onto the mean levels, the map projection as
+// the grid's CRS with the origin at the domain's south-west corner, and tk and pressure.
 // The real files are in ../shared/data (SOURCES.md); those tests skip, saying why, without them.
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -51,28 +52,56 @@ for (const { file, skip } of FILES) {
   const short = path.basename(file);
 
   test(
-    `WRF ${short}: T becomes θ = T + 300 K, told by the global attributes`,
+    `WRF ${short}: theta is θ = T + 300 K, told by the global attributes`,
     { skip },
     async () => {
       const nc = await openNetcdf(file);
       assert.ok(isWrf(nc));
-      const { parts, notes } = describeWrfVariable([nc], 'T');
+      const { parts, notes } = describeWrfVariable([nc], 'theta');
       const [theta] = parts;
       assert.equal(theta.units, 'K');
-      assert.match(theta.longName, /potential temperature/);
+      assert.match(theta.longName, /^potential temperature/);
       assert.ok(
-        notes.some((note) => /θ = T \+ 300 K/.test(note)),
+        notes.some((note) =>
+          /theta derived from T: potential temperature \(WRF T \+ 300 K\)/.test(note),
+        ),
         notes.join('\n'),
       );
       // on the model's own levels (before the columns are interpolated): exactly T + 300
       const t = raw(nc, 'T', 1);
-      const values = readCfFrame(nc, theta, 1);
+      const flat = { ...theta, wrf: { ...theta.wrf, terrain: false } };
+      const values = readWrfFrame(nc, flat, 1);
       for (let n = 0; n < t.length; n += 97) assert.ok(Math.abs(values[n] - (t[n] + 300)) < 1e-3);
       // interpolated in height, each value stays within its column's range
       const interpolated = readWrfFrame(nc, theta, 1);
       const [low, high] = [Math.min(...t) + 300, Math.max(...t) + 300];
       for (const value of interpolated)
         if (value === value) assert.ok(value >= low - 1e-3 && value <= high + 1e-3);
+      nc.close();
+    },
+  );
+
+  test(
+    `WRF ${short}: T named on its own stays WRF's perturbation θ − 300 K, and says so`,
+    { skip },
+    async () => {
+      const nc = await openNetcdf(file);
+      const { parts, notes } = describeWrfVariable([nc], 'T');
+      const [perturbation] = parts;
+      assert.equal(perturbation.units, 'K');
+      assert.match(perturbation.longName, /^perturbation potential temperature \(θ − 300 K\)/);
+      assert.ok(
+        notes.some((note) =>
+          /T is WRF's perturbation .* kept as the file holds it; for θ name theta/.test(note),
+        ),
+        notes.join('\n'),
+      );
+      const t = raw(nc, 'T', 1);
+      const values = readCfFrame(nc, perturbation, 1);
+      for (let n = 0; n < t.length; n += 97) assert.ok(Math.abs(values[n] - t[n]) < 1e-3);
+      // a perturbation of a few tens of K, not θ (the old reading gave 317–480 K)
+      const finite = readWrfFrame(nc, perturbation, 1).filter((value) => value === value);
+      assert.ok(Math.max(...finite.map(Math.abs)) < 250, `${Math.max(...finite)}`);
       nc.close();
     },
   );
@@ -112,7 +141,7 @@ for (const { file, skip } of FILES) {
     { skip },
     async () => {
       const nc = await openNetcdf(file);
-      const { parts } = describeWrfVariable([nc], 'T');
+      const { parts } = describeWrfVariable([nc], 'theta');
       const theta = parts[0];
       const [nx, ny, nz] = theta.grid.dimensions;
       const columns = nx * ny;
@@ -341,7 +370,7 @@ for (const [code, attributes, definition] of [
       definition,
     );
     const nc = await openNetcdf(file);
-    const { parts, notes } = describeWrfVariable([nc], 'T');
+    const { parts, notes } = describeWrfVariable([nc], 'theta');
     const { grid } = parts[0];
     assert.equal(grid.crs, wrfProjection(nc.attributes).crs);
     assert.ok(
@@ -409,7 +438,7 @@ test(
       '--out',
       out,
       '--var',
-      `theta=${ci.file}:T`,
+      `theta=${ci.file}:theta`,
       '--buildings',
       `${base}.shp`,
     ]);
@@ -442,7 +471,7 @@ test('WRF hourly files: one set of levels, the mean of all files, and each file 
     ([name, time, faces]) => syntheticWrf(name, attributes, lcc, { time, faces, terrain }).file,
   );
   const opened = await netcdf.open(files);
-  const meta = netcdf.metadata(opened, 'T', {});
+  const meta = netcdf.metadata(opened, 'theta', {});
   netcdf.close(opened);
   assert.deepEqual(meta.grid.levels, [25, 85, 170]);
   assert.ok(Math.abs(meta.grid.spacing[2] - 220 / 3) < 1e-9);
