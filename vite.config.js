@@ -108,6 +108,51 @@ function securityHeaders() {
   };
 }
 
+/**
+ * A folder of public/ (or, previewed, of dist/) that holds an index.html is served at its own
+ * address, as every static server serves a folder: `/figure2/` is public/figure2/index.html, and
+ * `/figure2` is sent there (its page names its files relative to the folder). Vite serves
+ * public/'s files by their exact names only, so the header's link to the paper's Figure 2 was a
+ * 404 under `npm start`.
+ */
+function folderIndexes() {
+  const middleware = (folder) => (request, response, next) => {
+    const [pathname, query] = (request.url ?? '/').split(/\?(.*)/s);
+    let name;
+    try {
+      name = path.posix.normalize(decodeURIComponent(pathname));
+    } catch {
+      return next();
+    }
+    if (name === '/' || name.includes('\0') || !name.startsWith('/')) return next();
+    const index = path.join(folder, name, 'index.html');
+    if (!index.startsWith(folder + path.sep) || !fs.existsSync(index)) return next();
+    if (!name.endsWith('/')) {
+      response.statusCode = 301;
+      response.setHeader('location', `${name}/${query ? `?${query}` : ''}`);
+      response.end();
+      return;
+    }
+    request.url = `${name}index.html${query ? `?${query}` : ''}`;
+    next();
+  };
+  let publicFolder;
+  let outFolder;
+  return {
+    name: 'canyon-folder-indexes',
+    configResolved(config) {
+      publicFolder = config.publicDir;
+      outFolder = path.resolve(config.root, config.build.outDir);
+    },
+    configureServer(server) {
+      server.middlewares.use(middleware(publicFolder));
+    },
+    configurePreviewServer(server) {
+      server.middlewares.use(middleware(outFolder));
+    },
+  };
+}
+
 // The viewer is a static site: the pages at the root, datasets under public/ (served and copied
 // as they are), everything else bundled into dist/.
 export default defineConfig({
@@ -116,7 +161,7 @@ export default defineConfig({
   // pages, not a single-page app: a missing file is a 404, never index.html
   appType: 'mpa',
   base: './',
-  plugins: [securityHeaders(), x3domVendor(), contentSecurityPolicy()],
+  plugins: [securityHeaders(), folderIndexes(), x3domVendor(), contentSecurityPolicy()],
   server: { port: 5173, strictPort: false },
   build: {
     outDir: 'dist',

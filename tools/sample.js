@@ -12,7 +12,7 @@ import { WorkerPool } from './support/workerPool.js';
 import { streamlineOptions } from '../src/shared/flow/streamlineOptions.js';
 import { convertDataset } from './convert/convertDataset.js';
 import { progressBar } from './support/progressBar.js';
-import { writeFigure2Files } from './sample/figure2.js';
+import { FIGURE2_FOLDER, writeFigure2Files } from './sample/figure2.js';
 import { readDatasetJson } from './io/datasetReader.js';
 
 export const SAMPLE_DATASET = 'public/datasets/sample';
@@ -82,7 +82,7 @@ export async function makeSample({
   say(`wrote ${frames} frames of temperature, u, v, w to ${dumps}/ in ${seconds.toFixed(1)} s`);
   const dataset = await convertSample(out, work, dumps, { quiet, say });
   if (!keepDumps) fs.rmSync(dumps, { recursive: true, force: true });
-  if (path.resolve(out) === path.resolve(SAMPLE_DATASET)) writeFigure2Files(out, 'public/figure2');
+  if (path.resolve(out) === path.resolve(SAMPLE_DATASET)) writeFigure2Files(out, FIGURE2_FOLDER);
   say(`wrote ${out}${keepDumps ? '' : ` (removed the dumps; --keep-dumps keeps them)`}`);
   return dataset;
 }

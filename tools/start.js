@@ -5,7 +5,8 @@
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import { makeSample, sampleNeedsMaking } from './sample.js';
+import { makeSample, sampleNeedsMaking, SAMPLE_DATASET } from './sample.js';
+import { figure2FilesMissing, FIGURE2_FOLDER, writeFigure2Files } from './sample/figure2.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const { values } = parseArgs({
@@ -18,6 +19,10 @@ const why = sampleNeedsMaking();
 if (why) {
   process.stdout.write(`${why}: making it (once; about a minute).\n`);
   await makeSample();
+} else if (figure2FilesMissing()) {
+  // the Figure 2 page's files come from the sample: a sample made elsewhere (npm run sample
+  // --out, the tests) leaves them out
+  writeFigure2Files(SAMPLE_DATASET, FIGURE2_FOLDER);
 }
 const vite = await import('vite');
 if (values.build) {

@@ -7,6 +7,15 @@ import path from 'node:path';
 import { writePng } from '../io/pngFile.js';
 import { benchTransferFunction } from '../../src/shared/transferFunctions.js';
 
+export const FIGURE2_FOLDER = 'public/figure2';
+/** The files writeFigure2Files makes, relative to its folder. */
+const FIGURE2_FILES = ['aqm/aqm_frame0.png', 'agm/transferFunction.png', 'buildings.x3d'];
+
+/** Whether the page in `folder` lacks a file it names (a sample made before the page was). */
+export function figure2FilesMissing(folder = FIGURE2_FOLDER) {
+  return FIGURE2_FILES.some((file) => !fs.existsSync(path.join(folder, file)));
+}
+
 export function writeFigure2Files(datasetFolder, folder) {
   const dataset = JSON.parse(fs.readFileSync(path.join(datasetFolder, 'dataset.json'), 'utf8'));
   for (const sub of ['aqm', 'agm']) fs.mkdirSync(path.join(folder, sub), { recursive: true });
