@@ -91,6 +91,11 @@ with the volume, or alone for the wind already in --out)
                          the atlas fits in 16384² (streamlines and a second variable read
                          them). Default: png, zarr above 512³ voxels per frame or when the
                          atlas does not fit
+  --no-values            no values.zarr: by default each scalar's exact float32 values go
+                         beside its 8-bit codes (4 bytes a voxel a frame before gzip, in
+                         chunks of whole columns), so the probe, plots and CSV give the
+                         file's numbers; leave them out for huge grids, where the readouts
+                         then have the codes' precision, (HI - LO) / 254
   --threads N            worker threads (default: one per core)
   --quiet                no progress bar, no summary (warnings and errors still print)
   --inspect FILE…        what Canyon reads in the files (format, dimensions, variables, axes,
@@ -132,6 +137,7 @@ const OPTIONS = {
   direction: { type: 'string' },
   threads: { type: 'string' },
   format: { type: 'string' },
+  'no-values': { type: 'boolean', default: false },
   quiet: { type: 'boolean', default: false },
   help: { type: 'boolean', default: false },
   inspect: { type: 'boolean', default: false },
@@ -200,6 +206,7 @@ export function parseConvertArguments(argv) {
         ? undefined
         : number('threads', values.threads, (v) => Number.isInteger(v) && v > 0),
     format: values.format === undefined ? undefined : format(values.format),
+    values: !values['no-values'],
     quiet: values.quiet,
   };
 }

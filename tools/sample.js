@@ -29,7 +29,10 @@ const ETRS89_UTM30N_WKT =
   'PARAMETER["Central_Meridian",-3.0],PARAMETER["Scale_Factor",0.9996],' +
   'PARAMETER["Latitude_Of_Origin",0.0],UNIT["Meter",1.0]]';
 
-/** The variables a current sample has: one made before wind_speed was derived is remade. */
+/**
+ * The variables a current sample has: one made before wind_speed was derived is remade, and so
+ * is one without values.zarr.
+ */
 export const SAMPLE_VARIABLES = ['temperature', 'wind', 'wind_speed'];
 
 /**
@@ -45,9 +48,9 @@ export function sampleNeedsMaking(folder = SAMPLE_DATASET) {
     return `The sample dataset cannot be read (${error.message})`;
   }
   const lacking = SAMPLE_VARIABLES.filter((name) => !dataset.variables?.[name]);
-  return lacking.length > 0
-    ? `The sample dataset predates ${lacking.join(', ')} (an older Canyon made it)`
-    : null;
+  if (lacking.length > 0)
+    return `The sample dataset predates ${lacking.join(', ')} (an older Canyon made it)`;
+  return dataset.values ? null : 'The sample dataset predates its exact values (values.zarr)';
 }
 
 const HELP = `Usage: npm run sample -- [--out DIR] [--work DIR] [--frames N] [--keep-dumps] [--quiet]

@@ -75,7 +75,20 @@ export function datasetFileCount(dataset) {
   const variables = Object.values(dataset?.variables ?? {});
   for (const variable of variables) count += length(variable?.frames);
   if (dataset?.store) count += storeFileCount(dataset, variables, length(dataset.times));
+  if (dataset?.values) count += valuesFileCount(dataset, variables, length(dataset.times));
   return count;
+}
+
+/** The values store's zarr.json files and every chunk of its arrays (t × y × x chunks each). */
+function valuesFileCount({ values, grid }, variables, frames) {
+  const given = Array.isArray(grid?.dimensions) ? grid.dimensions : [];
+  const chunks = [0, 1]
+    .map((axis) => Math.ceil(Number(given[axis]) / values.chunk?.[2 - axis]))
+    .reduce((product, n) => product * (n > 0 ? n : 0), 1);
+  const arrays = variables.filter((variable) => variable?.values).length;
+  const count = 1 + arrays * (1 + frames * chunks);
+  // (NaN: a claim no bound can be put on)
+  return Number.isNaN(count) ? Infinity : count;
 }
 
 /** The store's zarr.json files and every chunk its arrays may hold, counted level by level. */

@@ -10,11 +10,12 @@ import { SPEED_QUANTITY, speedName } from './derivedSpeed.js';
 /**
  * The dataset description of `volume` (convertRead.js readVolume), not yet written:
  * `{ dataset, encodings, formats }`; formats.png is the atlas layout (null: the grid is too
- * large for one), formats.zarr whether the store is written.
+ * large for one), formats.zarr whether the store is written, formats.values whether the
+ * scalars' exact values are (values.zarr).
  */
 export async function describeVolume(plan, volume, job) {
   const { sources, grid, frameCount } = volume;
-  const formats = outputFormats(grid.dimensions, plan.format);
+  const formats = { ...outputFormats(grid.dimensions, plan.format), values: plan.values };
   const variables = {};
   const encodings = [];
   // each variable, and the encoding its frames are coded by (of the spilled `components`)

@@ -35,6 +35,8 @@ export function conversionPlan(options) {
     crs: options.crs,
     dt: options.dt,
     format: options.format,
+    // the scalars' exact float32 values beside their codes (values.zarr), unless --no-values
+    values: options.values !== false,
     threads: options.threads,
     // a file, 'mask' or undefined; what convertBuildings reads of the options
     buildings: options.buildings,

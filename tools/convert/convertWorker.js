@@ -6,7 +6,8 @@
 // holds a band, not a frame. "speed": the wind's speed from its components' raw files into a raw
 // file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar. "zarr":
 // one frame's codes at every level of detail into the Zarr store, a run of bricks at a time
-// (zarr/pyramidWriter.js).
+// (zarr/pyramidWriter.js). "values": one frame of a scalar's exact float32 values into the values
+// store, in chunks of whole columns (store/valuesWriter.js).
 import fs from 'node:fs';
 import { parentPort } from 'node:worker_threads';
 import { formatNamed, frameLabel } from '../formats/index.js';
@@ -15,6 +16,7 @@ import { encodeAtlasPng } from './atlasEncoder.js';
 import { writeSpeedFrame } from './derivedSpeed.js';
 import { collectGarbage } from '../support/collectGarbage.js';
 import { writeFramePyramid } from '../store/pyramidWriter.js';
+import { writeFrameValues } from '../store/valuesWriter.js';
 
 /** Bytes spilled between two collections of the read buffers left behind. */
 const GARBAGE_BYTES = 16 * 2 ** 20;
@@ -78,6 +80,7 @@ const TASKS = {
   encode: async (task) => ({ result: await encode(task), warnings: [] }),
   speed: async (task) => ({ result: writeSpeedFrame(task), warnings: [] }),
   zarr: async (task) => ({ result: writeFramePyramid(task), warnings: [] }),
+  values: async (task) => ({ result: writeFrameValues(task), warnings: [] }),
 };
 
 parentPort.on('message', async (task) => {

@@ -1,6 +1,7 @@
 // Writing a described dataset, the second pass: each spilled frame coded over its variable's
 // range into the atlas PNGs and/or the Zarr store (in worker threads), the values clamped to a
-// range reported, the streamlines traced in the wind's atlas, and dataset.json itself.
+// range reported, each scalar's exact values into the values store (unless --no-values), the
+// streamlines traced in the wind's atlas, and dataset.json itself.
 import fs from 'node:fs';
 import { readPng } from '../io/pngFile.js';
 import { vectorFieldFromAtlas } from '../../src/shared/flow/vectorField.js';
@@ -9,6 +10,7 @@ import { computeStreamlines } from '../../src/shared/flow/streamlines.js';
 import { lineSetX3d } from '../../src/shared/flow/streamlineGeometry.js';
 import { InputError } from '../support/InputError.js';
 import { writeStore } from '../store/convertStore.js';
+import { writeValues } from '../store/valuesStore.js';
 import { DATASET_FILE, datasetJsonText } from '../../src/shared/dataset/contract.js';
 
 const STREAMLINES_FOLDER = 'streamlines';
@@ -44,6 +46,22 @@ export async function writeVolume(described, volume, output, job) {
     results ??= store.results;
   }
   reportClamped(encodings, results, variables, job.warn);
+  if (formats.values) await writeExactValues(dataset, output, job);
+}
+
+/** The scalars' exact float32 values (values.zarr), and a line saying their size. */
+async function writeExactValues(dataset, output, job) {
+  const started = performance.now();
+  const written = await writeValues(output.path(), dataset, {
+    pool: job.pool,
+    rawFile: job.rawFile,
+    report: job.meter.report('values'),
+  });
+  job.log(
+    `values: ${dataset.values.path}, ${written.chunks} chunks of ${dataset.values.chunk.join('×')}, ` +
+      `${(written.bytes / 1e6).toFixed(1)} MB in ${((performance.now() - started) / 1000).toFixed(1)} s ` +
+      '(exact float32 for the probe and plots; --no-values leaves them out)',
+  );
 }
 
 /** dataset.json in the output folder, validated first (throws DatasetError). */

@@ -1,7 +1,8 @@
 // The metadata of a Zarr v3 store (https://zarr-specs.readthedocs.io/en/latest/v3/core/): one
 // zarr.json per group and per array, and where an array's chunks lie. Only what Canyon writes:
 // regular chunk grids, the default chunk key encoding with '/', the bytes codec, then gzip for
-// codes (browsers inflate it with DecompressionStream) or nothing for the small coordinates.
+// codes and exact values (browsers inflate it with DecompressionStream) or nothing for the small
+// coordinates.
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -17,8 +18,9 @@ export function groupMetadata(attributes = {}) {
  * @param {object} array
  * @param {number[]} array.shape @param {number[]} array.chunks the chunk shape
  * @param {string[]} array.dimensions the dimension names
- * @param {'uint8' | 'float64'} [array.dataType] @param {number | null} [array.gzip] the gzip level,
- *   null for none @param {object} [array.attributes]
+ * @param {'uint8' | 'float32' | 'float64'} [array.dataType] @param {number | null} [array.gzip]
+ *   the gzip level, null for none @param {object} [array.attributes]
+ * @param {number | 'NaN'} [array.fill] the value of a chunk not written (JSON spells NaN "NaN")
  */
 export function arrayMetadata({
   shape,
@@ -27,6 +29,7 @@ export function arrayMetadata({
   dataType = 'uint8',
   gzip = null,
   attributes = {},
+  fill = 0,
 }) {
   const bytes =
     dataType === 'uint8'
@@ -39,7 +42,7 @@ export function arrayMetadata({
     data_type: dataType,
     chunk_grid: { name: 'regular', configuration: { chunk_shape: chunks } },
     chunk_key_encoding: { name: 'default', configuration: { separator: '/' } },
-    fill_value: 0,
+    fill_value: fill,
     codecs: gzip === null ? [bytes] : [bytes, { name: 'gzip', configuration: { level: gzip } }],
     attributes,
     dimension_names: dimensions,

@@ -24,6 +24,8 @@ export const STORE_FORMAT = 'zarr-v3';
 export const STORE_COORDINATES = ['t', 'z', 'y', 'x'];
 /** `store.format` of a Zarr store written by others (xarray), opened as it is (storeDataset.js). */
 export const FOREIGN_STORE_FORMAT = 'foreign-zarr';
+/** `values.format`: the exact values of the scalars, a Zarr v3 store of float32 columns. */
+export const VALUES_FORMAT = 'zarr-v3';
 
 export class DatasetError extends Error {
   constructor(message) {
@@ -101,7 +103,9 @@ export function validateDataset(dataset, source = DATASET_FILE) {
     ),
   );
   const store = validateStore(check, dataset.store);
+  const values = validateValues(check, dataset.values, dataset.grid, store);
   for (const name of names) validateVariable(check, name, variables[name], times.length, store);
+  for (const name of names) validateVariableValues(check, name, variables[name], values);
   for (const name of names) validateDerived(check, name, variables);
   validateBuildings(check, dataset);
   validateStreamlines(check, dataset, times.length);
@@ -127,6 +131,7 @@ export function datasetFiles(dataset) {
   // one by one: a store has more files than a call can take as arguments
   if (dataset.store?.format === STORE_FORMAT)
     for (const file of storeFiles(dataset)) files.push(file);
+  if (dataset.values) for (const file of valuesFiles(dataset)) files.push(file);
   if (dataset.buildings) files.push(dataset.buildings);
   files.push(...(dataset.streamlines ?? []));
   if (dataset.difference?.buildingsB) files.push(dataset.difference.buildingsB);
@@ -437,6 +442,79 @@ function storeFiles({ store, grid, times, variables }) {
               files.push(`${arrays[level]}/c/${t}/${component}${z}/${y}/${x}`);
       }
     });
+  }
+  return files;
+}
+
+/**
+ * `values` (optional): the scalars' exact values as a Zarr v3 store in the folder, { path,
+ * format, chunk }: chunk the chunk's edge along z, y, x, its z the grid's layers (a chunk holds
+ * whole columns, so one read gives a profile). Not with a foreign store, whose arrays hold values.
+ */
+function validateValues(check, values, grid, store) {
+  if (values === undefined) return null;
+  check.that(isObject(values), 'values', 'an object { path, format, chunk }', values);
+  check.that(
+    store?.format !== FOREIGN_STORE_FORMAT,
+    'values',
+    'nothing with a foreign store (its arrays hold the values)',
+    values,
+  );
+  check.that(values.format === VALUES_FORMAT, 'values.format', `"${VALUES_FORMAT}"`, values.format);
+  check.path(values.path, 'values.path');
+  check.that(
+    values.path !== store?.path,
+    'values.path',
+    `a folder other than the store's (${store?.path})`,
+    values.path,
+  );
+  check.vector(
+    values.chunk,
+    'values.chunk',
+    3,
+    (n) => Number.isInteger(n) && n >= 1 && n <= MAX_DIMENSION,
+    'whole numbers ≥ 1 (voxels along z, y, x)',
+  );
+  const layers = grid?.dimensions?.[2];
+  check.that(
+    values.chunk[0] === layers,
+    'values.chunk[0]',
+    `${layers} (grid.dimensions[2]: a chunk holds whole columns)`,
+    values.chunk[0],
+  );
+  return values;
+}
+
+/** A scalar's `values`: the path of its float32 array (t, z, y, x) inside the values store. */
+function validateVariableValues(check, name, variable, values) {
+  const key = `variables.${name}.values`;
+  check.optional(variable, 'values', (file) => {
+    check.that(values !== null, key, 'nothing (the dataset has no "values" store)', file);
+    check.that(variable.kind === 'scalar', key, 'nothing on a vector (values are scalars)', file);
+    check.path(file, key);
+    check.that(
+      file.startsWith(`${values.path}/`),
+      key,
+      `a path inside the values store (${values.path}/…)`,
+      file,
+    );
+  });
+}
+
+/**
+ * The files of the values store: its zarr.json, each array's and every chunk (t, 0, y, x) of it,
+ * all written (a chunk of missing values too), so that a new conversion replaces them all.
+ */
+function valuesFiles({ values, grid, times, variables }) {
+  const files = [`${values.path}/zarr.json`];
+  const [nx, ny] = grid.dimensions;
+  const [by, bx] = [Math.ceil(ny / values.chunk[1]), Math.ceil(nx / values.chunk[2])];
+  for (const variable of Object.values(variables ?? {})) {
+    if (!variable.values) continue;
+    files.push(`${variable.values}/zarr.json`);
+    for (let t = 0; t < (times ?? []).length; t++)
+      for (let y = 0; y < by; y++)
+        for (let x = 0; x < bx; x++) files.push(`${variable.values}/c/${t}/0/${y}/${x}`);
   }
   return files;
 }

@@ -217,3 +217,48 @@ test('a foreign store: the folder itself, one level, scalars with their frames i
     'variables.wind.kind',
   );
 });
+
+/** `valid()` with the scalars' exact values (values.zarr), as the converter writes it. */
+function withValues() {
+  const dataset = valid();
+  dataset.values = { path: 'values.zarr', format: 'zarr-v3', chunk: [2, 32, 32] };
+  dataset.variables.temperature.values = 'values.zarr/temperature';
+  return dataset;
+}
+
+test('values: the exact values of the scalars, their store, every chunk named', () => {
+  assert.doesNotThrow(() => validateDataset(withValues()));
+  assert.deepEqual(
+    datasetFiles(withValues()).filter((file) => file.startsWith('values.zarr')),
+    [
+      'values.zarr/zarr.json',
+      'values.zarr/temperature/zarr.json',
+      'values.zarr/temperature/c/0/0/0/0',
+      'values.zarr/temperature/c/1/0/0/0',
+    ],
+  );
+  const refusedValues = (edit, key) => {
+    const dataset = withValues();
+    edit(dataset);
+    assert.throws(
+      () => validateDataset(dataset, 'x/dataset.json'),
+      (error) => error.name === 'DatasetError' && error.message.includes(`"${key}"`),
+      key,
+    );
+  };
+  refusedValues((d) => (d.values.format = 'npy'), 'values.format');
+  refusedValues((d) => (d.values.path = '../values.zarr'), 'values.path');
+  refusedValues((d) => (d.values.chunk = [3, 32, 32]), 'values.chunk[0]');
+  refusedValues((d) => (d.values.chunk = [2, 0, 32]), 'values.chunk');
+  refusedValues((d) => (d.values = 'values.zarr'), 'values');
+  refusedValues(
+    (d) => (d.variables.temperature.values = 'elsewhere/temperature'),
+    'variables.temperature.values',
+  );
+  refusedValues((d) => (d.variables.wind.values = 'values.zarr/wind'), 'variables.wind.values');
+  refusedValues((d) => delete d.values, 'variables.temperature.values');
+  // a foreign store's arrays hold its values: no store of them beside it
+  const store = foreign();
+  store.values = withValues().values;
+  assert.throws(() => validateDataset(store), /"values" must be nothing with a foreign store/);
+});
