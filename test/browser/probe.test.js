@@ -1,7 +1,9 @@
 // The 3D probe on a dataset built here: looking straight down at a known column with an opaque
-// transfer function, a click gives the top voxel's value (within half a code) at its true
-// position and time; over a building it gives the building's id and height. Pinned probes are
-// marked in the 3D view at their points, numbered.
+// transfer function, a click gives the top voxel's exact value at its true position and time;
+// over a building it gives the building's id and height. Pinned probes are marked in the 3D view
+// at their points, numbered. And on the real PALM run (../shared/data/palm, converted with its
+// static driver; skipped, saying so, without it) a click on a street, a section, the ground and
+// a building each says what it hit, in metres, with the file's value within 1e-4.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -9,7 +11,7 @@ import path from 'node:path';
 import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { openViewer } from '../helpers/viewerPage.js';
-import { REPOSITORY } from '../helpers/sharedData.js';
+import { REPOSITORY, sharedData } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
 import { readDatasetJson } from '../../tools/io/datasetReader.js';
@@ -95,20 +97,19 @@ test(
         const result = await page.evaluate(() => window.canyonViewer.probe.last);
         assert.equal(result.kind, 'volume');
         assert.deepEqual(result.voxel, [2, 3, nz - 1]);
-        const { range } = dataset.variables.temperature;
-        assert.ok(
-          Math.abs(result.value - value(2, 3, nz - 1)) <= quantisationError(range) + 1e-9,
-          `${result.value}`,
-        );
+        // the exact value (the dumps' four decimals, as float32), by the opacity rule
+        assert.equal(result.rule, 'opacity');
+        assert.equal(result.exact, true);
+        assert.ok(Math.abs(result.value - value(2, 3, nz - 1)) <= 1e-4, `${result.value}`);
         assert.ok(
           Math.abs(result.position[0] - 10) < 0.5 && Math.abs(result.position[1] - 14) < 0.5,
           `${result.position}`,
         );
         assert.ok(result.position[2] > 16 && result.position[2] <= 20, `${result.position}`);
         const text = await page.evaluate(() => document.getElementById('probe-result').textContent);
-        assert.match(text, /temperature = 30\d\.\d+ K/);
-        assert.match(text, /voxel 2, 3, 4/);
-        assert.match(text, /m above the ground/);
+        assert.match(text, /temperature = 302\.29 K/);
+        assert.match(text, /at x 10\.\d m, y 14\.\d m, 1\d\.\d m above the ground/);
+        assert.doesNotMatch(text, /voxel|2, 3, 4/);
         assert.deepEqual(errors, []);
         await page.close();
       });
@@ -141,10 +142,13 @@ test(
         assert.equal(await page.evaluate(() => window.canyonViewer.plots.probes.length), 1);
         const csv = await page.evaluate(() => window.canyonViewer.plots.csv());
         const lines = csv.trim().split('\n');
-        assert.equal(lines[0], 'time (s),probe 1 (6 1 4)');
-        assert.equal(lines.length, 1 + FRAMES + 1 + 1 + nz);
-        near(Number(lines[1].split(',')[1]), value(6, 1, nz - 1, 0), 'CSV frame 0');
-        assert.equal(lines[FRAMES + 3].split(',')[1], '', 'CSV gap at the building');
+        // one long table (probeExports.test.js tests it whole): the series, then the profile
+        assert.equal(lines[0], 'probe,series,time,x,y,z,variable,value,units');
+        assert.equal(lines.length, 1 + FRAMES + nz);
+        // (the value plotted, to the CSV's 3 decimals for this range's 0.015 K step)
+        const printed = Number(lines[1].split(',')[7]);
+        assert.ok(Math.abs(printed - series[0]) <= 5e-4 + 1e-9, `CSV frame 0: ${printed}`);
+        assert.equal(lines[1 + FRAMES].split(',')[7], '', 'CSV gap at the building');
         const drawn = await page.evaluate(() => document.querySelectorAll('#plots canvas').length);
         assert.equal(drawn, 2);
         assert.deepEqual(errors, []);
@@ -440,3 +444,150 @@ test(
     }
   },
 );
+
+const palm = sharedData('palm/canyon_urban_nc4_3d.000.nc');
+const palmStatic = sharedData('palm/urban_environment_static');
+const PALM_FILL = -999999;
+// the frame the probes look at (of 0 … 5)
+const FRAME = 5;
+
+/** theta of the PALM file at grid voxel (i, j, k) of frame t (file level k + 1: no ghost). */
+async function palmTheta() {
+  const { default: h5wasm } = await import('h5wasm/node');
+  await h5wasm.ready;
+  const h5 = new h5wasm.File(palm.file, 'r');
+  try {
+    const theta = h5.get('theta').value;
+    return (i, j, k, t = 0) => theta[i + 20 * (j + 20 * (k + 1 + 62 * t))];
+  } finally {
+    h5.close();
+  }
+}
+
+test(
+  'on the PALM run a probe names a street, a section, the ground and a building, in metres, exactly',
+  { skip: browserSkip || palm.skip || palmStatic.skip, timeout: 300000 },
+  async () => {
+    const out = path.join(REPOSITORY, `public/datasets/.probe-palm-${process.pid}`);
+    process.on('exit', () => fs.rmSync(out, { recursive: true, force: true }));
+    const dataset = convertOk(
+      out,
+      '--var',
+      `theta=${palm.file}:theta`,
+      '--buildings',
+      palmStatic.file,
+    );
+    assert.equal(dataset.variables.theta.values, 'values.zarr/theta');
+    const theta = await palmTheta();
+    const vite = await startVite();
+    const browser = await launchBrowser();
+    try {
+      // straight down at the crossing of the streets (cell 10, 10), the volume clear
+      const street = [21, 21];
+      const eye = geographicToWorld([...street, 200]);
+      const query = new URLSearchParams({
+        dataset: `datasets/${path.basename(out)}/`,
+        camera: [...eye, ...geographicToWorld([...street, 0]), 0, 0, -1].join(','),
+        tf: 'ffffff00'.repeat(18),
+        // the last frame: by then the air near the ground differs from layer to layer
+        t: String(FRAME),
+      });
+      const { page, errors } = await openViewer(browser, `${vite.origin}/?${query}`);
+      // a probe at a point of the grid frame (metres), as a click there
+      const probeAt = (point) =>
+        page.evaluate(async (world) => {
+          const x3dElement = document.querySelector('x3d');
+          const canvas = document.querySelector('#scene canvas');
+          const scale = canvas.width / canvas.getBoundingClientRect().width;
+          const [x, y] = x3dElement.runtime.calcCanvasPos(...world);
+          const result = await window.canyonViewer.probe.probeAt(x * scale, y * scale);
+          return { result, text: document.getElementById('probe-result').textContent };
+        }, geographicToWorld(point));
+      const exact = (result, [i, j, k]) => {
+        assert.deepEqual(result.voxel, [i, j, k]);
+        assert.equal(result.exact, true);
+        assert.equal(result.frame, FRAME);
+        assert.ok(
+          Math.abs(result.value - theta(i, j, k, FRAME)) <= 1e-4,
+          `${result.value} against the file's ${theta(i, j, k, FRAME)}`,
+        );
+      };
+
+      // a street: the clear volume lets the ray reach the ground; its lowest air is reported
+      await page.mouse.click(...(await canvasCentre(page)));
+      await page.waitForFunction(() => window.canyonViewer.probe.last !== null, { timeout: 30000 });
+      const onStreet = await page.evaluate(() => ({
+        result: window.canyonViewer.probe.last,
+        text: document.getElementById('probe-result').textContent,
+      }));
+      assert.equal(onStreet.result.kind, 'volume');
+      assert.equal(onStreet.result.rule, 'ground');
+      assert.notEqual(theta(10, 10, 0, FRAME), PALM_FILL);
+      // (a neighbouring layer's value, or the codes' (a step of 0.012 K), would be off)
+      assert.ok(Math.abs(theta(10, 10, 0, FRAME) - theta(10, 10, 1, FRAME)) > 0.01);
+      exact(onStreet.result, [10, 10, 0]);
+      near2(onStreet.result.position, [21, 21, 1], 0.3);
+      assert.match(onStreet.text, /theta = 27\d\.\d{3,4} K/);
+      assert.match(onStreet.text, /lowest air above the ground/);
+      assert.match(onStreet.text, /at x 2\d\.\d m, y 2\d\.\d m, 1\.0 m above the ground/);
+
+      // a building's roof: block-2, 30 m high, at x 30..40, y 0..10
+      const roof = await probeAt([35, 5, 30]);
+      assert.equal(roof.result.kind, 'building');
+      assert.equal(roof.result.id, 'block-2');
+      assert.equal(roof.result.height, 30);
+      near2(roof.result.position, [35, 5, 30], 0.6);
+      assert.match(roof.text, /building block-2, 30 m high/);
+
+      // the ground beyond the grid (it starts at x = 0), the ray never in the volume's box
+      const ground = await probeAt([-60, 20, 0]);
+      assert.equal(ground.result.kind, 'ground');
+      near2(ground.result.position, [-60, 20, 0], 1);
+      assert.match(ground.text, /^the ground/);
+      assert.match(ground.text, /at x -(59|60)\.\d m, y (19|20)\.\d m, 0\.0 m above the ground/);
+
+      // the horizontal section at 5 m (the layer of 4..6 m, zu_3d 5), switched on in the layers
+      await page.evaluate(() => {
+        const box = document.getElementById('layer-section');
+        document.getElementById('section-height').value = '5';
+        box.checked = true;
+        box.dispatchEvent(new Event('change'));
+      });
+      await page.waitForFunction(() => window.canyonViewer.section.image !== null, {
+        timeout: 30000,
+      });
+      const section = await probeAt([...street, 5]);
+      assert.equal(section.result.kind, 'section');
+      assert.equal(section.result.section, 'horizontal');
+      exact(section.result, [10, 10, 2]);
+      near2(section.result.position, [21, 21, 5], 0.3);
+      assert.match(section.text, /on the horizontal section at 5\.0 m/);
+      assert.match(section.text, /5\.0 m above the ground/);
+      for (const { text } of [onStreet, roof, ground, section])
+        assert.doesNotMatch(text, /voxel|no id/);
+      assert.deepEqual(errors, []);
+      await page.close();
+    } finally {
+      await browser.close();
+      await vite.close();
+    }
+  },
+);
+
+/** The centre of the 3D view's canvas (page pixels): the camera's target. */
+function canvasCentre(page) {
+  return page.evaluate(() => {
+    const box = document.querySelector('#scene canvas').getBoundingClientRect();
+    return [box.left + box.width / 2, box.top + box.height / 2];
+  });
+}
+
+/** Each coordinate within `tolerance` metres. */
+function near2(actual, expected, tolerance) {
+  expected.forEach((value, axis) =>
+    assert.ok(
+      Math.abs(actual[axis] - value) <= tolerance,
+      `${actual} against ${expected} (axis ${axis})`,
+    ),
+  );
+}
