@@ -13,6 +13,7 @@ import { openScene } from './panels/scenePanel.js';
 import { PANELS } from './panels/index.js';
 import { blendsSecond } from '../shared/viewStyles.js';
 import { variableFrames } from '../shared/dataset/frames.js';
+import { defaultVariable } from '../shared/usualFields.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -25,14 +26,19 @@ function gridSummary(grid) {
   return `${cells} of ${dx} × ${dy} m, ${grid.dimensions[2]} uneven layers up to ${metres(gridHeight(grid))} m`;
 }
 
-/** The scalar to show: the address's, else the first (with a warning for one that is not there). */
+/**
+ * The scalar to show: the address's, else the dataset's usual field (θ or temperature first, never
+ * a cloud fraction or mask while anything else exists: defaultVariable), with a warning for an
+ * address's that is not there. The picker keeps the dataset's own order (the converter's, as the
+ * user listed the variables): only the first choice is ranked.
+ */
 function chooseVariable(dataset, wanted, base) {
   const scalars = Object.keys(dataset.variables).filter(
     (name) => dataset.variables[name].kind === 'scalar',
   );
   if (scalars.length === 0)
     throw new Error(`${base}dataset.json has no scalar variable to draw as a volume`);
-  const variable = scalars.includes(wanted) ? wanted : scalars[0];
+  const variable = scalars.includes(wanted) ? wanted : defaultVariable(dataset);
   if (wanted && wanted !== variable)
     banner(`the dataset has no scalar variable "${wanted}"; showing ${variable}`, 'warning');
   return { scalars, variable };
@@ -69,6 +75,7 @@ async function openView(state) {
     iso: state.iso,
     camera: state.camera,
     hidden: state.hidden,
+    exaggerate: state.exaggerate,
   });
   return { base, dataset, scalars, variable, chosen, second, scene };
 }

@@ -20,10 +20,11 @@ export function fromGridFrame([x, y], rotation) {
 
 /**
  * A point or direction of the scene's y-up world as grid-frame metres [x, y, up]: undo the scene's
- * z-up turn (viewpoint.js), then the grid's rotation. The probe and the section drag read the
+ * z-up turn (viewpoint.js), then the grid's rotation, then the view's vertical exaggeration (the
+ * world's heights are `exaggerate` times the grid's). The probe and the section drag read the
  * pointer's ray through it.
  */
-export function worldToGrid([x, y, z], rotation) {
+export function worldToGrid([x, y, z], rotation, exaggerate = 1) {
   const [gx, gy] = rotation ? toGridFrame([x, -z], rotation) : [x, -z];
-  return [gx, gy, y];
+  return [gx, gy, y / exaggerate];
 }

@@ -5,8 +5,16 @@
 // `style`, `view`, `buildings`, and `grid-frame`, the Transform whose children are in the grid's
 // frame (metres east, north, up from the grid origin). With a second variable, the volume's style
 // is a composition: `style` (the first's opacity map), then `blend` (a BlendedVolumeStyle of the
-// second's atlas, classified by `style-b`, drawn over the first sample by sample).
-import { GEOGRAPHIC_ROTATION, lookAtOrientation, overviewViewpoint } from './viewpoint.js';
+// second's atlas, classified by `style-b`, drawn over the first sample by sample). The grid
+// frame's `scale` stretches its heights (the vertical exaggeration of a flat domain): everything
+// in it, the volume, buildings, wind and the sections the viewer adds, stretches together.
+import {
+  GEOGRAPHIC_ROTATION,
+  geographicToWorld,
+  lookAtOrientation,
+  overviewViewpoint,
+} from './viewpoint.js';
+import { framedRegion } from './framedRegion.js';
 import { gridHeight } from './levels.js';
 import { fromGridFrame } from './gridRotation.js';
 import { blendsSecond, viewStyleMarkup } from './viewStyles.js';
@@ -56,6 +64,38 @@ export function sceneBox(dataset) {
   return { min: [...min, 0], max: [...max, size[2]] };
 }
 
+/**
+ * The first view of a dataset: the Viewpoint's fields (overviewViewpoint's, in the y-up world)
+ * with its near and far planes, and `frames`, the world box it frames (the top view's).
+ * framing 'box' frames the whole grid (the benchmark's standard view, which its vtk.js peer draws
+ * too); 'region' the buildings and the air about them (framedRegion.js), the viewer's. Heights are
+ * stretched by `exaggerate`, as the grid frame draws them.
+ * @param {object} dataset dataset.json
+ * @param {number} aspect the view's width over its height
+ * @param {{ framing?: 'box'|'region', exaggerate?: number }} [options]
+ */
+export function datasetOverview(dataset, aspect, { framing = 'box', exaggerate = 1 } = {}) {
+  const box = sceneBox(dataset);
+  const region = framing === 'region' ? framedRegion(box, dataset) : box;
+  const stretched = ({ min, max }) =>
+    [min, max].map(([east, north, up]) => [east, north, up * exaggerate]);
+  const [min, max] = stretched(region);
+  const view = overviewViewpoint(min, max, aspect);
+  // near as the region needs, far enough for the whole box (a small district in a large domain)
+  const whole = region === box ? view : overviewViewpoint(...stretched(box), aspect);
+  const corners = [min, max].map(geographicToWorld);
+  return {
+    ...view,
+    zNear: view.distance / 50,
+    zFar: Math.max(view.distance, whole.distance) * 3,
+    // (+ 0: north 0 is the world's −0)
+    frames: {
+      min: [0, 1, 2].map((a) => Math.min(corners[0][a], corners[1][a]) + 0),
+      max: [0, 1, 2].map((a) => Math.max(corners[0][a], corners[1][a]) + 0),
+    },
+  };
+}
+
 /** The box of a dataset's grid in metres (east, north, up). */
 export function gridSize(dataset) {
   const { dimensions, spacing } = dataset.grid;
@@ -77,7 +117,9 @@ function levelsAttribute(grid) {
  *   dataset's wind as a VolumeData with a StreamLineFlowStyle, id `wind`, `windStyle`; its
  *   attributes as an object, e.g. { render: 'false' }), second (a second scalar variable drawn over
  *   the first in the same volume), style (how the volume is drawn: a key of VIEW_STYLES in
- *   src/shared/viewStyles.js, default 'opacity') and iso (the isosurface's value, in units)
+ *   src/shared/viewStyles.js, default 'opacity'), iso (the isosurface's value, in units),
+ *   framing (the overview's: 'box', the default, or 'region', see datasetOverview) and exaggerate
+ *   (the grid frame's vertical scale, default 1)
  */
 export function datasetSceneMarkup(dataset, base, options = {}) {
   const {
@@ -95,6 +137,8 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
     second = null,
     style = 'opacity',
     iso = null,
+    framing = 'box',
+    exaggerate = 1,
   } = options;
   const entry = dataset.variables[variable];
   if (!entry)
@@ -102,8 +146,7 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
       `${base}dataset.json has no variable "${variable}" (it has: ${Object.keys(dataset.variables).join(', ')})`,
     );
   const size = gridSize(dataset);
-  const box = sceneBox(dataset);
-  const overview = overviewViewpoint(box.min, box.max, width / height);
+  const overview = datasetOverview(dataset, width / height, { framing, exaggerate });
   const view = camera
     ? {
         ...overview,
@@ -129,14 +172,19 @@ export function datasetSceneMarkup(dataset, base, options = {}) {
 <environment frustumCulling="false"></environment>
 <background skyColor="${numbers(background)}"></background>
 <directionalLight direction="-0.5 -0.8 -0.3" intensity="0.8"></directionalLight>
-<viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.distance / 50)}" zFar="${number(view.distance * 3)}"></viewpoint>
-<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform id="grid-frame" rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}">
+<viewpoint id="view" position="${numbers(view.position)}" orientation="${numbers(view.orientation)}" fieldOfView="${number(view.fieldOfView)}" centerOfRotation="${numbers(view.centre)}" zNear="${number(view.zNear)}" zFar="${number(view.zFar)}"></viewpoint>
+<transform rotation="${numbers(GEOGRAPHIC_ROTATION)}"><transform id="grid-frame" rotation="0 0 1 ${number(-((dataset.grid.rotation ?? 0) * Math.PI) / 180)}"${gridFrameScale(exaggerate)}>
 ${buildingsInline}${buildingsB}
 <transform translation="${numbers(size.map((s) => s / 2))}">
 <${drawn.element} id="volume" dimensions="${numbers(size)}" sampleDistance="${number(sampleDistance)}" missing="${missing}"${levelsAttribute(dataset.grid)}${drawn.attributes}>
 ${voxelsMarkup(dataset, variable, frame, url)}
 ${drawn.markup}
 </${drawn.element}>${windMarkup(dataset, wind, url, size)}</transform></transform></transform></scene>`;
+}
+
+/** The grid frame's scale attribute: its heights times `exaggerate` (none at 1). */
+function gridFrameScale(exaggerate) {
+  return exaggerate === 1 ? '' : ` scale="1 1 ${number(exaggerate)}"`;
 }
 
 /**

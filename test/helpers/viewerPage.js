@@ -20,10 +20,14 @@ export async function openViewer(browser, url, { width = 1200, height = 800 } = 
   return { page, errors };
 }
 
-/** The viewer's 3D view (a PNG: { width, height, data }), the legend put aside, once redrawn. */
+/** The viewer's 3D view (a PNG: { width, height, data }), its overlays put aside, once redrawn. */
 export async function viewerPicture(page) {
   await page.evaluate(async () => {
-    document.getElementById('legend-box').style.visibility = 'hidden';
+    // (the colour bars and the map furniture over it are tested on their own)
+    for (const id of ['legend-box', 'furniture']) {
+      const overlay = document.getElementById(id);
+      if (overlay) overlay.style.visibility = 'hidden';
+    }
     const volume = window.canyonViewer.volume;
     const drawn = volume.drawStats?.draws;
     volume._nameSpace.doc.needRender = true;

@@ -22,7 +22,7 @@ export const exportPanel = {
   name: 'export',
   keys: [],
   /** @returns {{ render(scale: number): Promise<HTMLCanvasElement> }} */
-  mount({ dataset, variable, entry, second, scene, sidebar }) {
+  mount({ dataset, variable, entry, second, scene, sidebar, panels }) {
     sidebar.insertAdjacentHTML('beforeend', MARKUP);
     return figures({
       x3dElement: scene.x3dElement,
@@ -30,16 +30,18 @@ export const exportPanel = {
       title: () =>
         `${dataset.name ?? 'Canyon'}: ${variable}${entry.units ? ` (${entry.units})` : ''}${second ? ` with ${second}` : ''}`,
       subtitle: () => byId('time-label').textContent,
+      furniture: panels.furniture,
     });
   },
 };
 
 /**
  * @param {object} options x3dElement, volume (its node, to know when a frame is drawn), title()
- *   and subtitle() (texts drawn in), legend (the legend's canvas and ticks element)
+ *   and subtitle() (texts drawn in), legend (the legend's canvas and ticks element), furniture
+ *   (the map furniture's handle, furniturePanel.js, drawn over the view; or null)
  * @returns {{ render(scale: number): Promise<HTMLCanvasElement> }}
  */
-function figures({ x3dElement, volume, title, subtitle }) {
+function figures({ x3dElement, volume, title, subtitle, furniture }) {
   const panel = {
     /** The view at `scale` × its pixels, with its title, time and legend, as a canvas. */
     async render(scale) {
@@ -51,7 +53,7 @@ function figures({ x3dElement, volume, title, subtitle }) {
       view.style.cssText += `;width:${width * scale}px;height:${height * scale}px;flex:none`;
       try {
         await framesDrawn(x3dElement, volume, () => canvas.width >= width * scale);
-        return compose(canvas, scale, title(), subtitle());
+        return compose(canvas, scale, title(), subtitle(), furniture);
       } finally {
         view.style.cssText = saved;
         x3dElement.runtime.canvas.doc.needRender = true;
@@ -88,8 +90,11 @@ async function framesDrawn(x3dElement, volume, ready) {
   throw new Error('the view did not take the figure size; try a smaller one');
 }
 
-/** The figure: the rendered view, a band with the title and time, the legend at the bottom. */
-function compose(canvas, scale, title, subtitle) {
+/**
+ * The figure: the rendered view with its map furniture, a band with the title and time, the
+ * legend at the bottom.
+ */
+function compose(canvas, scale, title, subtitle, furniture) {
   const figure = document.createElement('canvas');
   figure.width = canvas.width;
   figure.height = canvas.height + BAND * scale;
@@ -97,6 +102,10 @@ function compose(canvas, scale, title, subtitle) {
   context.fillStyle = '#121416';
   context.fillRect(0, 0, figure.width, figure.height);
   context.drawImage(canvas, 0, BAND * scale);
+  context.save();
+  context.translate(0, BAND * scale);
+  furniture?.draw(context, canvas.width, canvas.height, scale);
+  context.restore();
   context.fillStyle = '#e8e8e8';
   context.font = `${16 * scale}px system-ui, sans-serif`;
   context.fillText(title, 12 * scale, 20 * scale);
@@ -111,11 +120,11 @@ function drawLegends(context, scale, bottom) {
   const bars = [
     ['legend', 'legend-name'],
     ['legend-b', 'legend-b-name'],
-    ['section-legend'],
-    ['wind-legend'],
+    ['section-legend', 'section-legend-name'],
+    ['wind-legend', 'wind-legend-name'],
   ]
     .map(([id, name]) => [byId(id), byId(`${id}-ticks`), name ? byId(name) : null])
-    .filter(([bar]) => bar && !bar.closest('[hidden]'));
+    .filter(([bar]) => bar && !bar.closest('[hidden], .layer-off'));
   let y = bottom - 12 * scale;
   for (const [bar, ticks, name] of bars.reverse()) {
     const [w, h] = [bar.width * scale, bar.height * scale];

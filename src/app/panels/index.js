@@ -56,6 +56,7 @@ import { transferPanel } from './transferPanel.js';
 import { secondPanel } from './secondPanel.js';
 import { windPanel } from './windPanel.js';
 import { cameraPanel } from './cameraPanel.js';
+import { furniturePanel } from './furniturePanel.js';
 import { probePanel } from './probePanel.js';
 import { plotsPanel } from './plotsPanel.js';
 import { sectionPanel } from './sectionPanel.js';
@@ -75,6 +76,7 @@ export const PANELS = [
   secondPanel,
   windPanel,
   cameraPanel,
+  furniturePanel,
   probePanel,
   plotsPanel,
   sectionPanel,

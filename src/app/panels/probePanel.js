@@ -47,6 +47,8 @@ export const probePanel = {
       time: panels.time,
       editor: panels.transfer,
       opacity: () => current.opacity,
+      // the view's heights stretched (cameraPanel.js): the probe reads true metres
+      exaggerate: () => current.exaggerate ?? 1,
       sections,
       onProbe: (result) => emit('probe', result),
     });
@@ -55,13 +57,14 @@ export const probePanel = {
 
 /**
  * @param {object} options x3dElement, dataset, variable (its name), values (openValues),
- *   frameUrls, time (the TimeControls), editor (the transfer function), opacity() (the global
+ *   frameUrls, time (the TimeControls), editor (the transfer function), exaggerate() (the
+ *   view's vertical exaggeration), opacity() (the global
  *   opacity factor), sections (the last drawn), onProbe(result) (after each probe; the probe
  *   resolves once it has)
  * @returns {{ probeAt(x: number, y: number): Promise<object|null>, last: object|null }}
  */
 function wireProbe(options) {
-  const { x3dElement, dataset, time, frameUrls, onProbe } = options;
+  const { x3dElement, dataset, time, frameUrls, exaggerate, onProbe } = options;
   const rotation = dataset.grid.rotation ?? 0;
   const panel = {
     last: null,
@@ -71,10 +74,11 @@ function wireProbe(options) {
       // from the eye: x3dom's ray starts on the near plane, which the projection of a large
       // grid (WRF's hundreds of km seen from a few) can put kilometres off its line
       const eye = viewarea.getViewMatrix().inverse().e3();
-      const start = worldToGrid([eye.x, eye.y, eye.z], rotation);
-      const direction = worldToGrid([ray.dir.x, ray.dir.y, ray.dir.z], rotation);
+      const stretch = exaggerate();
+      const start = worldToGrid([eye.x, eye.y, eye.z], rotation, stretch);
+      const direction = worldToGrid([ray.dir.x, ray.dir.y, ray.dir.z], rotation, stretch);
       const unit = direction.map((value) => value / Math.hypot(...direction));
-      const picked = pickShape(x3dElement, x, y, (point) => worldToGrid(point, rotation));
+      const picked = pickShape(x3dElement, x, y, (point) => worldToGrid(point, rotation, stretch));
       // how far along the ray the picked shape is: nothing behind it is seen
       const pickMetres = picked
         ? picked.position.reduce((sum, value, axis) => sum + (value - start[axis]) * unit[axis], 0)

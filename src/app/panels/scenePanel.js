@@ -7,10 +7,16 @@ import { banner } from './banner.js';
 const byId = (id) => document.getElementById(id);
 
 /**
- * Builds the scene of `variable` in #view and resolves with its nodes once x3dom has them.
+ * Builds the scene of `variable` in #view and resolves with its nodes once x3dom has them: its
+ * first view frames the buildings and the air about them (datasetOverview's 'region'), its
+ * heights stretched by `exaggerate` (1 when absent).
  * @returns {Promise<{ x3dElement: HTMLElement, style: object, volume: object, width: number, height: number, wind: HTMLElement | null }>}
  */
-export async function openScene(dataset, base, { variable, second, style, iso, camera, hidden }) {
+export async function openScene(
+  dataset,
+  base,
+  { variable, second, style, iso, camera, hidden, exaggerate = 1 },
+) {
   if (dataset.buildings) checkBuildings(new URL(dataset.buildings, base));
   const view = byId('view');
   const width = view.clientWidth;
@@ -34,6 +40,8 @@ export async function openScene(dataset, base, { variable, second, style, iso, c
     height,
     background: [0.07, 0.08, 0.09],
     camera,
+    framing: 'region',
+    exaggerate,
     wind: { render: String(!hidden.includes('wind')) },
   });
   view.appendChild(x3dElement);
