@@ -50,6 +50,11 @@ export function drawLegend(canvas, labels, table, [low, high], range, units) {
   );
 }
 
+/** A colour bar's name: its layer, then the variable and its units ("section at 2 m: θ (K)"). */
+export function legendName(layer, name, units) {
+  return `${layer}: ${name}${units ? ` (${units})` : ''}`;
+}
+
 /** A value with as many decimals as a span of that size needs. */
 export function formatValue(value, span) {
   const decimals = Math.max(0, Math.min(4, 2 - Math.floor(Math.log10(Math.max(span, 1e-9)))));

@@ -35,7 +35,7 @@ export function defaultPoints() {
 }
 
 // pale yellow through orange to deep magenta, for a variable drawn over another
-const PLUME = [
+export const PLUME = [
   [255, 247, 188],
   [254, 196, 79],
   [236, 112, 20],

@@ -12,6 +12,13 @@ import { browserSkip, launchBrowser } from '../helpers/browser.js';
 import { startVite } from '../helpers/viteServer.js';
 import { regionMean, regionShare } from '../helpers/regions.js';
 import { makeSample } from '../../tools/sample.js';
+import { defaultPoints } from '../../src/shared/transferPoints.js';
+import { encodePoints } from '../../src/app/addressKeys.js';
+
+// the controls are driven from the editor's fixed default function, which draws the whole air
+// translucent (the first function a dataset opens with is chosen from its values, and is
+// tested in defaultViews.test.js)
+const DENSE = `tf=${encodePoints(defaultPoints())}`;
 
 const output = path.join(REPOSITORY, 'test/output/app');
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
@@ -58,7 +65,10 @@ async function view(page, name) {
   });
   const box = await (await page.$('#view')).boundingBox();
   const file = path.join(output, `${name}.png`);
+  // the view alone: the colour bars over it follow their layers (legends.test.js)
+  await page.evaluate(() => (document.getElementById('legend-box').style.visibility = 'hidden'));
   await page.screenshot({ path: file, clip: box });
+  await page.evaluate(() => (document.getElementById('legend-box').style.visibility = ''));
   return PNG.sync.read(fs.readFileSync(file));
 }
 
@@ -134,7 +144,7 @@ test('the viewer, driven through its controls', { skip: browserSkip }, async (t)
   const vite = await startVite();
   const browser = await launchBrowser();
   try {
-    const { page, errors } = await openViewer(browser, `${vite.origin}/`);
+    const { page, errors } = await openViewer(browser, `${vite.origin}/?${DENSE}`);
     const first = await view(page, 'opened');
 
     await t.test('it opens the sample district, with the histogram behind the editor', async () => {

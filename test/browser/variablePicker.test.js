@@ -90,6 +90,20 @@ test(
       await Promise.all([page.waitForNavigation(), page.select('#variable', 'humidity')]);
       await drawn();
       assert.equal(await page.evaluate(() => window.canyonViewer.editor.points[9][3]), 17);
+      // and the address says so: a colleague's browser, which remembers no function, opens it
+      // on the same function and window
+      await page.waitForFunction(() => /[?&]tf=/.test(location.search));
+      const colleague = await browser.createBrowserContext();
+      const other = await colleague.newPage();
+      await other.goto(page.url());
+      await viewerDrawn(other);
+      const functionOf = (p) =>
+        p.evaluate(() => ({
+          points: window.canyonViewer.editor.points,
+          window: window.canyonViewer.editor.window,
+        }));
+      assert.deepEqual(await functionOf(other), await functionOf(page));
+      await colleague.close();
       assert.deepEqual(errors, []);
     } finally {
       await browser.close();

@@ -1,6 +1,7 @@
 // The layers (#layers in index.html, whose fieldset the variable, style, second variable and
 // section controls share): the volume, the buildings (and a scenario difference's B buildings)
-// and the wind, each shown or hidden. The address: `hide` (the layers hidden).
+// and the wind, each shown or hidden, with the colour bars of its layer (index.html's
+// #legend-box [data-layer]). The address: `hide` (the layers hidden).
 const byId = (id) => document.getElementById(id);
 
 export const layersPanel = {
@@ -54,9 +55,15 @@ function wireLayers({ layers, hidden, coverMissing, onChange }) {
     const box = byId(`layer-${name}`);
     // B's buildings (a scenario difference) start hidden: A's are the dataset's
     box.checked = Boolean(element) && name !== 'buildings-b' && !hidden.includes(name);
-    if (element) element.setAttribute('render', String(box.checked));
-    box.addEventListener('change', () => {
+    const show = () => {
       element?.setAttribute('render', String(box.checked));
+      // a layer's colour bars go with it
+      for (const legend of document.querySelectorAll(`#legend-box [data-layer="${name}"]`))
+        legend.classList.toggle('layer-off', !box.checked);
+    };
+    if (element) show();
+    box.addEventListener('change', () => {
+      show();
       maskOcclusion();
       onChange(
         Object.keys(layers).filter((layer) => layers[layer] && !byId(`layer-${layer}`).checked),

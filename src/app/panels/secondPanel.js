@@ -6,7 +6,9 @@
 // follows the time as the first does (its frames at the same index and blend). The address:
 // `with`, `tf2` and `window2`.
 import { transferEditor } from './transferPanel.js';
-import { DEFAULT_WINDOW, overlayPoints } from '../../shared/transferPoints.js';
+import { legendName } from '../legend.js';
+import { DEFAULT_WINDOW, overlayPoints, PLUME } from '../../shared/transferPoints.js';
+import { firstFunction } from '../firstFunction.js';
 import { variableFrames } from '../../shared/dataset/frames.js';
 import { saveFunction, savedFunction } from '../savedFunctions.js';
 import { encodePoints, nameKey, pointsParam, windowParam, windowText } from '../addressKeys.js';
@@ -84,29 +86,36 @@ function picker({ scalars, variable, second, variables, onChoose }) {
   select.addEventListener('change', () => onChoose(select.value || null));
 }
 
+/**
+ * The second variable's first function where the address gives none: chosen from its first
+ * frame as the first variable's is (only its tail drawn, so it does not cover the first), in the
+ * overlay's own colours; null (the overlay default) where that frame cannot be read.
+ */
+async function firstOverlay(dataset, base, second, state) {
+  if (state.secondPoints || state.secondWindow.join() !== DEFAULT_WINDOW.join()) return null;
+  const url = new URL(variableFrames(dataset, second)[0], base).href;
+  return firstFunction(dataset, dataset.variables[second], url, { palette: PLUME }).catch(
+    () => null,
+  );
+}
+
 /** The second variable's editor and legend, wired to the scene's `blend` and `style-b` nodes. */
-function secondEditor({ dataset, base, variable, second, state, current, share }) {
-  const label = (name) => {
-    const units = dataset.variables[name].units;
-    return `${name}${units ? ` (${units})` : ''}`;
-  };
+async function secondEditor({ dataset, base, second, state, current, share }) {
   byId('tf-b-box').hidden = false;
   byId('legend-b-box').hidden = false;
   byId('tf-b-name').textContent = second;
-  // two legends: each says whose it is
-  byId('legend-name').hidden = false;
-  byId('legend-name').textContent = label(variable);
-  byId('legend-b-name').textContent = label(second);
+  byId('legend-b-name').textContent = legendName('with', second, dataset.variables[second].units);
   byId('blend')._x3domNode.setFrames(
     variableFrames(dataset, second).map((frame) => new URL(frame, base).href),
   );
   const saved = state.secondPoints ? null : savedFunction(base.href, second);
+  const shown = saved ?? (await firstOverlay(dataset, base, second, state));
   return transferEditor({
     style: byId('style-b')._x3domNode,
     variable: dataset.variables[second],
     state: {
-      points: saved?.points ?? state.secondPoints,
-      window: saved?.window ?? state.secondWindow,
+      points: shown?.points ?? state.secondPoints,
+      window: shown?.window ?? state.secondWindow,
     },
     ids: IDS,
     defaults: overlayPoints,

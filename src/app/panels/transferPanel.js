@@ -3,13 +3,14 @@
 // view's #legend-box of index.html), and presets loaded and saved. A variable opened without a
 // function in the address takes the one it was last shown with (savedFunctions.js). The
 // address: `tf` (the 18 points as hex RGBA) and `window`.
-import { drawLegend } from '../legend.js';
+import { drawLegend, legendName } from '../legend.js';
 import {
   DEFAULT_WINDOW,
   defaultPoints,
   parsePreset,
   presetJson,
 } from '../../shared/transferPoints.js';
+import { firstFunction } from '../firstFunction.js';
 import { saveFunction, savedFunction } from '../savedFunctions.js';
 import { encodePoints, pointsParam, windowParam, windowText } from '../addressKeys.js';
 import { banner, status } from './banner.js';
@@ -53,26 +54,52 @@ export const transferPanel = {
   name: 'transfer',
   keys: TRANSFER_KEYS,
   /** @returns {Promise<import('../transferEditor.js').TransferEditor>} */
-  async mount({ base, variable, entry, scene, sidebar, state, current, share, panels, on }) {
+  async mount(context) {
+    const { base, dataset, variable, entry, frameUrls, scene, sidebar, state } = context;
+    const { current, share, panels, on } = context;
     sidebar.insertAdjacentHTML('beforeend', MARKUP);
     const saved = state.points ? null : savedFunction(base.href, variable);
+    const shown = saved
+      ? { ...state, points: saved.points, window: saved.window ?? state.window }
+      : await chosenFunction(state, dataset, entry, frameUrls[0]);
+    // the function taken from the browser's memory goes into the address too, or a colleague
+    // given the link sees the default function
+    if (saved) {
+      Object.assign(current, { points: shown.points, window: shown.window });
+      share();
+    }
     const editor = await transferEditor({
       style: scene.style,
       variable: entry,
-      state: saved
-        ? { ...state, points: saved.points, window: saved.window ?? state.window }
-        : state,
+      state: shown,
       onChange: (points, window) => {
         Object.assign(current, { points, window });
         saveFunction(base.href, variable, points, window);
         share();
       },
     });
+    byId('legend-name').textContent = legendName('volume', variable, entry.units);
     wirePresets(editor, variable);
     showHistograms(editor, panels, on);
     return editor;
   },
 };
+
+/**
+ * The function of a variable the address gives none of (nor the browser's memory): chosen from
+ * its first frame's values (autoTransfer.js), the same for everyone who opens the address; the
+ * fixed default where that frame cannot be read.
+ */
+async function chosenFunction(state, dataset, entry, url) {
+  if (state.points || state.window.join() !== DEFAULT_WINDOW.join()) return state;
+  try {
+    const chosen = await firstFunction(dataset, entry, url);
+    return chosen ? { ...state, ...chosen } : state;
+  } catch {
+    // the frame's failure is said by the frames' banner; the default function meanwhile
+    return state;
+  }
+}
 
 /**
  * A transfer function's editor on a style node, with its legend.

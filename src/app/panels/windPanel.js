@@ -2,7 +2,7 @@
 // random; how many; how far apart) set on the StreamLineFlowStyle, the lines following the
 // time, and after each frame's lines the count, the time and the speed legend in m/s
 // (#wind-legend-box, in the view's #legend-box of index.html). The address: `seeds`.
-import { drawLegend } from '../legend.js';
+import { drawLegend, legendName } from '../legend.js';
 import { viridis } from '../../shared/colorMap.js';
 
 const byId = (id) => document.getElementById(id);
@@ -64,10 +64,12 @@ export const windPanel = {
   async mount({ dataset, base, scene, sidebar, state, current, share, panels, on }) {
     await import('./windPanel.css');
     sidebar.insertAdjacentHTML('beforeend', MARKUP);
-    const variable = Object.values(dataset.variables).find((v) => v.kind === 'vector');
+    const [name, variable] =
+      Object.entries(dataset.variables).find(([, v]) => v.kind === 'vector') ?? [];
     wireWind({
       wind: scene.wind,
       variable,
+      name,
       frameUrls: variable?.frames?.map((frame) => new URL(frame, base).href) ?? [],
       frame: Math.floor(panels.time.position),
       seeding: state.seeding,
@@ -108,7 +110,7 @@ function parseSeeding(query, state, problems) {
  *   vector variable), frameUrls, frame, seeding (from the address), onChange(seeding), on (the
  *   panels' events: the lines follow 'frame')
  */
-function wireWind({ wind, variable, frameUrls, frame, seeding, onChange, on }) {
+function wireWind({ wind, variable, name, frameUrls, frame, seeding, onChange, on }) {
   byId('wind-controls').hidden = !wind;
   if (!wind) return;
   const node = wind._x3domNode;
@@ -137,11 +139,12 @@ function wireWind({ wind, variable, frameUrls, frame, seeding, onChange, on }) {
     (byId('wind-height').disabled = byId('wind-seeding').value !== 'plane');
   heightFollows();
   byId('wind-seeding').addEventListener('change', heightFollows);
-  showLines(wind, variable);
+  showLines(wind, variable, name);
 }
 
 /** The line count, time and speed legend each time a frame's lines are in. */
-function showLines(wind, variable) {
+function showLines(wind, variable, name) {
+  byId('wind-legend-name').textContent = legendName('streamlines', `${name} speed`, variable.units);
   const table = new Uint8Array(1024);
   for (let code = 1; code < 256; code++) table.set([...viridis((code - 1) / 254), 255], 4 * code);
   const show = (lines) => {
