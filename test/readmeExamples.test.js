@@ -99,7 +99,8 @@ test(
 
 test('README: PALM chemistry at its real times', { skip: shared('palm/chem_3d.nc') }, () => {
   const dataset = run('palm-chemistry');
-  assert.deepEqual(Object.keys(dataset.variables), ['pt', 'o3', 'no2']);
+  // (pt, PALM's potential temperature, gets its level anomaly by default)
+  assert.deepEqual(Object.keys(dataset.variables), ['pt', 'o3', 'no2', 'pt_anomaly']);
   assert.ok(Math.abs(dataset.times[1] - 61.06) < 0.01, `${dataset.times}`);
 });
 

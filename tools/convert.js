@@ -43,6 +43,15 @@ Options
                          and its speed sqrt(u² + v² (+ w²)) the scalar "wind_speed", derived
                          from the values (not the codes) over a range of its own
   --no-derived           no wind_speed
+  --anomaly NAME[,NAME…] also the level anomaly "NAME_anomaly" of these scalars: each value
+                         less the mean of its level's valid cells in that frame, from the
+                         values, over a range symmetric about 0; made by default for θ,
+                         temperature and humidity read from NetCDF model output (PALM, WRF,
+                         DALES, CF), so the street-level structure of a stratified field
+                         shows
+  --no-anomaly           none by default (those named by --anomaly still are)
+  --anomaly-from FRAME   also "NAME_change" beside each anomaly: the value less the same
+                         voxel's at frame FRAME (0 is the first)
   --units NAME=UNITS     units of a variable (NetCDF files carry their own)
   --missing VALUE        value marking missing points (default -1e34); anything <= -1e30,
                          NaN or a CF _FillValue / missing_value is missing as well; so
@@ -114,6 +123,9 @@ const OPTIONS = {
   range: { type: 'string', multiple: true, default: [] },
   wind: { type: 'string' },
   'no-derived': { type: 'boolean', default: false },
+  anomaly: { type: 'string', multiple: true, default: [] },
+  'no-anomaly': { type: 'boolean', default: false },
+  'anomaly-from': { type: 'string' },
   units: { type: 'string', multiple: true, default: [] },
   missing: { type: 'string' },
   dt: { type: 'string' },
@@ -184,6 +196,12 @@ export function parseConvertArguments(argv) {
     units: Object.fromEntries(pairs('units', values.units)),
     wind: values.wind ? values.wind.split(',').map((name) => name.trim()) : [],
     derived: !values['no-derived'],
+    anomaly: !values['no-anomaly'],
+    anomalyNames: anomalyNames(values.anomaly),
+    anomalyFrom:
+      values['anomaly-from'] === undefined
+        ? undefined
+        : number('anomaly-from', values['anomaly-from'], (v) => Number.isInteger(v) && v >= 0),
     missing: values.missing === undefined ? undefined : number('missing', values.missing),
     dt: values.dt === undefined ? undefined : number('dt', values.dt, (v) => v > 0),
     crs: values.crs === undefined ? undefined : crs(values.crs),
@@ -224,6 +242,14 @@ function vector(flag, text, valid) {
     throw new InputError(`--${flag} ${text}: expected three numbers X,Y,Z`);
   }
   return parts;
+}
+
+/** --anomaly NAME[,NAME…] (repeatable): the names, each once. */
+function anomalyNames(list) {
+  const names = list.flatMap((item) => item.split(',').map((name) => name.trim()));
+  if (names.some((name) => name === ''))
+    throw new InputError(`--anomaly ${list.join(',')}: expected NAME[,NAME…], no empty name`);
+  return [...new Set(names)];
 }
 
 /** --axis NAME=x|y|z|t: which axis a NetCDF dimension is, where no convention says. */

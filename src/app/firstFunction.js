@@ -1,18 +1,36 @@
 // The counts a variable's first function is chosen from (src/shared/autoTransfer.js): the codes
-// of its first frame, all of them and those of the levels near the ground, where the buildings
-// stand (the levels holding missing voxels, at most a quarter of the grid) or, without
-// buildings, its lowest tenth.
+// of the frame the address opens on, all of them and those of the levels near the ground, where
+// the buildings stand (the levels holding missing voxels, at most a quarter of the grid) or,
+// without buildings, its lowest tenth. A frame of one value (an anomaly's first frame, where the
+// run starts uniform) tells nothing: then the last frame's.
 import { automaticFunction } from '../shared/autoTransfer.js';
 import { frameVolume } from './frameVolume.js';
 
 /**
  * @param {object} dataset dataset.json, validated
  * @param {object} variable its description (dataset.variables[name])
- * @param {string} url the first frame
- * @param {object} [options] automaticFunction's (a palette of its own)
+ * @param {string[]} urls its frames
+ * @param {{ frame?: number, palette?: number[][] }} [options] the frame the view opens on (0),
+ *   and automaticFunction's options (a palette of its own)
  * @returns {Promise<{ points: number[][], window: number[] } | null>}
  */
-export async function firstFunction(dataset, variable, url, options) {
+export async function firstFunction(dataset, variable, urls, { frame = 0, ...options } = {}) {
+  const index = Math.min(urls.length - 1, Math.max(0, Math.floor(frame)));
+  let counts = await frameCounts(dataset, urls[index]);
+  if (distinctCodes(counts.all) < 3 && index !== urls.length - 1)
+    counts = await frameCounts(dataset, urls.at(-1));
+  return automaticFunction(counts, variable, options);
+}
+
+/** How many codes (missing left out) occur in counts. */
+function distinctCodes(counts) {
+  let distinct = 0;
+  for (let code = 1; code < 256; code++) distinct += counts[code] > 0;
+  return distinct;
+}
+
+/** A frame's code counts, all and near the ground. */
+async function frameCounts(dataset, url) {
   const [nx, ny, nz] = dataset.grid.dimensions;
   const layers = Array.from({ length: nz }, (_, k) => ({ layer: k }));
   const frame = await frameVolume(url, dataset.atlas, dataset.grid.dimensions, layers);
@@ -27,7 +45,7 @@ export async function firstFunction(dataset, variable, url, options) {
   const near = new Float64Array(256);
   for (const k of nearGroundLevels(byLevel, nx * ny))
     for (let code = 1; code < 256; code++) near[code] += byLevel[k][code];
-  return automaticFunction({ all, near }, variable, options);
+  return { all, near };
 }
 
 /**

@@ -36,6 +36,9 @@ const WORKER = new URL('./convertWorker.js', import.meta.url);
  * @param {Record<string, [number, number]>} [options.ranges]
  * @param {string[]} [options.wind] names of the u, v (and w) variables
  * @param {boolean} [options.derived] false: no wind_speed derived from the wind (default true)
+ * @param {boolean} [options.anomaly] false: no level anomaly of θ, T and q by default (true)
+ * @param {string[]} [options.anomalyNames] the scalars given a level anomaly besides
+ * @param {number} [options.anomalyFrom] the frame each anomaly's `<name>_change` is taken from
  * @param {Record<string, string>} [options.units]
  * @param {number} [options.missing] the value marking missing points (besides <= -1e30 and NaN)
  * @param {number} [options.dt] seconds between frames (overrides a NetCDF time axis)

@@ -1,11 +1,13 @@
 // Describing a read volume: each variable's entry in dataset.json (kind, units, range over the
-// data or as given, encoding, frames), the wind vector and its derived speed, the output formats
+// data or as given, encoding, frames), the wind vector and its derived speed, the level anomalies
+// of the stratified fields (derivedAnomaly.js), the output formats
 // and the atlas layout, and the dataset description itself (the contract's newDataset), with the
 // encodings the writing codes the spilled frames by.
 import { InputError } from '../support/InputError.js';
 import { checkStoreNames, outputFormats } from '../store/convertStore.js';
 import { newDataset } from '../../src/shared/dataset/contract.js';
 import { SPEED_QUANTITY, speedName } from './derivedSpeed.js';
+import { anomalyBases, deriveAnomalies } from './derivedAnomaly.js';
 
 /**
  * The dataset description of `volume` (convertRead.js readVolume), not yet written:
@@ -41,6 +43,20 @@ export async function describeVolume(plan, volume, job) {
       add(name, speed, [name]);
     }
   }
+  // the level anomalies (and changes from a frame) of θ, T, q and of --anomaly's names
+  const anomalies = await deriveAnomalies(job.pool, {
+    plan,
+    bases: anomalyBases(plan, sources),
+    variables,
+    frameCount,
+    times: volume.times,
+    dimensions: grid.dimensions,
+    rawFile: job.rawFile,
+    report: job.meter.report('anomaly'),
+    log: job.log,
+  });
+  for (const { name, variable } of anomalies)
+    add(name, { ...variable, frames: frameNames(name, frameCount) }, [name]);
   if (formats.zarr) checkStoreNames(encodings.map((encoding) => encoding.name));
   // without the atlas PNGs the frames are in the store alone
   if (!formats.png) for (const variable of Object.values(variables)) delete variable.frames;
@@ -53,6 +69,7 @@ export async function describeVolume(plan, volume, job) {
     sources: Object.fromEntries([
       ...sources.map((source) => [source.name, source.label]),
       ...derivedSources(variables),
+      ...anomalies.map(({ name, source }) => [name, source]),
     ]),
   });
   return { dataset, encodings, formats };
@@ -155,10 +172,10 @@ async function deriveSpeed(pool, { vector, variables, frameCount, rawFile, range
   };
 }
 
-/** What each derived variable was made from, for `sources`. */
+/** What each variable derived from a vector was made from, for `sources`. */
 function derivedSources(variables) {
   return Object.entries(variables)
-    .filter(([, variable]) => variable.derivedFrom)
+    .filter(([, variable]) => variable.derivedFrom?.vector)
     .map(([name, { derivedFrom }]) => {
       const { components } = variables[derivedFrom.vector];
       return [

@@ -5,6 +5,7 @@
 import path from 'node:path';
 import { InputError } from '../support/InputError.js';
 import { speedName } from './derivedSpeed.js';
+import { checkAnomalyNames, derivedRangeNames } from './derivedAnomaly.js';
 
 /**
  * @param {object} options convertDataset's options (tools/convert.js parseConvertArguments)
@@ -30,6 +31,11 @@ export function conversionPlan(options) {
     units: options.units ?? {},
     wind: options.wind ?? [],
     derived: options.derived !== false,
+    // the level anomalies (derivedAnomaly.js): of θ, T and q unless --no-anomaly, of --anomaly's
+    // names, and the changes from --anomaly-from's frame
+    anomaly: options.anomaly !== false,
+    anomalyNames: options.anomalyNames ?? [],
+    anomalyFrom: options.anomalyFrom ?? null,
     spacing: options.spacing,
     origin: options.origin,
     crs: options.crs,
@@ -70,7 +76,8 @@ function inputPaths(options) {
 }
 
 /** The plan's variable names: well formed, each once, and the wind's, ranges' and units' known. */
-export function checkNames({ inputs, wind, ranges, units, derived }) {
+export function checkNames(plan) {
+  const { inputs, wind, ranges, units, derived } = plan;
   const names = new Set();
   for (const { name } of inputs) {
     if (!/^[A-Za-z_][\w-]*$/.test(name))
@@ -81,10 +88,17 @@ export function checkNames({ inputs, wind, ranges, units, derived }) {
     names.add(name);
   }
   if (wind.length > 0) checkWindNames(wind, names, derived);
-  // the wind's derived speed takes a --range of its own
+  checkAnomalyNames(plan);
+  // the wind's derived speed, and each anomaly, take a --range of their own
   const speed = derived && wind.length > 0 ? speedName('wind') : null;
+  const anomalies = derivedRangeNames(plan);
   for (const name of Object.keys(ranges)) {
-    if (!names.has(name) && !(name === 'wind' && wind.length > 0) && name !== speed)
+    if (
+      !names.has(name) &&
+      !(name === 'wind' && wind.length > 0) &&
+      name !== speed &&
+      !anomalies.has(name)
+    )
       throw new InputError(`--range ${name}=…: no variable of that name`);
   }
   for (const name of Object.keys(units)) {

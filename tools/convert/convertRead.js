@@ -9,6 +9,7 @@ import { resolveSource } from './sources.js';
 import { frameLabel } from '../formats/index.js';
 import { checkDeclaredGrid, checkFreeSpace } from './conversionLimits.js';
 import { printablePath } from '../io/printable.js';
+import { anomalyBases } from './derivedAnomaly.js';
 
 /** Each --var's source opened (its format, frames and metadata), all with the same frames. */
 export async function openSources(plan) {
@@ -34,6 +35,8 @@ export async function openSources(plan) {
  */
 export function checkBeforeReading(sources, plan, output) {
   const frameCount = sources[0].frames.length;
+  // (the anomalies' names and --anomaly-from checked before anything is read)
+  const anomalies = anomalyBases(plan, sources).length * (plan.anomalyFrom === null ? 1 : 2);
   const declaring = sources.filter((source) => source.metadata?.grid?.dimensions);
   for (const source of declaring)
     checkDeclaredGrid(
@@ -42,8 +45,8 @@ export function checkBeforeReading(sources, plan, output) {
     );
   if (declaring.length === 0) return;
   const { dimensions } = declaring[0].metadata.grid;
-  // every variable's frames, and the wind's derived speed
-  const spilled = sources.length + (plan.wind.length > 0 && plan.derived ? 1 : 0);
+  // every variable's frames, the wind's derived speed and the anomalies
+  const spilled = sources.length + (plan.wind.length > 0 && plan.derived ? 1 : 0) + anomalies;
   checkFreeSpace(
     path.dirname(output.target),
     dimensions.reduce((a, b) => a * b, 4) * frameCount * spilled,

@@ -4,7 +4,9 @@
 // whatever the format, and are counted in a warning. "encode": turn the raw files of one frame
 // into codes and its atlas PNG a band of image rows at a time (atlasEncoder.js), so a worker
 // holds a band, not a frame. "speed": the wind's speed from its components' raw files into a raw
-// file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar. "zarr":
+// file of its own, a band at a time (derivedSpeed.js), encoded afterwards as any scalar; so are
+// "anomaly", a scalar's level anomaly (derivedAnomaly.js), and "change", its change from a frame
+// (derivedChange.js). "zarr":
 // one frame's codes at every level of detail into the Zarr store, a run of bricks at a time
 // (zarr/pyramidWriter.js). "values": one frame of a scalar's exact float32 values into the values
 // store, in chunks of whole columns (store/valuesWriter.js).
@@ -14,6 +16,8 @@ import { formatNamed, frameLabel } from '../formats/index.js';
 import { finiteSummary } from '../../src/shared/valueEncoding.js';
 import { encodeAtlasPng } from './atlasEncoder.js';
 import { writeSpeedFrame } from './derivedSpeed.js';
+import { writeAnomalyFrame } from './derivedAnomaly.js';
+import { writeChangeFrame } from './derivedChange.js';
 import { collectGarbage } from '../support/collectGarbage.js';
 import { writeFramePyramid } from '../store/pyramidWriter.js';
 import { writeFrameValues } from '../store/valuesWriter.js';
@@ -79,6 +83,8 @@ const TASKS = {
   read,
   encode: async (task) => ({ result: await encode(task), warnings: [] }),
   speed: async (task) => ({ result: writeSpeedFrame(task), warnings: [] }),
+  anomaly: async (task) => ({ result: writeAnomalyFrame(task), warnings: [] }),
+  change: async (task) => ({ result: writeChangeFrame(task), warnings: [] }),
   zarr: async (task) => ({ result: writeFramePyramid(task), warnings: [] }),
   values: async (task) => ({ result: writeFrameValues(task), warnings: [] }),
 };

@@ -93,10 +93,11 @@ function picker({ scalars, variable, second, variables, onChoose }) {
  */
 async function firstOverlay(dataset, base, second, state) {
   if (state.secondPoints || state.secondWindow.join() !== DEFAULT_WINDOW.join()) return null;
-  const url = new URL(variableFrames(dataset, second)[0], base).href;
-  return firstFunction(dataset, dataset.variables[second], url, { palette: PLUME }).catch(
-    () => null,
-  );
+  const urls = variableFrames(dataset, second).map((frame) => new URL(frame, base).href);
+  return firstFunction(dataset, dataset.variables[second], urls, {
+    frame: state.time,
+    palette: PLUME,
+  }).catch(() => null);
 }
 
 /** The second variable's editor and legend, wired to the scene's `blend` and `style-b` nodes. */

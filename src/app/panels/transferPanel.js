@@ -61,7 +61,7 @@ export const transferPanel = {
     const saved = state.points ? null : savedFunction(base.href, variable);
     const shown = saved
       ? { ...state, points: saved.points, window: saved.window ?? state.window }
-      : await chosenFunction(state, dataset, entry, frameUrls[0]);
+      : await chosenFunction(state, dataset, entry, frameUrls);
     // the function taken from the browser's memory goes into the address too, or a colleague
     // given the link sees the default function
     if (saved) {
@@ -87,13 +87,13 @@ export const transferPanel = {
 
 /**
  * The function of a variable the address gives none of (nor the browser's memory): chosen from
- * its first frame's values (autoTransfer.js), the same for everyone who opens the address; the
- * fixed default where that frame cannot be read.
+ * the values of the frame it opens on (autoTransfer.js), the same for everyone who opens the
+ * address; the fixed default where that frame cannot be read.
  */
-async function chosenFunction(state, dataset, entry, url) {
+async function chosenFunction(state, dataset, entry, urls) {
   if (state.points || state.window.join() !== DEFAULT_WINDOW.join()) return state;
   try {
-    const chosen = await firstFunction(dataset, entry, url);
+    const chosen = await firstFunction(dataset, entry, urls, { frame: state.time });
     return chosen ? { ...state, ...chosen } : state;
   } catch {
     // the frame's failure is said by the frames' banner; the default function meanwhile

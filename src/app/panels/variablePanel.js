@@ -13,8 +13,10 @@ export const variablePanel = {
     const select = byId('variable');
     select.replaceChildren(
       ...scalars.map((name) => {
-        const { units, longName } = dataset.variables[name];
-        const label = `${name}${units ? ` (${units})` : ''}`;
+        const { units, longName, derivedFrom } = dataset.variables[name];
+        // a scalar derived from another reads as what it is: "theta anomaly (K)", not theta_anomaly
+        const shown = derivedFrom?.variable ? name.replaceAll('_', ' ') : name;
+        const label = `${shown}${units ? ` (${units})` : ''}`;
         const option = new Option(label, name, false, name === variable);
         if (longName) option.title = longName;
         return option;

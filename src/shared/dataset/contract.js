@@ -106,7 +106,7 @@ export function validateDataset(dataset, source = DATASET_FILE) {
   const values = validateValues(check, dataset.values, dataset.grid, store);
   for (const name of names) validateVariable(check, name, variables[name], times.length, store);
   for (const name of names) validateVariableValues(check, name, variables[name], values);
-  for (const name of names) validateDerived(check, name, variables);
+  for (const name of names) validateDerived(check, name, variables, times.length);
   validateBuildings(check, dataset);
   validateStreamlines(check, dataset, times.length);
   check.optional(dataset, 'difference', (value, key) => {
@@ -528,20 +528,27 @@ export function storeLevelDimensions(dimensions, levels) {
 
 /** The quantities a scalar may be derived as from a vector variable of the same dataset. */
 const DERIVED_QUANTITIES = ['speed'];
+/** …and from another scalar of it: its level anomaly, its change from a frame. */
+const SCALAR_QUANTITIES = ['level-anomaly', 'change'];
 
 /**
- * `derivedFrom` (optional, scalars): { vector, quantity }, the vector variable of the dataset it
- * was computed from at conversion (its float values, not its codes) and what of it.
+ * `derivedFrom` (optional, scalars): what the converter computed the variable from (float values,
+ * not codes): { vector, quantity } of a vector variable of the dataset (its speed), or
+ * { variable, quantity[, frame] } of another scalar (its level anomaly, its change from `frame`).
  */
-function validateDerived(check, name, variables) {
+function validateDerived(check, name, variables, frameCount) {
   const key = `variables.${name}.derivedFrom`;
   check.optional(variables[name], 'derivedFrom', (value) => {
     check.that(
       isObject(value) && variables[name].kind === 'scalar',
       key,
-      'an object { vector, quantity } on a scalar variable',
+      'an object { vector, quantity } or { variable, quantity } on a scalar variable',
       value,
     );
+    if (Object.hasOwn(value, 'variable')) {
+      validateScalarDerived(check, { key, name, value, variables, frameCount });
+      return;
+    }
     check.that(
       typeof value.vector === 'string' &&
         Object.hasOwn(variables, value.vector) &&
@@ -557,6 +564,39 @@ function validateDerived(check, name, variables) {
       value.quantity,
     );
   });
+}
+
+/** { variable, quantity[, frame] }: another scalar of the dataset, and a frame of it for a change. */
+function validateScalarDerived(check, { key, name, value, variables, frameCount }) {
+  const scalars = Object.keys(variables).filter(
+    (other) => other !== name && variables[other]?.kind === 'scalar',
+  );
+  check.that(
+    typeof value.variable === 'string' && scalars.includes(value.variable),
+    `${key}.variable`,
+    `the name of another scalar variable of the dataset (${scalars.join(', ') || 'it has none'})`,
+    value.variable,
+  );
+  check.that(
+    SCALAR_QUANTITIES.includes(value.quantity),
+    `${key}.quantity`,
+    SCALAR_QUANTITIES.map((quantity) => `"${quantity}"`).join(' or '),
+    value.quantity,
+  );
+  if (value.quantity === 'change')
+    check.that(
+      Number.isInteger(value.frame) && value.frame >= 0 && value.frame < frameCount,
+      `${key}.frame`,
+      `the frame the change is from, a whole number 0 … ${frameCount - 1}`,
+      value.frame,
+    );
+  else
+    check.that(
+      value.frame === undefined,
+      `${key}.frame`,
+      'nothing (a change has one)',
+      value.frame,
+    );
 }
 
 function vectorNames(variables) {

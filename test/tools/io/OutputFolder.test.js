@@ -292,7 +292,7 @@ test('a second converter on the same --out is refused, naming the first, and cha
   // the first one's dataset alone, and no lock left
   const dataset = readDatasetJson(out);
   assert.deepEqual(Object.keys(dataset.variables), ['t']);
-  assert.deepEqual(fs.readdirSync(out).sort(), ['dataset.json', 't']);
+  assert.deepEqual(fs.readdirSync(out).sort(), ['dataset.json', 't', 'values.zarr']);
   assert.equal(fs.existsSync(path.join(folder, '.locked.lock')), false);
 });
 

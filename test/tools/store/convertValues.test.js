@@ -119,10 +119,11 @@ test(
     const file = await readHdf5(palm.file, ['theta', 'u', 'v', 'w', 'zu_3d']);
     const [nx, ny, nz] = dataset.grid.dimensions;
     assert.deepEqual([nx, ny, nz], [20, 20, 61]);
-    // (the vector has no values: its components are not variables of the dataset)
+    // (the vector has no values: its components are not variables of the dataset; θ's level
+    // anomaly, derived by default, has them too)
     assert.deepEqual(
       Object.keys(dataset.variables).filter((name) => dataset.variables[name].values),
-      ['theta', 'wind_speed'],
+      ['theta', 'wind_speed', 'theta_anomaly'],
     );
     // layer k is the file's level k + 1 (its ghost level 0 dropped): at zu_3d's height above
     // origin_z (4 m, the grid's bottom face)
