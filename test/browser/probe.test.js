@@ -321,10 +321,14 @@ test(
           layer: window.canyonViewer.section.layer,
           pixels: Array.from(window.canyonViewer.section.image.data),
           shown: document.getElementById('section').getAttribute('render'),
+          range: window.canyonViewer.section.drawn.horizontal.range,
+          map: window.canyonViewer.section.drawn.horizontal.map,
         }));
         assert.equal(section.layer, 0, '2 m lies in the first 4 m layer');
         assert.equal(section.shown, 'true');
-        const { range } = dataset.variables.temperature;
+        // (viridis over the section's own range: sections.test.js checks that range)
+        assert.equal(section.map, 'viridis');
+        const { range } = section;
         const pixel = (i, j) =>
           section.pixels.slice(4 * ((ny - 1 - j) * nx + i), 4 * ((ny - 1 - j) * nx + i) + 4);
         for (const [i, j] of [
@@ -360,10 +364,11 @@ test(
               window.canyonViewer.section.vertical.height,
             ],
             pixels: Array.from(window.canyonViewer.section.vertical.data),
+            range: window.canyonViewer.section.drawn.vertical.range,
           }));
           // y across (ny columns), the layers down from the top (nz rows)
           assert.deepEqual(vertical.size, [ny, nz]);
-          const { range } = dataset.variables.temperature;
+          const { range } = vertical;
           const pixel = (c, r) => vertical.pixels.slice(4 * (r * ny + c), 4 * (r * ny + c) + 4);
           for (const [j, k] of [
             [0, 0],
@@ -563,6 +568,24 @@ test(
       near2(section.result.position, [21, 21, 5], 0.3);
       assert.match(section.text, /on the horizontal section at 5\.0 m/);
       assert.match(section.text, /5\.0 m above the ground/);
+      // at 4 m, halfway between the layers centred at 3 and 5 m: the value the section draws
+      // there, interpolated between their exact values
+      await page.evaluate(() => {
+        const input = document.getElementById('section-height');
+        input.value = '4';
+        input.dispatchEvent(new Event('change'));
+      });
+      await page.waitForFunction(
+        () => window.canyonViewer.section.drawn?.horizontal?.sample?.rule === 'between',
+        { timeout: 30000 },
+      );
+      const between = await probeAt([...street, 4]);
+      assert.equal(between.result.kind, 'section');
+      const halfway = (theta(10, 10, 1, FRAME) + theta(10, 10, 2, FRAME)) / 2;
+      assert.ok(
+        Math.abs(between.result.value - halfway) <= 1e-4,
+        `${between.result.value} against the layers' mean ${halfway}`,
+      );
       for (const { text } of [onStreet, roof, ground, section])
         assert.doesNotMatch(text, /voxel|no id/);
       assert.deepEqual(errors, []);

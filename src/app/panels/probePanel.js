@@ -16,6 +16,7 @@
 import { probeRay } from '../../shared/probeRay.js';
 import { heightToLayer, layerCentre } from '../../shared/levels.js';
 import { worldToGrid } from '../../shared/gridRotation.js';
+import { sampleValue } from '../../shared/sectionSample.js';
 import { frameVolume } from '../frameVolume.js';
 import { openValues } from '../voxelValues.js';
 import { pickShape } from '../scenePick.js';
@@ -156,11 +157,12 @@ async function groundResult(options, { position, cell }, frame) {
 }
 
 /**
- * The section's value where the ray meets it: the voxel of the layer (or cell) it drew under
- * that point. The point is the ray's crossing of the plane where the section drawn is known (the
+ * The section's value where the ray meets it: the value it drew there, interpolated between the
+ * two layers (or cells) around its plane as the section is (sectionSample.js), from their exact
+ * values. The point is the ray's crossing of the plane where the section drawn is known (the
  * pick's own point is only as exact as x3dom's pick buffer), else the pick's.
  */
-function sectionResult(options, picked, frame, { start, unit }) {
+async function sectionResult(options, picked, frame, { start, unit }) {
   const { grid } = options.dataset;
   const { horizontal, vertical } = options.sections;
   const axis =
@@ -179,10 +181,16 @@ function sectionResult(options, picked, frame, { start, unit }) {
   // the layer or cell the section drew (a point on a face between two is either's)
   if (plane) voxel[axis] = axis === 2 ? plane.layer : plane.cell;
   const facts = { section: picked.section, ...(axis === 2 ? {} : { axis }) };
-  return valued(options, 'section', 'section', voxel, position, frame).then((result) => ({
-    ...result,
+  let value;
+  if (plane?.sample) {
+    const cell = (index) => options.values.voxel(frame, ...voxel.with(axis, index));
+    const around = await Promise.all([cell(plane.sample.lower), cell(plane.sample.upper)]);
+    value = sampleValue(...around, plane.sample);
+  }
+  return {
+    ...(await valued(options, 'section', 'section', voxel, position, frame, value)),
     ...facts,
-  }));
+  };
 }
 
 /** A result with the variable's value at a voxel (read unless given). */

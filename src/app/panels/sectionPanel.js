@@ -1,24 +1,36 @@
 // Sections: the horizontal one at a height above the ground (by default 2 m, the pedestrian level
 // urban-climate studies report) and a vertical one along x or y at a distance from the grid's
-// origin, each coloured by the variable in the frame shown through a colour map of their own
-// (viridis over the variable's range) with its colour bar, drawn in the scene among the buildings
-// (cells inside them are dark grey). Pictures are made from the frame's codes: the layer whose
-// span holds the height, and for a vertical section each height's layer (uneven layers at their
-// heights). A press on a plane in the 3D view drags it along its normal (the camera stays put);
-// each picture drawn is the 'sections' event (the 2D map beside the view draws it). Its controls
-// are in the layers' fieldset of index.html (#layer-section, #section-height, #layer-vsection,
-// #vsection-axis, #vsection-at), its colour bar in the view's #legend-box (#section-legend-box).
-// The address: `section` (metres above the ground) and `vsection` (x:METRES or y:METRES).
+// origin, each coloured by the variable in the frame shown, drawn in the scene among the
+// buildings (cells inside them are dark grey). Their values are the frame's, decoded from its
+// codes and interpolated to the metres asked (sectionValues.js): the horizontal one linearly
+// between the centres of the two layers around its height (uneven layers by their heights), the
+// vertical one between the two columns of cells around it; below the first layer's centre the
+// first layer as it is, and so on (src/shared/sectionSample.js), as their colour bar's name says.
+// Their colours are their own: the range of the values the sections shown hold in the frame shown
+// (2nd to 98th percentile, src/shared/sectionRange.js), through a diverging map centred on 0 when
+// it is signed, else viridis (src/shared/sectionColours.js). The range follows the frame as the
+// time plays, and so does the colour bar: a range fixed for the run would need every frame read
+// first, and one fixed at the frame the playback started from would saturate later frames. With
+// a vector variable (the wind), the horizontal section carries its wind at the same height
+// (windSection.js) for the map's arrows. A press on a plane in the 3D view drags it along its
+// normal (the camera stays put); each picture drawn is the 'sections' event (the 2D map beside the
+// view draws it). Its controls are in the layers' fieldset of index.html (#layer-section,
+// #section-height, #layer-vsection, #vsection-axis, #vsection-at), its colour bar in the view's
+// #legend-box (#section-legend-box). The address: `section` (metres above the ground) and
+// `vsection` (x:METRES or y:METRES).
 import { round } from '../addressKeys.js';
 import { decodeValue } from '../../shared/valueEncoding.js';
-import { heightToLayer, gridHeight } from '../../shared/levels.js';
-import { viridis } from '../../shared/colorMap.js';
+import { gridHeight } from '../../shared/levels.js';
+import { axisSample, gridAxis, sampleText } from '../../shared/sectionSample.js';
+import { sectionRange } from '../../shared/sectionRange.js';
+import { sectionColours } from '../../shared/sectionColours.js';
 import { frameVolume } from '../frameVolume.js';
-import { drawLegend } from '../legend.js';
+import { horizontalValues, verticalValues } from '../sectionValues.js';
+import { windSection } from '../windSection.js';
+import { drawLegend, legendName } from '../legend.js';
 import { wireDrag } from '../sectionDrag.js';
 
 const byId = (id) => document.getElementById(id);
-const MISSING = [40, 40, 40, 255];
 
 /**
  * The address: `section`, the horizontal section's height above the ground (m), null when none is
@@ -44,14 +56,19 @@ const SECTION_KEYS = [
 export const sectionPanel = {
   name: 'section',
   keys: SECTION_KEYS,
-  /** @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null }} */
-  mount({ dataset, variable, frameUrls, scene, state, current, share, panels, on, emit }) {
+  /** @returns {object} the sections' handle (see `sections` below) */
+  mount({ dataset, base, variable, frameUrls, scene, state, current, share, panels, on, emit }) {
     const time = panels.time;
+    const windVariable = windOf(dataset);
     const section = sections({
       x3dElement: scene.x3dElement,
       dataset,
       variable,
       frameUrls,
+      wind: windVariable?.frames && {
+        variable: windVariable,
+        urls: windVariable.frames.map((frame) => new URL(frame, base).href),
+      },
       time,
       height: state.section,
       vertical: state.vsection,
@@ -94,16 +111,21 @@ function parseVertical(query, state, problems) {
 
 /**
  * @param {object} options x3dElement (the scene, for the drag), dataset, variable (its name),
- *   frameUrls, time (the TimeControls), height (metres, from the address), vertical ({ axis, at }
- *   from the address), onChange({ height, vertical }) for the address and onDraw(sections) after
- *   each picture ({ frame, horizontal, vertical }: each null or a section, see `section` below)
- * @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null }}
+ *   frameUrls, wind ({ variable, urls }: the vector variable and its frames, or null), time (the
+ *   TimeControls), height (metres, from the address), vertical ({ axis, at } from the address),
+ *   onChange({ height, vertical }) for the address and onDraw(sections) after each picture
+ *   ({ frame, horizontal, vertical, colours }: each section null or sectionValues.js's, with its
+ *   `image`, `range` and `map`, the horizontal one with its `wind` ({ u, v } in m/s, or null);
+ *   colours sectionColours.js's scale)
+ * @returns {{ update(): Promise<void>, image: ImageData | null, layer: number | null,
+ *   vertical: ImageData | null, frame: number | null, drawn: object | null, dragging: boolean }}
  */
 function sections({
   x3dElement,
   dataset,
   variable,
   frameUrls,
+  wind,
   time,
   height,
   vertical,
@@ -114,7 +136,8 @@ function sections({
   const { dimensions, spacing } = dataset.grid;
   const size = [dimensions[0] * spacing[0], dimensions[1] * spacing[1], gridHeight(dataset.grid)];
   const controls = sectionControls(height, vertical, size);
-  const panel = { image: null, layer: null, frame: null, vertical: null, dragging: false };
+  const panel = { image: null, layer: null, frame: null, vertical: null, drawn: null };
+  panel.dragging = false;
   const planes = ['section', 'vsection'].map((id) => {
     const node = document.createElement('transform');
     node.id = id;
@@ -127,33 +150,25 @@ function sections({
     byId('section-legend-box').hidden = !shown.some(Boolean);
     if (!shown.some(Boolean)) return onDraw({ frame: null, horizontal: null, vertical: null });
     const index = Math.min(frameUrls.length - 1, Math.floor(time.position));
-    const region = [];
-    if (shown[0]) region.push({ layer: layerAt(dataset.grid, shown[0].metres) });
-    if (shown[1]) region.push({ plane: [shown[1].axis, planeCell(dataset.grid, shown[1])] });
-    const frame = await frameVolume(
-      frameUrls[index],
-      dataset.atlas,
-      dataset.grid.dimensions,
-      region,
-    );
-    const codes = frame.code;
-    panel.frame = index;
-    const sections = { frame: index, horizontal: null, vertical: null };
-    if (shown[0]) {
-      const { metres } = shown[0];
-      sections.horizontal = horizontalSection(codes, dataset.grid, metres, entry.range);
-      panel.image = sections.horizontal.image;
-      panel.layer = sections.horizontal.layer;
-      showPlane(planes[0], sections.horizontal, horizontalCorners(size, metres), index);
-    }
-    if (shown[1]) {
-      const { axis, metres } = shown[1];
-      sections.vertical = verticalSection(codes, dataset.grid, axis, metres, entry.range);
-      panel.vertical = sections.vertical.image;
-      showPlane(planes[1], sections.vertical, verticalCorners(size, axis, metres), index);
-    }
-    legend(entry);
-    onDraw(sections);
+    const drawn = await readSections(dataset, entry, frameUrls[index], shown);
+    drawn.frame = index;
+    const { horizontal, vertical: across } = drawn;
+    // (a wind frame that fails is the wind panel's to say; the section is drawn without arrows)
+    if (horizontal && wind)
+      horizontal.wind = await windSection(
+        wind.urls[index],
+        dataset,
+        wind.variable,
+        horizontal.sample,
+      ).catch(() => null);
+    Object.assign(panel, { frame: index, drawn, image: horizontal?.image ?? null });
+    Object.assign(panel, { layer: horizontal?.layer ?? null, vertical: across?.image ?? null });
+    if (horizontal)
+      showPlane(planes[0], horizontal, horizontalCorners(size, horizontal.metres), index);
+    if (across)
+      showPlane(planes[1], across, verticalCorners(size, across.axis, across.metres), index);
+    legend(variable, entry, drawn);
+    onDraw(drawn);
   };
   panel.update = coalesced(draw);
   const changed = () => {
@@ -174,6 +189,52 @@ function sections({
       onMove: (n, metres) => controls.move(n, metres) && changed(),
     });
   return panel;
+}
+
+/** The dataset's vector variable (the wind), or null. */
+function windOf(dataset) {
+  return Object.values(dataset.variables).find((variable) => variable.kind === 'vector') ?? null;
+}
+
+/**
+ * The sections shown ([horizontal, vertical] placed, each null or { axis, metres }) of the frame
+ * at `url`: their values (decoded, interpolated), then their colours over the range they hold
+ * together and their pictures.
+ */
+async function readSections(dataset, entry, url, [placedHorizontal, placedVertical]) {
+  const { grid } = dataset;
+  const region = [];
+  for (const placed of [placedHorizontal, placedVertical].filter(Boolean)) {
+    const { lower, upper } = axisSample(gridAxis(grid, placed.axis), placed.metres);
+    for (const cell of new Set([lower, upper]))
+      region.push(placed.axis === 2 ? { layer: cell } : { plane: [placed.axis, cell] });
+  }
+  const frame = await frameVolume(url, dataset.atlas, grid.dimensions, region);
+  const value = (i, j, k) => {
+    const code = frame.code(i, j, k);
+    return code === 0 ? NaN : decodeValue(code, entry.range);
+  };
+  const horizontal = placedHorizontal && horizontalValues(value, grid, placedHorizontal.metres);
+  const vertical =
+    placedVertical && verticalValues(value, grid, placedVertical.axis, placedVertical.metres);
+  const shown = [horizontal, vertical].filter(Boolean);
+  const colours = sectionColours(sectionRange(shown.map((section) => section.values)));
+  for (const section of shown)
+    Object.assign(section, {
+      image: picture(section, colours),
+      range: colours.range,
+      map: colours.map,
+    });
+  return { horizontal: horizontal || null, vertical: vertical || null, colours };
+}
+
+/** A section's picture (row 0 its top) in the sections' colours. */
+function picture({ values, width, height }, { colour }) {
+  const image = new ImageData(width, height);
+  for (let j = 0; j < height; j++)
+    for (let i = 0; i < width; i++)
+      image.data.set(colour(values[i + width * j]), 4 * ((height - 1 - j) * width + i));
+  return image;
 }
 
 /**
@@ -240,81 +301,6 @@ function coalesced(draw) {
   };
 }
 
-/** The layer whose span holds a height above the ground. */
-function layerAt(grid, metres) {
-  const layer = Array.isArray(grid.levels)
-    ? heightToLayer(grid.levels, metres)
-    : metres / grid.spacing[2];
-  return Math.min(grid.dimensions[2] - 1, Math.max(0, Math.floor(layer)));
-}
-
-/**
- * A section: its values on a width × height grid of cells (i + width j, j = 0 the bottom row,
- * NaN missing), its picture (row 0 the top), the metres its columns and rows span, and what it is.
- */
-function section(values, [width, height], range, extent, facts) {
-  const image = new ImageData(width, height);
-  for (let j = 0; j < height; j++)
-    for (let i = 0; i < width; i++)
-      image.data.set(colourOf(values[i + width * j], range), 4 * ((height - 1 - j) * width + i));
-  return { values, width, height, image, range, extent, ...facts };
-}
-
-/** The cell across `axis` (0: x, 1: y) of a vertical section at `metres` along it. */
-function planeCell(grid, { axis, metres }) {
-  return Math.min(grid.dimensions[axis] - 1, Math.floor(metres / grid.spacing[axis]));
-}
-
-/** The horizontal section at a height: the layer holding it, north up (codes(i, j, k)). */
-function horizontalSection(codes, grid, metres, range) {
-  const [nx, ny] = grid.dimensions;
-  const k = layerAt(grid, metres);
-  const values = new Float32Array(nx * ny);
-  for (let j = 0; j < ny; j++)
-    for (let i = 0; i < nx; i++) values[i + nx * j] = valueOf(codes(i, j, k), range);
-  const extent = [
-    [0, nx * grid.spacing[0]],
-    [0, ny * grid.spacing[1]],
-  ];
-  return section(values, [nx, ny], range, extent, { kind: 'horizontal', metres, layer: k });
-}
-
-/**
- * A vertical section at `metres` along `axis`: along the other horizontal axis, rows from the
- * bottom of the grid up (even layers one row each; uneven ones resampled by height, four rows a
- * layer at most).
- */
-function verticalSection(codes, grid, axis, metres, range) {
-  const [nx, ny, nz] = grid.dimensions;
-  const cell = planeCell(grid, { axis, metres });
-  const across = axis === 0 ? ny : nx;
-  const uneven = Array.isArray(grid.levels);
-  const rows = uneven ? Math.min(4 * nz, 1024) : nz;
-  const top = gridHeight(grid);
-  const values = new Float32Array(across * rows);
-  for (let r = 0; r < rows; r++) {
-    const k = uneven ? layerAt(grid, (top * (r + 0.5)) / rows) : r;
-    for (let c = 0; c < across; c++) {
-      const [i, j] = axis === 0 ? [cell, c] : [c, cell];
-      values[c + across * r] = valueOf(codes(i, j, k), range);
-    }
-  }
-  const extent = [
-    [0, across * grid.spacing[1 - axis]],
-    [0, top],
-  ];
-  return section(values, [across, rows], range, extent, { kind: 'vertical', axis, metres, cell });
-}
-
-function valueOf(code, range) {
-  return code === 0 ? NaN : decodeValue(code, range);
-}
-
-function colourOf(value, range) {
-  if (Number.isNaN(value)) return MISSING;
-  return [...viridis((value - range[0]) / (range[1] - range[0] || 1)), 255];
-}
-
 /** The corners of the horizontal plane (south-west first, counter-clockwise). */
 function horizontalCorners([width, depth], height) {
   return [
@@ -349,35 +335,43 @@ function planeExtent(size, { axis, metres }) {
 
 /**
  * A plane through four corners (grid metres), textured with the section's picture, cells as
- * sharp squares. The same picture moved (a drag within one layer) only moves the corners.
+ * sharp squares. A new picture replaces the texture's image only; the same one moved only moves
+ * the corners.
  */
-function showPlane(node, { image, kind, layer, axis, cell }, corners, frame) {
-  const key = `${frame} ${kind} ${layer ?? ''} ${axis ?? ''} ${cell ?? ''}`;
+function showPlane(node, { image, kind, metres, range }, corners, frame) {
+  const key = `${frame} ${kind} ${metres} ${range}`;
   const coordinate = node.querySelector('coordinate');
-  if (node.dataset.picture === key && coordinate) {
-    coordinate.setAttribute('point', corners.flat().join(' '));
-    return;
-  }
+  if (coordinate) coordinate.setAttribute('point', corners.flat().join(' '));
+  if (node.dataset.picture === key && coordinate) return;
   node.dataset.picture = key;
   const canvas = document.createElement('canvas');
   [canvas.width, canvas.height] = [image.width, image.height];
   canvas.getContext('2d').putImageData(image, 0, 0);
   const url = canvas.toDataURL('image/png');
+  const texture = node.querySelector('imagetexture');
+  if (texture && coordinate) return texture.setAttribute('url', url);
   // no Material: the texture's colours as they are, unlit (the X3D rule)
   node.innerHTML = `<shape><appearance>
 <imagetexture url="${url}" repeatS="false" repeatT="false"><textureproperties magnificationFilter="NEAREST_PIXEL" minificationFilter="NEAREST_PIXEL" generateMipMaps="false"></textureproperties></imagetexture></appearance>
 <indexedfaceset solid="false" coordIndex="0 1 2 3 -1" texCoordIndex="0 1 2 3 -1"><coordinate point="${corners.flat().join(' ')}"></coordinate><texturecoordinate point="0 0 1 0 1 1 0 1"></texturecoordinate></indexedfaceset></shape>`;
 }
 
-function legend(entry) {
-  const table = new Uint8Array(1024);
-  for (let code = 1; code < 256; code++) table.set([...viridis((code - 1) / 254), 255], 4 * code);
-  drawLegend(
-    byId('section-legend'),
-    byId('section-legend-ticks'),
-    table,
-    [1, 255],
-    entry.range,
-    entry.units ?? '',
-  );
+/**
+ * The sections' colour bar over their own range, named by the sections shown (what each draws:
+ * "section at 3 m (interpolated from 2 and 6 m)") and their variable.
+ */
+function legend(variable, entry, { horizontal, vertical, colours }) {
+  const where = [
+    horizontal ? `section at ${horizontal.metres} m (${sampleText(horizontal.sample)})` : null,
+    vertical
+      ? `vertical section across ${'xy'[vertical.axis]} at ${vertical.metres} m (${sampleText(vertical.sample, 'cell')})`
+      : null,
+  ].filter(Boolean);
+  byId('section-legend-name').textContent = legendName(where.join(', '), variable, entry.units);
+  const [canvas, ticks] = [byId('section-legend'), byId('section-legend-ticks')];
+  if (Number.isNaN(colours.range[0])) {
+    canvas.getContext('2d').clearRect(0, 0, canvas.width, canvas.height);
+    return ticks.replaceChildren('no values: all missing');
+  }
+  drawLegend(canvas, ticks, colours.table, [1, 255], colours.range, entry.units ?? '');
 }
