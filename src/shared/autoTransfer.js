@@ -108,7 +108,8 @@ export function automaticFunction({ all, near }, variable, { palette: own } = {}
       : [...own].reverse()
     : high
       ? THERMAL.slice(5)
-      : THERMAL.slice(0, 6);
+      : // (from its mid blue: the map's navy end, opaque, is near black over the dark view)
+        THERMAL.slice(1, 6);
   const points = pointsOver(palette, window, opacity);
   // the bulk's side of the window holds every value past it: the bulk itself, clear
   for (const n of high ? [1] : [MOVABLE_POINTS, MOVABLE_POINTS + 1]) points[n][3] = 0;

@@ -148,7 +148,7 @@ test(
       }));
       assert.deepEqual(
         { ...shown, ticks: /g\/kg/.test(shown.ticks) },
-        { editor: true, legend: 'humidity (g/kg)', ticks: true, frames: 1 },
+        { editor: true, legend: 'with: humidity (g/kg)', ticks: true, frames: 1 },
       );
       const both = await view(page);
       assert.ok(differing(first, both) > 100, 'humidity changes the picture');

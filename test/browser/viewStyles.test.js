@@ -94,7 +94,7 @@ test('the viewer draws its volume as asked', { skip: browserSkip, timeout: 60000
       const { page, errors } = await open('&with=wind_speed');
       assertGolden('sample-two-variables', await view(page), version);
       const named = await page.evaluate(() => document.getElementById('legend-b-name').textContent);
-      assert.equal(named, 'wind_speed (m/s)');
+      assert.equal(named, 'with: wind_speed (m/s)');
       await page.close();
       assert.deepEqual(errors, []);
     });
