@@ -38,14 +38,33 @@ const RENDER_OPTIONS = [
   'style',
   'iso',
 ];
-const { values, positionals } = parseArgs({
-  allowPositionals: true,
-  options: {
-    json: { type: 'boolean' },
-    sizes: { type: 'string' },
-    ...Object.fromEntries(RENDER_OPTIONS.map((name) => [name, { type: 'string' }])),
-  },
-});
+const USAGE = `Usage: npm run bench [-- PART …] [--json] [render's options] [scale's options]
+  parts: ${Object.keys(PARTS).join(', ')} (all but ${ON_REQUEST.join(', ')} by default)
+  render: --dataset DIR --size WxH --sd STEP --window LO:HI --opacity A --buildings 0|1
+          --frames N --rounds N --style opacity|shaded|mip|iso|all --iso CODE
+  scale:  --sizes 250,1000,2048 --frames N
+`;
+let parsed;
+try {
+  parsed = parseArgs({
+    allowPositionals: true,
+    options: {
+      help: { type: 'boolean' },
+      json: { type: 'boolean' },
+      sizes: { type: 'string' },
+      ...Object.fromEntries(RENDER_OPTIONS.map((name) => [name, { type: 'string' }])),
+    },
+  });
+} catch (error) {
+  // an unknown or malformed option: said as a user reads it, with the usage
+  process.stderr.write(`error: ${error.message.split('. ')[0]}\n\n${USAGE}`);
+  process.exit(1);
+}
+const { values, positionals } = parsed;
+if (values.help) {
+  process.stdout.write(USAGE);
+  process.exit(0);
+}
 const renderOptions = Object.fromEntries(
   RENDER_OPTIONS.filter((name) => values[name] !== undefined).map((name) => [name, values[name]]),
 );

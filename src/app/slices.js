@@ -4,7 +4,8 @@
 // the contract lays them out.
 import { atlasPixel } from '../shared/atlasLayout.js';
 import { decodeValue, MISSING_CODE } from '../shared/valueEncoding.js';
-import { viridis } from '../shared/colorMap.js';
+import { sectionColours } from '../shared/sectionColours.js';
+import { codeQuantum, formatMeasured } from '../shared/valueFormat.js';
 import { openPageDataset } from './datasetLoader.js';
 import { drawContours } from './sliceContours.js';
 import { imagePixels } from '../frames/imagePixels.js';
@@ -96,28 +97,35 @@ function levelValues(dataset, variable, component, pixels, k) {
   return values;
 }
 
+/**
+ * The level's colours: a signed quantity (u, v, w, an anomaly: a range across 0) through the
+ * diverging map, symmetric about 0, white at 0; others through viridis (as the sections').
+ */
+function levelScale(shownRange) {
+  const [low, high] = shownRange;
+  const reach = Math.max(-low, high);
+  return low < 0 && high > 0
+    ? sectionColours({ range: [-reach, reach], diverging: true })
+    : sectionColours({ range: shownRange, diverging: false });
+}
+
 /** The level's picture, north up (voxel row j = 0, the south edge, at the bottom). */
-function paintLevel(slice, values, [nx, ny], shownRange) {
+function paintLevel(slice, values, [nx, ny], scale) {
   const image = new ImageData(nx, ny);
-  for (let j = 0; j < ny; j++) {
-    for (let i = 0; i < nx; i++) {
-      const value = values[i + nx * j];
-      const p = 4 * ((ny - 1 - j) * nx + i);
-      const rgb = Number.isNaN(value)
-        ? [40, 40, 40]
-        : viridis((value - shownRange[0]) / (shownRange[1] - shownRange[0]));
-      image.data.set([...rgb, 255], p);
-    }
-  }
+  for (let j = 0; j < ny; j++)
+    for (let i = 0; i < nx; i++)
+      image.data.set(scale.colour(values[i + nx * j]), 4 * ((ny - 1 - j) * nx + i));
   slice.getContext('2d').putImageData(image, 0, 0);
 }
 
-function drawLegend(shownRange, units) {
+function drawLegend(scale, units) {
   const legend = $('legend').getContext('2d');
   for (let x = 0; x < 300; x++) {
-    legend.fillStyle = `rgb(${viridis(x / 299).join(',')})`;
+    const code = 1 + Math.round((x / 299) * 254);
+    legend.fillStyle = `rgb(${scale.table.slice(4 * code, 4 * code + 3).join(',')})`;
     legend.fillRect(x, 0, 1, 16);
   }
+  const shownRange = scale.range;
   const unit = units ? ` ${units}` : '';
   $('legend-low').textContent = `${+shownRange[0].toPrecision(5)}${unit}`;
   $('legend-high').textContent = `${+shownRange[1].toPrecision(5)}${unit}`;
@@ -141,30 +149,43 @@ async function render(dataset, slice) {
       ? [0, Math.max(Math.abs(range[0]), Math.abs(range[1])) * Math.sqrt(3)]
       : range;
   const values = levelValues(dataset, variable, component, pixels, k);
-  paintLevel(slice, values, [nx, ny], shownRange);
+  const scale = levelScale(shownRange);
+  paintLevel(slice, values, [nx, ny], scale);
   const svg = $('contours');
   svg.hidden = !$('show-contours').checked;
-  const contours = svg.hidden ? null : drawContours(svg, values, [nx, ny], shownRange);
-  drawLegend(shownRange, variable.units);
-  return { values, variable, component, shownRange, contours };
+  const contours = svg.hidden ? null : drawContours(svg, values, [nx, ny], scale.range);
+  drawLegend(scale, variable.units);
+  return { values, variable, component, shownRange: scale.range, contours, range };
 }
 
-/** The value under the mouse, in #probe. */
+/**
+ * The value under the mouse, in #probe; returns refresh(), which says it again for the level
+ * drawn now (another variable, level or frame under a still mouse), not the last one's.
+ */
 function wireProbe(slice, dataset, shown) {
   const [nx, ny] = dataset.grid.dimensions;
-  slice.addEventListener('mousemove', (event) => {
+  let cell = null;
+  const say = () => {
     const current = shown();
-    if (!current) return;
+    if (!current || !cell) return;
+    const [i, j] = cell;
+    const value = current.values[i + nx * j];
+    const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
+    const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
+    // decoded from the atlas's codes: printed to their step
+    const text = formatMeasured(value, codeQuantum(current.range));
+    $('probe').textContent =
+      `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${text} ${current.variable.units ?? ''}`}`;
+  };
+  slice.addEventListener('mousemove', (event) => {
     const box = slice.getBoundingClientRect();
     const i = Math.floor(((event.clientX - box.left) / box.width) * nx);
     const j = ny - 1 - Math.floor(((event.clientY - box.top) / box.height) * ny);
     if (i < 0 || j < 0 || i >= nx || j >= ny) return;
-    const value = current.values[i + nx * j];
-    const x = dataset.grid.origin[0] + (i + 0.5) * dataset.grid.spacing[0];
-    const y = dataset.grid.origin[1] + (j + 0.5) * dataset.grid.spacing[1];
-    $('probe').textContent =
-      `x ${x}, y ${y}: ${Number.isNaN(value) ? 'building / missing' : `${value.toFixed(2)} ${current.variable.units ?? ''}`}`;
+    cell = [i, j];
+    say();
   });
+  return say;
 }
 
 async function main() {
@@ -195,8 +216,11 @@ async function main() {
     $('component').replaceChildren(...components.map((name) => new Option(name, name)));
     $('component').disabled = components.length === 1;
   };
-  wireProbe(slice, dataset, () => current);
-  const draw = async () => (current = await render(dataset, slice));
+  const refreshProbe = wireProbe(slice, dataset, () => current);
+  const draw = async () => {
+    current = await render(dataset, slice);
+    refreshProbe();
+  };
   const rerender = () => draw().catch((error) => showError(error.message));
   variableSelect.addEventListener('change', () => {
     updateComponents();
