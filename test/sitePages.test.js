@@ -11,11 +11,7 @@ import { REPOSITORY } from './helpers/sharedData.js';
 import { startVite } from './helpers/viteServer.js';
 import { temporaryFolder } from './helpers/temporary.js';
 import { makeSample, SAMPLE_DATASET } from '../tools/sample.js';
-import {
-  figure2FilesMissing,
-  FIGURE2_FOLDER,
-  writeFigure2Files,
-} from '../tools/sample/figure2.js';
+import { figure2FilesMissing, FIGURE2_FOLDER, writeFigure2Files } from '../tools/sample/figure2.js';
 import { buildLibrary } from '../tools/buildLibrary.js';
 
 /** The sample and Figure 2's files, as npm start leaves them. */
@@ -52,7 +48,7 @@ async function assertFigure2Served(origin) {
   assert.equal(missing.status, 404, 'a missing folder stays a 404');
 }
 
-test('the header\'s link to Figure 2 opens it under npm start', { timeout: 600000 }, async () => {
+test("the header's link to Figure 2 opens it under npm start", { timeout: 600000 }, async () => {
   await sampleAsStartMakesIt();
   const vite = await startVite({ testPages: false });
   try {

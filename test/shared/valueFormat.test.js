@@ -3,11 +3,7 @@
 // to the decimals one code step needs.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import {
-  codeQuantum,
-  decimalsFor,
-  formatMeasured,
-} from '../../src/shared/valueFormat.js';
+import { codeQuantum, decimalsFor, formatMeasured } from '../../src/shared/valueFormat.js';
 import { decodeValue } from '../../src/shared/valueEncoding.js';
 const valueText = (value, quantum) => formatMeasured(value, quantum, '');
 
