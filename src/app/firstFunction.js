@@ -4,7 +4,12 @@
 // without buildings, its lowest tenth. A frame of one value (an anomaly's first frame, where the
 // run starts uniform) tells nothing: then the last frame's.
 import { automaticFunction } from '../shared/autoTransfer.js';
-import { frameVolume } from './frameVolume.js';
+import { frameSource } from '../frames/index.js';
+import { frameCodes } from './frameCodes.js';
+
+// a frame of at most this many voxels is counted whole (as frameVolume.js reads it whole), so a
+// store's small frame gets the function its PNG atlas would
+const OVERVIEW_VOXELS = 2 ** 25;
 
 /**
  * @param {object} dataset dataset.json, validated
@@ -29,16 +34,24 @@ function distinctCodes(counts) {
   return distinct;
 }
 
-/** A frame's code counts, all and near the ground. */
+/**
+ * A frame's code counts, all and near the ground: of its codes, or, for a frame of more than
+ * OVERVIEW_VOXELS whose source has an overview, of that (a store's coarse level: a 2048² × 512
+ * frame is not read whole for this).
+ */
 async function frameCounts(dataset, url) {
-  const [nx, ny, nz] = dataset.grid.dimensions;
-  const layers = Array.from({ length: nz }, (_, k) => ({ layer: k }));
-  const frame = await frameVolume(url, dataset.atlas, dataset.grid.dimensions, layers);
+  const source = frameSource(url);
+  const voxels = dataset.grid.dimensions.reduce((a, b) => a * b, 1);
+  const { codes, dimensions } =
+    source.overview && voxels > OVERVIEW_VOXELS
+      ? await source.overview(url)
+      : { codes: await frameCodes(url, dataset.atlas), dimensions: dataset.grid.dimensions };
+  const [nx, ny, nz] = dimensions;
   const all = new Float64Array(256);
   const byLevel = [];
   for (let k = 0; k < nz; k++) {
     const counts = new Float64Array(256);
-    for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) counts[frame.code(i, j, k)]++;
+    for (let n = nx * ny * k; n < nx * ny * (k + 1); n++) counts[codes[n]]++;
     byLevel.push(counts);
     for (let code = 1; code < 256; code++) all[code] += counts[code];
   }

@@ -9,6 +9,9 @@
 //   codes(url, atlas)         the frame's codes at the grid's resolution, one byte a voxel,
 //                             i + nx (j + ny k) (atlas: the dataset's layout, for image frames)
 //   histogram(url, atlas)     counts of the codes 1..255 (codeCounts.js), missing left out
+//   overview(url)             optional: { codes, dimensions } of the frame at a coarse level, for
+//                             what needs its whole shape but not every voxel (the first transfer
+//                             function), where reading it whole would cost (a store's)
 //   region(url, dimensions, region)
 //                             optional: { code(i, j, k) } reading only what a tool's region
 //                             crosses (frameVolume.js), for frames too large to read whole

@@ -82,5 +82,6 @@ export const storeFrames = {
   arrive: async () => true,
   codes: async (url) => (await zarrFrameVolume(url, 0)).codes,
   histogram: async (url) => codeCounts((await zarrFrameVolume(url, HISTOGRAM_LEVEL)).codes),
+  overview: (url) => zarrFrameVolume(url, HISTOGRAM_LEVEL),
   region,
 };

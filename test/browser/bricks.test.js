@@ -18,6 +18,8 @@ import {
 } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { brickedDatasets } from '../helpers/brickedDataset.js';
+import { defaultPoints } from '../../src/shared/transferPoints.js';
+import { encodePoints } from '../../src/app/addressKeys.js';
 
 // under public/datasets (git-ignored), so that the dev server serves it from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.bricks-${process.pid}`);
@@ -30,8 +32,10 @@ test('a store streamed in bricks', { skip: browserSkip, timeout: 600000 }, async
   brickedDatasets(folder);
   const vite = await startVite();
   const browser = await launchBrowser();
+  // the editor's fixed function in the address: these compare the sources' pictures, and the
+  // first function chosen from a frame's codes would wait for the bricks a test holds back
   const address = (name) =>
-    `${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/&hide=wind`;
+    `${vite.origin}/?dataset=datasets/${path.basename(folder)}/${name}/&hide=wind&tf=${encodePoints(defaultPoints())}`;
   const pictures = new Map();
   /** The picture of a dataset once drawn whole (PNG) or with every brick in (store). */
   const picture = async (name, change = null) => {

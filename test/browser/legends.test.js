@@ -13,6 +13,11 @@ import { makeSample } from '../../tools/sample.js';
 
 const sample = path.join(REPOSITORY, 'public/datasets/sample/dataset.json');
 
+// the sections' bar names both, with what each draws (sectionSample.js)
+const SECTIONS =
+  "section at 2 m (a layer's centre), vertical section across x at 500 m (interpolated from " +
+  '498 and 502 m): temperature (K)';
+
 /** The bars shown over the view: their names, in order. */
 const shownBars = (page) =>
   page.evaluate(() =>
@@ -34,28 +39,22 @@ test(
         `${vite.origin}/?dataset=datasets/sample/&section=2&vsection=x:500`,
       );
       await page.waitForFunction(
-        () => document.getElementById('wind-legend-name').textContent !== '',
+        () =>
+          document.getElementById('wind-legend-name').textContent !== '' &&
+          document.getElementById('section-legend-name').textContent !== '',
         { timeout: 120000 },
       );
       assert.deepEqual(await shownBars(page), [
         'volume: temperature (K)',
-        'section at 2 m, vertical section across x at 500 m: temperature (K)',
+        SECTIONS,
         'streamlines: wind speed (m/s)',
       ]);
       await page.click('#layer-wind');
-      assert.deepEqual(await shownBars(page), [
-        'volume: temperature (K)',
-        'section at 2 m, vertical section across x at 500 m: temperature (K)',
-      ]);
+      assert.deepEqual(await shownBars(page), ['volume: temperature (K)', SECTIONS]);
       await page.click('#layer-temperature');
-      assert.deepEqual(await shownBars(page), [
-        'section at 2 m, vertical section across x at 500 m: temperature (K)',
-      ]);
+      assert.deepEqual(await shownBars(page), [SECTIONS]);
       await page.click('#layer-wind');
-      assert.deepEqual(await shownBars(page), [
-        'section at 2 m, vertical section across x at 500 m: temperature (K)',
-        'streamlines: wind speed (m/s)',
-      ]);
+      assert.deepEqual(await shownBars(page), [SECTIONS, 'streamlines: wind speed (m/s)']);
       // the address keeps the volume off: reopened, its bar is not there
       await page.waitForFunction(() => /[?&]hide=temperature\b/.test(location.search));
       // (the volume hidden does not draw: the wind's bar says the page is up)

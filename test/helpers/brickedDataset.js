@@ -35,7 +35,9 @@ export function brickedDatasets(folder) {
         }
     writeEulagDump(path.join(folder, `T_${t}.txt`), values, BRICKED_GRID);
   }
-  const png = convertTemperatures(folder, '--buildings', 'mask');
+  // (no values.zarr: the tools' readouts are to go through the store's chunks, which exact
+  // values would route them around; voxelValues.test.js tests those)
+  const png = convertTemperatures(folder, '--buildings', 'mask', '--no-values');
   const folders = { png };
   folders.store = storeOnlyCopy(png, path.join(folder, 'store'));
   folders['png-masked'] = withoutBuildings(png, path.join(folder, 'png-masked'));
