@@ -92,11 +92,15 @@ export function automaticFunction({ all, near }, variable, { palette: own } = {}
   let window = high
     ? [percentile(from), percentile(1 - SPOTS)]
     : [percentile(SPOTS), percentile(from)];
-  if (window[1] - window[0] < 2)
-    window = [Math.max(1, window[0] - 1), Math.min(254, window[1] + 1)];
+  if (window[1] - window[0] < 2) window = widened(window);
+  // opacity rises over the codes from the tail's start to where a third of it is in, each code
+  // counted whole: a field of a few values still has its extreme one drawn
+  const start = percentile(from);
+  const full = percentile(high ? 1 - TAIL * (1 - OPAQUE_FROM) : TAIL * (1 - OPAQUE_FROM));
+  const span = Math.abs(full - start) + 1;
   const opacity = (code) => {
-    const into = (high ? rank(code) - from : from - rank(code)) / TAIL;
-    const above = Math.min(1, Math.max(0, into / OPAQUE_FROM));
+    const into = (high ? code - start : start - code) + 0.5;
+    const above = Math.min(1, into / span);
     return into < 0 ? 0 : Math.round(FAINT + (STRONG - FAINT) * above ** 1.5);
   };
   // the tail in the thermal map's half on its side: warm colours for the high values, cool ones
@@ -111,8 +115,10 @@ export function automaticFunction({ all, near }, variable, { palette: own } = {}
       : // (from its mid blue: the map's navy end, opaque, is near black over the dark view)
         THERMAL.slice(1, 6);
   const points = pointsOver(palette, window, opacity);
-  // the bulk's side of the window holds every value past it: the bulk itself, clear
-  for (const n of high ? [1] : [MOVABLE_POINTS, MOVABLE_POINTS + 1]) points[n][3] = 0;
+  // the bulk's side of the window holds every value past it: the bulk itself, clear (where
+  // there is one: a field of one value is all tail)
+  const bulk = high ? cumulative[window[0] - 1] > 0 : cumulative[255] - cumulative[window[1]] > 0;
+  if (bulk) for (const n of high ? [1] : [MOVABLE_POINTS, MOVABLE_POINTS + 1]) points[n][3] = 0;
   return { points, window };
 }
 
@@ -130,6 +136,12 @@ function divergingFunction(percentile, zero) {
     return Math.round(FAINT * Math.min(1, distance / 0.3) + (STRONG - FAINT) * above ** 2);
   };
   return { points: pointsOver(DIVERGING, window, opacity), window };
+}
+
+/** A window of fewer than two codes (a field of one or two values) made two wide, within 1..255. */
+function widened([low, high]) {
+  const from = Math.max(1, Math.min(low - 1, 253));
+  return [from, Math.min(255, Math.max(high + 1, from + 2))];
 }
 
 /** The 18 points: missing clear, the sixteen through `palette` with opacity(code), the last. */

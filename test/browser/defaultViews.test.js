@@ -53,12 +53,14 @@ function converted(name, args) {
   return `datasets/${path.basename(folder)}/${name}/`;
 }
 
-/** The top view of the viewer at `address`, the legends put aside. */
-async function topView(browser, origin, address) {
+/** The top view of the viewer at `address`, the overlays put aside. */
+async function topView(browser, origin, address, before = async () => {}) {
   const { page, errors } = await openViewer(browser, `${origin}/?${address}`, {
     width: 1000,
     height: 700,
   });
+  // (what the caller takes of the first view, on the same page)
+  await before(page);
   await page.click('[data-nav="top"]');
   await new Promise((resolve) => setTimeout(resolve, 500));
   const picture = await viewerPicture(page);
@@ -108,7 +110,10 @@ test(
       for (const [name, { skip, make }] of Object.entries(DATASETS))
         await t.test(name, { skip }, async () => {
           const address = `dataset=${await make()}`;
-          const on = await topView(browser, vite.origin, address);
+          let first = null;
+          const on = await topView(browser, vite.origin, address, async (page) => {
+            first = await viewerPicture(page);
+          });
           const off = await topView(browser, vite.origin, `${address}&opacity=0`);
           const { roofs, share } = roofChange(on.picture, off.picture);
           if (name !== 'wrf') {
@@ -123,13 +128,8 @@ test(
             colours >= MIN_COLOURS,
             `${name}: the volume has structure (${colours} colours)`,
           );
-          const { page, errors } = await openViewer(browser, `${vite.origin}/?${address}`, {
-            width: 1000,
-            height: 700,
-          });
-          assertGolden(`default-${name}`, await viewerPicture(page), version);
-          await page.close();
-          assert.deepEqual([...on.errors, ...off.errors, ...errors], []);
+          assertGolden(`default-${name}`, first, version);
+          assert.deepEqual([...on.errors, ...off.errors], []);
         });
     } finally {
       await browser.close();

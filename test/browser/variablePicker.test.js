@@ -12,6 +12,8 @@ import { openViewer, viewerDrawn } from '../helpers/viewerPage.js';
 import { REPOSITORY } from '../helpers/sharedData.js';
 import { convertOk } from '../helpers/runTool.js';
 import { writeEulagDump } from '../../tools/fixtures/eulagWriter.js';
+import { overlayPoints } from '../../src/shared/transferPoints.js';
+import { encodePoints } from '../../src/app/addressKeys.js';
 
 // under public/datasets (git-ignored), so that the dev server serves it from the page's origin
 const folder = path.join(REPOSITORY, `public/datasets/.picker-${process.pid}`);
@@ -132,7 +134,12 @@ test(
       const first = await view(alone.page);
       await alone.page.close();
 
-      const { page, errors } = await openViewer(browser, `${base}&with=humidity`);
+      // (the overlay's fixed function: humidity's five values would get a first function that
+      // draws only its highest, too little to tell the pictures apart)
+      const { page, errors } = await openViewer(
+        browser,
+        `${base}&with=humidity&tf2=${encodePoints(overlayPoints())}`,
+      );
       const options = await page.evaluate(() =>
         [...document.querySelectorAll('#variable-b option')].map((o) => [o.value, o.selected]),
       );

@@ -65,4 +65,23 @@ test('a frame with no value gives no function; a constant one a window of a few 
     { range: [0, 1] },
   );
   assert.ok(chosen.window[1] - chosen.window[0] >= 2);
+  // at the codes' ends too: a valid window, its one value drawn
+  for (const code of [1, 255]) {
+    const end = automaticFunction(
+      { all: counts((c) => (c === code ? 10 : 0)), near: null },
+      { range: [0, 1] },
+    );
+    const [low, high] = end.window;
+    assert.ok(low >= 1 && high <= 255 && high - low >= 2, `${end.window} for code ${code}`);
+    assert.ok(tableFromPoints(end.points, end.window)[4 * code + 3] > 60, `code ${code} drawn`);
+  }
+});
+
+test('a field of a few values has its extreme one drawn', () => {
+  // five values, a fifth of the voxels each (the picker test's humidity)
+  const all = counts((c) => ([10, 70, 130, 190, 250].includes(c) ? 100 : 0));
+  const chosen = automaticFunction({ all, near: all }, { range: [5, 5.4] });
+  const table = tableFromPoints(chosen.points, chosen.window);
+  assert.ok(table[4 * 250 + 3] > 60, `the highest value drawn: ${table[4 * 250 + 3]}`);
+  assert.equal(table[4 * 130 + 3], 0, 'the bulk clear');
 });

@@ -153,7 +153,8 @@ test('frames that cannot fit on the disk of --out are refused before any is read
   assert.ok(seconds < 1, `refused after ${seconds.toFixed(2)} s`);
   assert.match(
     error.message,
-    /^--out .*long-out: the conversion needs at least 40000\.0 GB of disk for 1 × 10000 frame\(s\) of 1000×1000×1000 cells .*, and .* has [\d.]+ GB free; free space/,
+    // (θ and its level anomaly, derived by default, both spilled)
+    /^--out .*long-out: the conversion needs at least 80000\.0 GB of disk for 2 × 10000 frame\(s\) of 1000×1000×1000 cells .*, and .* has [\d.]+ GB free; free space/,
   );
   assert.deepEqual(fs.readdirSync(folder).sort(), before);
 });

@@ -81,6 +81,8 @@ test('to_canyon writes the same codes, levels and brick ranges as the converter'
     'u,v,w',
     '--format',
     'zarr',
+    // (Python's to_canyon derives no level anomaly yet: issue 25, one set of conventions)
+    '--no-anomaly',
   );
   const python = path.join(folder, 'python');
   const spec = path.join(folder, 'spec.json');
