@@ -14,23 +14,9 @@
 //   diverging map centred on 0 with both tails opaque and 0 clear.
 // ParaView and vtk.js start from a linear ramp over the range; rank-based opacity is what the
 // histogram-equalised presets of medical viewers do, for the same reason.
-import { MOVABLE_POINTS, pointCodes } from './transferPoints.js';
+import { MOVABLE_POINTS, pointCodes, THERMAL } from './transferPoints.js';
 import { FIRST_CODE, LAST_CODE } from './valueEncoding.js';
 
-// cold to warm (ColorBrewer RdYlBu, reversed): temperatures
-export const THERMAL = [
-  [49, 54, 149],
-  [69, 117, 180],
-  [116, 173, 209],
-  [171, 217, 233],
-  [224, 243, 248],
-  [255, 255, 191],
-  [254, 224, 144],
-  [253, 174, 97],
-  [244, 109, 67],
-  [215, 48, 39],
-  [165, 0, 38],
-];
 // ColorBrewer RdBu, reversed (blue negative, red positive), white at 0
 export const DIVERGING = [
   [5, 48, 97],

@@ -11,8 +11,9 @@ export const POINT_COUNT = 18;
 export const MOVABLE_POINTS = 16;
 export const DEFAULT_WINDOW = [1, 254];
 
-// cold to warm (ColorBrewer RdYlBu, reversed), for the default points
-const THERMAL = [
+// cold to warm (ColorBrewer RdYlBu, reversed), for the default points and the first function's
+// tails (autoTransfer.js)
+export const THERMAL = [
   [49, 54, 149],
   [69, 117, 180],
   [116, 173, 209],

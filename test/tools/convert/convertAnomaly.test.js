@@ -17,6 +17,7 @@ import { readFrameCodes } from '../../../tools/io/datasetReader.js';
 import { openZarrArray } from '../../../src/shared/zarr/zarrArray.js';
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
 import { validateDataset } from '../../../src/shared/dataset/contract.js';
+import { readHdf5 } from '../../helpers/hdf5File.js';
 
 const folder = temporaryFolder();
 const FILL = -999999;
@@ -41,17 +42,6 @@ function levelMeans(nz, cells, values) {
     }
     return count > 0 ? sum / count : NaN;
   });
-}
-
-async function readHdf5(file, names) {
-  const { default: h5wasm } = await import('h5wasm/node');
-  await h5wasm.ready;
-  const h5 = new h5wasm.File(file, 'r');
-  try {
-    return Object.fromEntries(names.map((name) => [name, Array.from(h5.get(name).value)]));
-  } finally {
-    h5.close();
-  }
 }
 
 const palm = sharedData('palm/canyon_urban_nc4_3d.000.nc');

@@ -12,21 +12,11 @@ import { temporaryFolder } from '../../helpers/temporary.js';
 import { sharedData } from '../../helpers/sharedData.js';
 import { readDatasetJson, readFrameCodes } from '../../../tools/io/datasetReader.js';
 import { decodeValue, quantisationError } from '../../../src/shared/valueEncoding.js';
+import { readHdf5 } from '../../helpers/hdf5File.js';
 
 const folder = temporaryFolder();
 const convert = (...args) => runTool('tools/convert.js', ['--threads', '2', ...args]);
 const FILL = -999999;
-
-async function readHdf5(file, names) {
-  const { default: h5wasm } = await import('h5wasm/node');
-  await h5wasm.ready;
-  const h5 = new h5wasm.File(file, 'r');
-  try {
-    return Object.fromEntries(names.map((name) => [name, Array.from(h5.get(name).value)]));
-  } finally {
-    h5.close();
-  }
-}
 
 /** The grid cell holding a height above the model origin: k, and how far its centre is off. */
 function cellOfHeight(grid, originZ, height) {

@@ -15,6 +15,7 @@ import { openZarrArray } from '../../../src/shared/zarr/zarrArray.js';
 import { datasetFiles } from '../../../src/shared/dataset/contract.js';
 import { layerCentre } from '../../../src/shared/levels.js';
 import { datasetFileCount } from '../../../tools/convert/conversionLimits.js';
+import { readHdf5 } from '../../helpers/hdf5File.js';
 
 const folder = temporaryFolder();
 const FILL = -999999;
@@ -92,17 +93,6 @@ test('dataset.json names every file of the store, so a re-conversion replaces th
   assert.ok(!fs.existsSync(path.join(out, 'values.zarr')), 'the old values store is gone');
   assert.equal(fs.readFileSync(path.join(out, 'notes.txt'), 'utf8'), 'mine');
 });
-
-async function readHdf5(file, names) {
-  const { default: h5wasm } = await import('h5wasm/node');
-  await h5wasm.ready;
-  const h5 = new h5wasm.File(file, 'r');
-  try {
-    return Object.fromEntries(names.map((name) => [name, Array.from(h5.get(name).value)]));
-  } finally {
-    h5.close();
-  }
-}
 
 const palm = sharedData('palm/canyon_urban_nc4_3d.000.nc');
 const staticDriver = sharedData('palm/urban_environment_static');
