@@ -124,6 +124,12 @@ test(
         height: 700,
       });
       try {
+        // the frame the address opens on in (drawn as soon as the first frame is; a cold server
+        // serves frame 5 later, and a picture then shows frame 0 under frame 5's function)
+        await page.waitForFunction(
+          () => document.getElementById('frames-progress').textContent.includes('loaded'),
+          { timeout: 90000 },
+        );
         await page.click('[data-nav="top"]');
         const picture = await viewerPicture(page);
         fs.writeFileSync(path.join(output, `${name}.png`), PNG.sync.write(picture));
